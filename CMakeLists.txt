@@ -1,0 +1,49 @@
+# pdamp: particle-damper simulator (DEM + FE), see README.md.
+cmake_minimum_required(VERSION 3.18)
+
+# Release is the default: the Debug build of deal.II and of our inner loops is ~10x slower, and
+# CMake's own default (empty = no optimisation) would silently give timings nobody can compare.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (Release, Debug, RelWithDebInfo)" FORCE)
+endif()
+
+project(pdamp VERSION 0.1.0 LANGUAGES CXX)
+
+option(PDAMP_WITH_DEALII "Build the parts that need deal.II (parameter files, HDF5 output, solid FE, the pdamp program)" ON)
+option(PDAMP_WERROR "Treat warnings in project code as errors (CI turns this on)" OFF)
+option(PDAMP_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# Warnings for project targets only (third-party headers come in as SYSTEM includes).
+add_library(pdamp_warnings INTERFACE)
+target_compile_options(pdamp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                -Wno-sign-conversion)
+if(PDAMP_WERROR)
+  target_compile_options(pdamp_warnings INTERFACE -Werror)
+endif()
+
+if(PDAMP_WITH_DEALII)
+  # deal.II brings its own MPI, PETSc, SLEPc and (parallel) HDF5: we use those and no other HDF5,
+  # so that serial and parallel HDF5 libraries are never mixed in one program.
+  find_package(deal.II 9.3 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+  if(NOT DEAL_II_WITH_HDF5)
+    message(FATAL_ERROR "pdamp needs deal.II built with HDF5 (Debian's libdeal.ii-dev is)")
+  endif()
+endif()
+
+add_subdirectory(dem)
+add_subdirectory(fem)
+add_subdirectory(coupling)
+if(PDAMP_WITH_DEALII)
+  add_subdirectory(apps)
+endif()
+
+if(PDAMP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

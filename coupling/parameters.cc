@@ -1,0 +1,93 @@
+#include "coupling/parameters.h"
+
+#include "dem/invalid_parameter.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace pdamp::coupling
+{
+  void DriveParameters::validate() const
+  {
+    if (!(frequency > 0.0))
+      reject_parameter("drive/frequency", frequency, "must be positive");
+    if (level != "200mV" && level != "400mV" && level != "force")
+      reject_parameter("drive/level", level, "must be 200mV, 400mV or force");
+    if (level == "force" && !(force > 0.0))
+      reject_parameter("drive/force", force, "must be positive when drive/level = force");
+    if (!(location >= 0.0))
+      reject_parameter("drive/location", location, "must not be negative");
+  }
+
+  void TimeParameters::validate() const
+  {
+    if (!(dt > 0.0))
+      reject_parameter("time/dt", dt, "must be positive");
+    if (!(settle >= 0.0))
+      reject_parameter("time/settle", settle, "must not be negative");
+    if (!(min >= 0.0))
+      reject_parameter("time/min", min, "must not be negative");
+    if (!(max >= min && max > 0.0))
+      reject_parameter("time/max", max, "must be positive and at least time/min");
+  }
+
+  void SteadyParameters::validate() const
+  {
+    if (window_cycles < 1)
+      reject_parameter("steady/window_cycles", window_cycles, "must be at least 1");
+    if (!(tolerance > 0.0))
+      reject_parameter("steady/tolerance", tolerance, "must be positive");
+  }
+
+  namespace
+  {
+    /// Parse one number of the frequency list in full, or reject the whole list.
+    double parse_frequency(const std::string& token, const std::string& list)
+    {
+      char*        end   = nullptr;
+      const double value = std::strtod(token.c_str(), &end);
+      while (end != nullptr && (*end == ' ' || *end == '\t'))
+        ++end;
+      if (token.empty() || end == token.c_str() || *end != '\0' || !std::isfinite(value) || !(value > 0.0))
+        reject_parameter("sweep/frequencies", list, "must be positive numbers `f1, f2, ...` or `start:stop:step`");
+      return value;
+    }
+  } // namespace
+
+  std::vector<double> SweepParameters::frequency_list() const
+  {
+    std::vector<double> list;
+    if (frequencies.find(':') != std::string::npos)
+    {
+      std::vector<double> parts;
+      std::istringstream  in(frequencies);
+      for (std::string token; std::getline(in, token, ':');)
+        parts.push_back(parse_frequency(token, frequencies));
+      if (parts.size() != 3 || parts[1] < parts[0])
+        reject_parameter("sweep/frequencies", frequencies, "range must be start:stop:step with stop >= start");
+      // Points are start + k step; the half-step slack keeps `stop` in despite rounding.
+      const double n = std::floor((parts[1] - parts[0]) / parts[2] + 0.5 + 1e-9);
+      if (n > 1e5)
+        reject_parameter("sweep/frequencies", frequencies, "more than 100000 points");
+      for (double k = 0; k <= n; ++k)
+        list.push_back(parts[0] + k * parts[2]);
+    }
+    else
+    {
+      std::istringstream in(frequencies);
+      for (std::string token; std::getline(in, token, ',');)
+        list.push_back(parse_frequency(token, frequencies));
+    }
+    if (list.empty())
+      reject_parameter("sweep/frequencies", frequencies, "is empty");
+    return list;
+  }
+
+  void SweepParameters::validate() const
+  {
+    (void)frequency_list();
+    if (mode != "fresh" && mode != "up" && mode != "down" && mode != "both")
+      reject_parameter("sweep/mode", mode, "must be fresh, up, down or both");
+  }
+} // namespace pdamp::coupling

@@ -1,0 +1,53 @@
+#pragma once
+/**
+ * @file parameters.h
+ * @brief Plain parameter structs of the coupled runs (sections `drive`, `time`, `steady`, `sweep`;
+ * names as in DESIGN.md section 6). Defaults: the paper's scene (DESIGN.md sections 1 and 5).
+ */
+#include <string>
+#include <vector>
+
+namespace pdamp::coupling
+{
+  /** @brief Section `drive`: the harmonic force of constant amplitude. */
+  struct DriveParameters
+  {
+    double      frequency = 38.0;    ///< drive frequency [Hz]
+    std::string level     = "200mV"; ///< `200mV`, `400mV` (calibrated, DESIGN.md section 1) or `force`
+    double      force     = 0.0;     ///< force amplitude when level = force [N]
+    double      location  = 0.0254;  ///< stinger position from the root, continuum models [m]
+
+    void validate() const;
+  };
+
+  /** @brief Section `time`: the fixed step and the run length limits. */
+  struct TimeParameters
+  {
+    double dt     = 0.5e-6; ///< time step [s] (paper: 0.5 us)
+    double settle = 0.05;   ///< settling of the fill with the structure at rest [s]
+    double min    = 1.0;    ///< least simulated drive time of a frequency point [s]
+    double max    = 15.0;   ///< most simulated drive time of a frequency point [s] (paper: 15 s)
+
+    void validate() const;
+  };
+
+  /** @brief Section `steady`: when a frequency point has reached steady state (DESIGN.md section 5). */
+  struct SteadyParameters
+  {
+    unsigned int window_cycles = 20;   ///< whole drive cycles per amplitude window [-]
+    double       tolerance     = 1e-3; ///< relative change of amplitude between windows [-]
+
+    void validate() const;
+  };
+
+  /** @brief Section `sweep`: the stepped-sine frequency list. */
+  struct SweepParameters
+  {
+    std::string frequencies = "30:46:1"; ///< `f1, f2, ...` or `start:stop:step` [Hz]
+    std::string mode        = "fresh";   ///< `fresh`, `up`, `down` or `both`
+
+    /** @brief The frequency list [Hz], ascending as written; throws std::invalid_argument. */
+    std::vector<double> frequency_list() const;
+    void validate() const;
+  };
+} // namespace pdamp::coupling

@@ -1,0 +1,27 @@
+#pragma once
+/**
+ * @file invalid_parameter.h
+ * @brief The one way a module's `validate()` rejects an entry: std::invalid_argument with the
+ * one-line message `section/key = value: why`, which the program prints as
+ * `pdamp: error: ...` and answers with exit code 2. Header-only and std-only, so that fem/ and
+ * coupling/ use it without depending on the DEM library.
+ */
+#include <sstream>
+#include <stdexcept>
+
+namespace pdamp
+{
+  /**
+   * @brief Throw std::invalid_argument naming the entry and its value.
+   * @param[in] entry `section/key` as in the case file
+   * @param[in] value the offending value
+   * @param[in] why   the rule it breaks, e.g. "must be positive"
+   */
+  template <typename T>
+  [[noreturn]] void reject_parameter(const char* entry, const T& value, const char* why)
+  {
+    std::ostringstream msg;
+    msg << entry << " = " << value << ": " << why;
+    throw std::invalid_argument(msg.str());
+  }
+} // namespace pdamp

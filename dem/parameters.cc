@@ -1,0 +1,60 @@
+#include "dem/parameters.h"
+
+#include "dem/invalid_parameter.h"
+
+#include <cmath>
+
+namespace pdamp::dem
+{
+  void ParticlesParameters::validate() const
+  {
+    if (!(diameter > 0.0) || !std::isfinite(diameter))
+      reject_parameter("particles/diameter", diameter, "must be a positive length");
+  }
+
+  void MaterialParameters::validate() const
+  {
+    if (!(density > 0.0))
+      reject_parameter("material/density", density, "must be positive");
+    if (!(poisson > -1.0 && poisson < 0.5))
+      reject_parameter("material/poisson", poisson, "must lie in (-1, 0.5)");
+    if (!(E0 > 0.0))
+      reject_parameter("material/E0", E0, "must be positive");
+    if (!(E1 >= 0.0))
+      reject_parameter("material/E1", E1, "must not be negative");
+    if (!(tau1 > 0.0))
+      reject_parameter("material/tau1", tau1, "must be positive");
+    if (!(friction >= 0.0))
+      reject_parameter("material/friction", friction, "must not be negative");
+    if (contact_law != "olson" && contact_law != "hertz-mindlin")
+      reject_parameter("material/contact_law", contact_law, "must be olson or hertz-mindlin");
+    if (!(youngs_modulus > 0.0))
+      reject_parameter("material/youngs_modulus", youngs_modulus, "must be positive");
+    if (!(restitution > 0.0 && restitution <= 1.0))
+      reject_parameter("material/restitution", restitution, "must lie in (0, 1]");
+  }
+
+  void ImpactParameters::validate() const
+  {
+    if (target != "wall" && target != "sphere")
+      reject_parameter("impact/target", target, "must be wall or sphere");
+    if (!(speed > 0.0))
+      reject_parameter("impact/speed", speed, "must be positive");
+    if (!(angle_deg >= 0.0 && angle_deg < 90.0))
+      reject_parameter("impact/angle_deg", angle_deg, "must lie in [0, 90)");
+  }
+
+  void ShakeParameters::validate() const
+  {
+    if (form != "sin" && form != "one-minus-cos")
+      reject_parameter("shake/form", form, "must be sin or one-minus-cos");
+    if (!(amplitude >= 0.0))
+      reject_parameter("shake/amplitude", amplitude, "must not be negative");
+    if (!(frequency > 0.0))
+      reject_parameter("shake/frequency", frequency, "must be positive");
+    if (!(duration > 0.0))
+      reject_parameter("shake/duration", duration, "must be positive");
+    if (!(window > 0.0 && window <= duration))
+      reject_parameter("shake/window", window, "must lie in (0, shake/duration]");
+  }
+} // namespace pdamp::dem

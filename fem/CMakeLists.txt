@@ -1,0 +1,8 @@
+# fem: structure models. The Eigen part (lumped, Euler-Bernoulli, modal reduction) is pdamp_fem;
+# the deal.II solid model joins as its own library so that only it and its programs see deal.II.
+add_library(pdamp_fem
+  parameters.cc
+)
+add_library(pd::fem ALIAS pdamp_fem)
+target_include_directories(pdamp_fem PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pdamp_fem PUBLIC Eigen3::Eigen pdamp_interface PRIVATE pdamp_warnings)

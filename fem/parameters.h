@@ -1,0 +1,60 @@
+#pragma once
+/**
+ * @file parameters.h
+ * @brief Plain parameter structs of the structure models (sections `beam`, `cavity`, `structure`,
+ * `solid`; names as in DESIGN.md section 6). Defaults: the paper's scene (DESIGN.md section 1).
+ *
+ * The cavity section lives here because the cavity is, for the structure, a rigid body bolted to
+ * the beam's top face at the tip; the DEM side only receives its inside dimensions.
+ */
+#include <string>
+
+namespace pdamp::fem
+{
+  /** @brief Section `beam`: the aluminium cantilever (6061-T6 values assumed, DESIGN.md section 1). */
+  struct BeamParameters
+  {
+    double       length         = 0.3048;  ///< L [m]
+    double       width          = 0.0381;  ///< b [m]
+    double       thickness      = 4.45e-3; ///< h [m]
+    double       youngs_modulus = 68.9e9;  ///< E [Pa]
+    double       poisson        = 0.33;    ///< nu [-] (solid model only)
+    double       density        = 2700.0;  ///< rho [kg/m^3]
+    double       damping_ratio  = 0.002;   ///< modal damping ratio of mode 1 [-] (loss factor 0.004)
+    unsigned int elements       = 20;      ///< Euler-Bernoulli elements [-]
+
+    void validate() const;
+  };
+
+  /** @brief Section `cavity`: the rigid box at the free end (inside dimensions; DESIGN.md section 1). */
+  struct CavityParameters
+  {
+    double length  = 6.68e-3;  ///< inside length along the beam, x [m]
+    double width   = 9.45e-3;  ///< inside width across the beam, y [m]
+    double height  = 9.45e-3;  ///< inside height, z = vibration direction [m]
+    double mass    = 2.0e-3;   ///< empty cavity mass [kg] (assumed)
+    double offset  = 6.325e-3; ///< inside centre above the beam's top face [m] (1.6 mm floor + height/2)
+    double setback = 5.0e-3;   ///< inside centre's distance from the free end, along x [m] (pdamp's addition)
+
+    void validate() const;
+  };
+
+  /** @brief Section `structure`: which structure model carries the cavity. */
+  struct StructureParameters
+  {
+    std::string  model = "lumped"; ///< `lumped`, `eb`, `eb-modal`, `solid`, `solid-modal`
+    unsigned int modes = 4;        ///< modes kept by the modal models, K [-]
+
+    void validate() const;
+  };
+
+  /** @brief Section `solid`: the deal.II solid model. */
+  struct SolidParameters
+  {
+    unsigned int refinement = 1;  ///< global refinements of the generated bar mesh [-]
+    unsigned int degree     = 2;  ///< polynomial degree of the elements [-] (Q1 locks in bending)
+    std::string  mesh_file;       ///< mesh in meshes/ to read instead of generating one; empty: generate
+
+    void validate() const;
+  };
+} // namespace pdamp::fem

@@ -1,0 +1,20 @@
+# GoogleTest suites, one executable per module, registered with ctest by gtest_discover_tests so
+# that ctest lists every test case. Long studies carry the ctest label `long` and are left out of
+# the default run (README: "Long studies").
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# pdamp_add_test(NAME SOURCES... LIBS ...): one test executable, its cases discovered by ctest.
+function(pdamp_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main pdamp_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()
+
+add_subdirectory(dem)
+add_subdirectory(fem)
+add_subdirectory(coupling)
+if(PDAMP_WITH_DEALII)
+  add_subdirectory(apps)
+endif()

@@ -1,0 +1,43 @@
+#include "coupling/parameters.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+using namespace pdamp::coupling;
+
+TEST(SweepParameters, RangeIncludesStop)
+{
+  SweepParameters s;
+  s.frequencies = "30:46:0.5";
+  const auto f  = s.frequency_list();
+  ASSERT_EQ(f.size(), 33u);
+  EXPECT_DOUBLE_EQ(f.front(), 30.0);
+  EXPECT_NEAR(f.back(), 46.0, 1e-12); // absolute: k*step in double, exact to rounding
+}
+
+TEST(SweepParameters, ListParsed)
+{
+  SweepParameters s;
+  s.frequencies = "36, 37.5,39";
+  EXPECT_EQ(s.frequency_list(), (std::vector<double>{36.0, 37.5, 39.0}));
+}
+
+TEST(SweepParameters, MalformedListsRejected)
+{
+  for (const char* bad : {"", "36,,37", "36:30:1", "30:40", "30:40:0", "abc", "36,-1", "1:2:3:4"})
+  {
+    SweepParameters s;
+    s.frequencies = bad;
+    EXPECT_THROW(s.validate(), std::invalid_argument) << bad;
+  }
+}
+
+TEST(DriveParameters, ForceLevelNeedsForce)
+{
+  DriveParameters d;
+  d.level = "force";
+  EXPECT_THROW(d.validate(), std::invalid_argument);
+  d.force = 0.1;
+  EXPECT_NO_THROW(d.validate());
+}

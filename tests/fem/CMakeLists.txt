@@ -1,0 +1,3 @@
+pdamp_add_test(test_fem
+  SOURCES parameters_test.cc
+  LIBS pd::fem)
