@@ -34,6 +34,16 @@ if(PDAMP_WITH_DEALII)
   if(NOT DEAL_II_WITH_HDF5)
     message(FATAL_ERROR "pdamp needs deal.II built with HDF5 (Debian's libdeal.ii-dev is)")
   endif()
+  # One interface target instead of deal_ii_setup_target(): that macro uses the plain
+  # target_link_libraries signature and adds `-g` to every deal.II translation unit. Debian
+  # ships both flavours; Debug projects get libdeal.ii.g (with deal.II's Assert checks).
+  include(${DEAL_II_TARGET_CONFIG})
+  add_library(pdamp_dealii INTERFACE)
+  target_include_directories(pdamp_dealii SYSTEM INTERFACE ${DEAL_II_INCLUDE_DIRS})
+  target_compile_definitions(pdamp_dealii INTERFACE ${DEAL_II_USER_DEFINITIONS}
+    $<IF:$<CONFIG:Debug>,${DEAL_II_USER_DEFINITIONS_DEBUG},${DEAL_II_USER_DEFINITIONS_RELEASE}>)
+  target_link_libraries(pdamp_dealii INTERFACE
+    $<IF:$<CONFIG:Debug>,${DEAL_II_TARGET_DEBUG},${DEAL_II_TARGET_RELEASE}>)
 endif()
 
 add_subdirectory(dem)

@@ -1,0 +1,28 @@
+# apps: the pdamp program. deal.II is compiled in few translation units (parameter_file.cc,
+# results_file.cc; ~13 s each): everything else includes only our plain headers.
+
+# build_info.cc is rewritten on every build with the current git commit and dirty flag.
+set(PDAMP_BUILD_INFO ${CMAKE_CURRENT_BINARY_DIR}/build_info.cc)
+add_custom_target(pdamp_build_info
+  BYPRODUCTS ${PDAMP_BUILD_INFO}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${PDAMP_BUILD_INFO}
+          -DVERSION=${PROJECT_VERSION} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/write_build_info.cmake
+  COMMENT "Recording git commit in build_info.cc")
+
+add_library(pdamp_app STATIC
+  case_parameters.cc
+  command_params.cc
+  json.cc
+  parameter_file.cc
+  progress.cc
+  results_file.cc
+  run_context.cc
+  ${PDAMP_BUILD_INFO}
+)
+add_dependencies(pdamp_app pdamp_build_info)
+target_include_directories(pdamp_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pdamp_app PUBLIC pd::coupling PRIVATE pdamp_dealii pdamp_warnings)
+
+add_executable(pdamp main.cc)
+target_link_libraries(pdamp PRIVATE pdamp_app pdamp_warnings)

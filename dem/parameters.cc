@@ -32,6 +32,8 @@ namespace pdamp::dem
       reject_parameter("material/youngs_modulus", youngs_modulus, "must be positive");
     if (!(restitution > 0.0 && restitution <= 1.0))
       reject_parameter("material/restitution", restitution, "must lie in (0, 1]");
+    if (wall_stiffness != "rigid" && wall_stiffness != "pair")
+      reject_parameter("material/wall_stiffness", wall_stiffness, "must be rigid or pair");
   }
 
   void ImpactParameters::validate() const

@@ -36,6 +36,10 @@ namespace pdamp::dem
     std::string contact_law     = "olson";  ///< `olson` (eqs. 11-13) or `hertz-mindlin` (peers' law)
     double      youngs_modulus  = 206.8e9;  ///< elastic modulus of `hertz-mindlin` [Pa] (the peers' value)
     double      restitution     = 0.8;      ///< Tsuji restitution coefficient of `hertz-mindlin` [-]
+    /** Stiffness of the particle-wall contact: `rigid` (DESIGN section 2: E* = E/(1-nu^2), G* =
+     *  G/(2-nu), R* = R) or `pair` (the walls use the particle-particle E* and G*, as the peers'
+     *  LAMMPS/LIGGGHTS decks do by passing the pair coefficients to their walls). */
+    std::string wall_stiffness  = "rigid";
 
     void validate() const;
   };

@@ -1,0 +1,12 @@
+# The program as a user runs it (cli_test) and its results files (read back through deal.II).
+set(PDAMP_TEST_SCRATCH ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+file(MAKE_DIRECTORY ${PDAMP_TEST_SCRATCH})
+
+pdamp_add_test(test_apps
+  SOURCES cli_test.cc results_file_test.cc
+  LIBS pdamp_app pdamp_dealii)
+target_compile_definitions(test_apps PRIVATE
+  PDAMP_BINARY="$<TARGET_FILE:pdamp>"
+  PDAMP_TEST_SCRATCH="${PDAMP_TEST_SCRATCH}"
+  PDAMP_VERSION="${PROJECT_VERSION}")
+add_dependencies(test_apps pdamp)

@@ -1,0 +1,54 @@
+// The pdamp program: subcommands registered from apps/command_*.cc, one error policy for all.
+//   exit 0: done; 1: the run failed (unstable, diverged; results so far are kept); 2: bad input.
+#include "apps/build_info.h"
+#include "apps/commands.h"
+#include "apps/parameter_file.h"
+#include "apps/results_file.h"
+#include "apps/run_context.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+int main(int argc, char** argv)
+{
+  using namespace pdamp;
+  const std::string command_line = join_command_line(argc, argv);
+
+  CLI::App app{"pdamp: particle-damper simulation (DEM + FE), after Olson, J. Sound Vib. 264 (2003)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("pdamp ") + build_info::version() + " (" +
+                                      build_info::git_commit() + (build_info::git_dirty() ? ", dirty" : "") + ", " +
+                                      build_info::build_type() + ")");
+  register_params_command(app, command_line);
+
+  try
+  {
+    app.parse(argc, argv);
+    return 0;
+  }
+  catch (const CLI::Success& e)
+  {
+    return app.exit(e); // --help and --version: CLI11 prints them on stdout, exit 0
+  }
+  catch (const CLI::ParseError& e)
+  {
+    std::cerr << "pdamp: error: " << e.what() << '\n';
+    return 2;
+  }
+  catch (const UsageError& e)
+  {
+    std::cerr << "pdamp: error: " << e.what() << '\n';
+    return 2;
+  }
+  catch (const RunFailure& e)
+  {
+    std::cerr << "pdamp: error: " << e.what() << '\n';
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "pdamp: error: internal: " << e.what() << '\n';
+    return 1;
+  }
+}

@@ -1,0 +1,304 @@
+// deal.II ParameterHandler glue for the case file. The only translation unit of the program that
+// includes parameter_handler.h (deal.II headers cost ~13 s a file to compile).
+#include "apps/parameter_file.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace pdamp
+{
+  namespace
+  {
+    using dealii::ParameterHandler;
+    namespace Patterns = dealii::Patterns;
+
+    /// Bounds are physical sanity limits, wide enough for any damper study and tight enough to
+    /// catch a unit slip (a length typed in mm, a modulus in GPa).
+    Patterns::Double length(const double max_m) { return Patterns::Double(0.0, max_m); }
+    Patterns::Double nonnegative() { return Patterns::Double(0.0); }
+
+    void declare_beam(ParameterHandler& prm, fem::BeamParameters& p)
+    {
+      prm.enter_subsection("beam");
+      prm.add_parameter("length", p.length, "Cantilever length L [m]", length(10.0));
+      prm.add_parameter("width", p.width, "Cross-section width b [m]", length(1.0));
+      prm.add_parameter("thickness", p.thickness, "Cross-section thickness h, in the vibration direction [m]",
+                        length(1.0));
+      prm.add_parameter("youngs_modulus", p.youngs_modulus, "Young's modulus E [Pa]", Patterns::Double(0.0, 1e13));
+      prm.add_parameter("poisson", p.poisson, "Poisson's ratio nu [-] (solid model)", Patterns::Double(-1.0, 0.5));
+      prm.add_parameter("density", p.density, "Density rho [kg/m^3]", Patterns::Double(0.0, 1e5));
+      prm.add_parameter("damping_ratio", p.damping_ratio,
+                        "Modal damping ratio of the first mode [-] (0.002 = loss factor 0.004)",
+                        Patterns::Double(0.0, 1.0));
+      prm.add_parameter("elements", p.elements, "Euler-Bernoulli elements along the beam [-]",
+                        Patterns::Integer(1, 10000));
+      prm.leave_subsection();
+    }
+
+    void declare_cavity(ParameterHandler& prm, fem::CavityParameters& p)
+    {
+      prm.enter_subsection("cavity");
+      prm.add_parameter("length", p.length, "Inside length along the beam, x [m]", length(1.0));
+      prm.add_parameter("width", p.width, "Inside width across the beam, y [m]", length(1.0));
+      prm.add_parameter("height", p.height, "Inside height, z = vibration direction [m]", length(1.0));
+      prm.add_parameter("mass", p.mass, "Mass of the empty cavity [kg]", Patterns::Double(0.0, 100.0));
+      prm.add_parameter("offset", p.offset, "Height of the inside centre above the beam's top face [m]",
+                        length(1.0));
+      prm.add_parameter("setback", p.setback,
+                        "Distance of the inside centre from the beam's free end, along x [m]", length(10.0));
+      prm.leave_subsection();
+    }
+
+    void declare_particles(ParameterHandler& prm, dem::ParticlesParameters& p)
+    {
+      prm.enter_subsection("particles");
+      prm.add_parameter("count", p.count, "Number of spheres [-] (0: empty cavity)", Patterns::Integer(0, 10000000));
+      prm.add_parameter("diameter", p.diameter, "Sphere diameter [m]", length(1.0));
+      prm.add_parameter("seed", p.seed, "Seed of the random initial placement [-]", Patterns::Integer(0));
+      prm.add_parameter("start_file", p.start_file,
+                        "LAMMPS data file with start positions (empty: random placement from the seed)",
+                        Patterns::Anything());
+      prm.leave_subsection();
+    }
+
+    void declare_material(ParameterHandler& prm, dem::MaterialParameters& p)
+    {
+      prm.enter_subsection("material");
+      prm.add_parameter("density", p.density, "Sphere density [kg/m^3]", Patterns::Double(0.0, 1e5));
+      prm.add_parameter("poisson", p.poisson, "Sphere Poisson's ratio [-]", Patterns::Double(-1.0, 0.5));
+      prm.add_parameter("E0", p.E0, "Long-time modulus of Psi(t) = E0 + E1 exp(-t/tau1) [Pa] (paper eq. 6)",
+                        Patterns::Double(0.0, 1e13));
+      prm.add_parameter("E1", p.E1, "Relaxing modulus of Psi(t) [Pa] (paper eq. 6; 0: elastic Hertz)",
+                        Patterns::Double(0.0, 1e13));
+      prm.add_parameter("tau1", p.tau1, "Relaxation time of Psi(t) [s] (paper eq. 6)", Patterns::Double(0.0, 1.0));
+      prm.add_parameter("friction", p.friction,
+                        "Coulomb friction coefficient, particle-particle and particle-wall [-] (paper eq. 13)",
+                        Patterns::Double(0.0, 10.0));
+      prm.add_parameter("contact_law", p.contact_law,
+                        "olson: viscoelastic Hertz + Coulomb sliding (paper eqs. 11-13); hertz-mindlin: "
+                        "Hertz + Tsuji damping + Mindlin spring (the LAMMPS/LIGGGHTS peers' law)",
+                        Patterns::Selection("olson|hertz-mindlin"));
+      prm.add_parameter("youngs_modulus", p.youngs_modulus, "Young's modulus of hertz-mindlin [Pa]",
+                        Patterns::Double(0.0, 1e13));
+      prm.add_parameter("restitution", p.restitution, "Restitution coefficient of hertz-mindlin (Tsuji) [-]",
+                        Patterns::Double(0.0, 1.0));
+      prm.add_parameter("wall_stiffness", p.wall_stiffness,
+                        "Particle-wall contact stiffness: rigid (E* = E/(1-nu^2), R* = R; DESIGN.md section 2) "
+                        "or pair (the particle-particle E* and G*, as the peers' decks give their walls)",
+                        Patterns::Selection("rigid|pair"));
+      prm.leave_subsection();
+    }
+
+    void declare_structure(ParameterHandler& prm, fem::StructureParameters& s, fem::SolidParameters& solid)
+    {
+      prm.enter_subsection("structure");
+      prm.add_parameter("model", s.model,
+                        "Structure carrying the cavity: lumped (paper Fig. 3), eb (Euler-Bernoulli FE), "
+                        "eb-modal, solid (deal.II 3D), solid-modal",
+                        Patterns::Selection("lumped|eb|eb-modal|solid|solid-modal"));
+      prm.add_parameter("modes", s.modes, "Modes K kept by the modal models [-]", Patterns::Integer(1, 1000));
+      prm.leave_subsection();
+
+      prm.enter_subsection("solid");
+      prm.add_parameter("refinement", solid.refinement, "Global refinements of the generated bar mesh [-]",
+                        Patterns::Integer(0, 8));
+      prm.add_parameter("degree", solid.degree, "Polynomial degree of the solid elements [-]",
+                        Patterns::Integer(1, 4));
+      prm.add_parameter("mesh_file", solid.mesh_file, "Mesh file to read instead of generating one (empty: generate)",
+                        Patterns::Anything());
+      prm.leave_subsection();
+    }
+
+    void declare_run(ParameterHandler& prm, CaseParameters& c)
+    {
+      prm.enter_subsection("drive");
+      prm.add_parameter("frequency", c.drive.frequency, "Drive frequency [Hz]", Patterns::Double(0.0, 1e6));
+      prm.add_parameter("level", c.drive.level,
+                        "200mV / 400mV: force calibrated to 0.2 / 0.4 mm undamped resonant tip amplitude of the "
+                        "empty-cavity beam (DESIGN.md section 1); force: drive/force",
+                        Patterns::Selection("200mV|400mV|force"));
+      prm.add_parameter("force", c.drive.force, "Force amplitude when drive/level = force [N]",
+                        Patterns::Double(0.0, 1e6));
+      prm.add_parameter("location", c.drive.location, "Stinger position from the root, continuum models [m]",
+                        length(10.0));
+      prm.leave_subsection();
+
+      prm.enter_subsection("time");
+      prm.add_parameter("dt", c.time.dt, "Time step [s] (paper: 0.5e-6)", Patterns::Double(0.0, 1.0));
+      prm.add_parameter("settle", c.time.settle, "Settling of the fill, structure at rest [s]", nonnegative());
+      prm.add_parameter("min", c.time.min, "Least simulated drive time of a frequency point [s]", nonnegative());
+      prm.add_parameter("max", c.time.max, "Most simulated drive time of a frequency point [s] (paper: 15)",
+                        nonnegative());
+      prm.leave_subsection();
+
+      prm.enter_subsection("steady");
+      prm.add_parameter("window_cycles", c.steady.window_cycles, "Whole drive cycles per amplitude window [-]",
+                        Patterns::Integer(1, 100000));
+      prm.add_parameter("tolerance", c.steady.tolerance,
+                        "Steady when the amplitude changes by less than this between windows [-, relative]",
+                        Patterns::Double(0.0, 1.0));
+      prm.leave_subsection();
+
+      prm.enter_subsection("sweep");
+      prm.add_parameter("frequencies", c.sweep.frequencies, "Frequencies [Hz]: `f1, f2, ...` or `start:stop:step`",
+                        Patterns::Anything());
+      prm.add_parameter("mode", c.sweep.mode,
+                        "fresh: new start per point (paper); up/down/both: continue from the previous point",
+                        Patterns::Selection("fresh|up|down|both"));
+      prm.leave_subsection();
+    }
+
+    void declare_scenes(ParameterHandler& prm, dem::ImpactParameters& impact, dem::ShakeParameters& shake)
+    {
+      prm.enter_subsection("impact");
+      prm.add_parameter("target", impact.target, "wall: sphere on a rigid wall; sphere: two identical spheres",
+                        Patterns::Selection("wall|sphere"));
+      prm.add_parameter("speed", impact.speed, "Approach speed of each sphere [m/s]", Patterns::Double(0.0, 1e3));
+      prm.add_parameter("angle_deg", impact.angle_deg, "Angle of incidence from the normal [deg]",
+                        Patterns::Double(0.0, 90.0));
+      prm.add_parameter("spin", impact.spin, "Initial spin, about the normal of the plane of incidence [rad/s]",
+                        Patterns::Double());
+      prm.leave_subsection();
+
+      prm.enter_subsection("shake");
+      prm.add_parameter("form", shake.form, "sin: z = A sin(wt); one-minus-cos: z = A (1 - cos wt) (peers' decks)",
+                        Patterns::Selection("sin|one-minus-cos"));
+      prm.add_parameter("amplitude", shake.amplitude, "Amplitude A [m] (default: 5 g at 40 Hz)", length(1.0));
+      prm.add_parameter("frequency", shake.frequency, "Shaking frequency [Hz]", Patterns::Double(0.0, 1e6));
+      prm.add_parameter("duration", shake.duration, "Shaking time after settling [s]", nonnegative());
+      prm.add_parameter("window", shake.window, "Averaging window at the end of the shaking [s]", nonnegative());
+      prm.leave_subsection();
+    }
+
+    /// deal.II's messages span several lines; ours are one line.
+    std::string one_line(const dealii::ExceptionBase& e)
+    {
+      std::ostringstream info;
+      e.print_info(info);
+      std::string text;
+      for (const char c : info.str())
+        if (c == '\n' || c == '\t' || c == ' ')
+        {
+          if (!text.empty() && text.back() != ' ')
+            text += ' ';
+        }
+        else
+          text += c;
+      while (!text.empty() && text.back() == ' ')
+        text.pop_back();
+      return text;
+    }
+  } // namespace
+
+  struct ParameterFile::Impl
+  {
+    CaseParameters   values;
+    ParameterHandler prm;
+  };
+
+  ParameterFile::ParameterFile()
+    : impl_(std::make_unique<Impl>())
+  {
+    ParameterHandler& prm = impl_->prm;
+    CaseParameters&   c   = impl_->values;
+    declare_beam(prm, c.beam);
+    declare_cavity(prm, c.cavity);
+    declare_particles(prm, c.particles);
+    declare_material(prm, c.material);
+    declare_structure(prm, c.structure, c.solid);
+    declare_run(prm, c);
+    declare_scenes(prm, c.impact, c.shake);
+  }
+
+  ParameterFile::~ParameterFile() = default;
+
+  void ParameterFile::parse_file(const std::string& path)
+  {
+    // A directory opens as a stream on Linux and reads as empty: that would silently run defaults.
+    std::error_code error;
+    std::ifstream   in(path);
+    if (!std::filesystem::is_regular_file(path, error) || !in)
+      throw UsageError("cannot read case file '" + path + "'");
+    try
+    {
+      impl_->prm.parse_input(in, path, "", false);
+    }
+    catch (const dealii::ExceptionBase& e)
+    {
+      throw UsageError(one_line(e));
+    }
+  }
+
+  void ParameterFile::set(const std::string& assignment)
+  {
+    const auto eq = assignment.find('=');
+    const auto slash = assignment.rfind('/', eq);
+    if (eq == std::string::npos || slash == std::string::npos || slash == 0 || slash + 1 == eq)
+      throw UsageError("--set '" + assignment + "': expected section/key=value");
+    const std::string path  = assignment.substr(0, slash);
+    const std::string key   = assignment.substr(slash + 1, eq - slash - 1);
+    const std::string value = assignment.substr(eq + 1);
+
+    // Enter the nested subsections; the guard leaves them whatever happens.
+    struct Guard
+    {
+      ParameterHandler& prm;
+      unsigned int      depth = 0;
+      ~Guard()
+      {
+        for (; depth > 0; --depth)
+          prm.leave_subsection();
+      }
+    } guard{impl_->prm};
+
+    std::istringstream sections(path);
+    for (std::string section; std::getline(sections, section, '/'); ++guard.depth)
+    {
+      if (!guard.prm.subsection_path_exists({section}))
+        throw UsageError("--set '" + assignment + "': unknown section '" + path + "'");
+      guard.prm.enter_subsection(section);
+    }
+    try
+    {
+      guard.prm.set(key, value);
+    }
+    catch (const dealii::ExceptionBase& e)
+    {
+      throw UsageError("--set '" + assignment + "': " + one_line(e));
+    }
+  }
+
+  void ParameterFile::validate() const
+  {
+    try
+    {
+      impl_->values.validate();
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw UsageError(e.what());
+    }
+  }
+
+  const CaseParameters& ParameterFile::values() const { return impl_->values; }
+
+  void ParameterFile::print_prm(std::ostream& out) const
+  {
+    impl_->prm.print_parameters(out, ParameterHandler::PRM | ParameterHandler::KeepDeclarationOrder);
+  }
+
+  void ParameterFile::print_json(std::ostream& out) const
+  {
+    impl_->prm.print_parameters(out, ParameterHandler::JSON | ParameterHandler::KeepDeclarationOrder);
+  }
+
+  std::string ParameterFile::effective_prm() const
+  {
+    std::ostringstream out;
+    impl_->prm.print_parameters(out, ParameterHandler::ShortPRM | ParameterHandler::KeepDeclarationOrder);
+    return out.str();
+  }
+} // namespace pdamp

@@ -1,0 +1,76 @@
+#pragma once
+/**
+ * @file run_context.h
+ * @brief What every subcommand shares: the options `CASE.prm`, `--set`, `--json`, `-o`,
+ * `--quiet`, `--seed`, and, once parsed, the effective parameters, the results file and the
+ * stdout discipline (with `--json`, one JSON object and nothing else on stdout).
+ */
+#include "apps/case_parameters.h"
+#include "apps/json.h"
+#include "apps/parameter_file.h"
+#include "apps/results_file.h"
+
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CLI
+{
+  class App;
+}
+
+namespace pdamp
+{
+  /** @brief A run that went unstable or diverged: message on stderr, exit code 1, results kept. */
+  class RunFailure : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
+  /** @brief The common options as CLI11 fills them. */
+  struct CommonOptions
+  {
+    std::string                 case_file;  ///< optional `CASE.prm`
+    std::vector<std::string>    overrides;  ///< `--set section/key=value`, in order
+    bool                        json = false;
+    std::string                 output;     ///< `-o FILE.h5`; empty: no results file
+    bool                        quiet = false;
+    std::optional<unsigned int> seed;       ///< `--seed N`: same as `--set particles/seed=N`, applied last
+  };
+
+  /** @brief Register the common options on a subcommand. */
+  void add_common_options(CLI::App& command, CommonOptions& options);
+
+  /** @brief The parsed, validated parameters and the outputs of one subcommand run. */
+  class RunContext
+  {
+  public:
+    /**
+     * @brief Parse the case file and overrides and validate them (throws UsageError).
+     * @param[in] command      the subcommand's name, stored in the results file
+     * @param[in] command_line the whole command line, stored in the results file
+     */
+    RunContext(const CommonOptions& options, std::string command, std::string command_line);
+
+    const CaseParameters& parameters() const { return file_.values(); }
+    const ParameterFile&  parameter_file() const { return file_; }
+    bool                  json() const { return options_.json; }
+    bool                  quiet() const { return options_.quiet; }
+
+    /** @brief The results file of `-o`, created on first use; nullptr without `-o`. */
+    ResultsFile* results();
+
+    /** @brief Print the run's summary on stdout as one JSON object line (only with `--json`). */
+    void print_summary(const JsonObject& summary) const;
+
+  private:
+    CommonOptions                options_;
+    std::string                  command_;
+    std::string                  command_line_;
+    ParameterFile                file_;
+    std::unique_ptr<ResultsFile> results_;
+  };
+} // namespace pdamp

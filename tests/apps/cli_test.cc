@@ -1,0 +1,142 @@
+// The pdamp program's common machinery, exercised as a user would: parameter files, --set, error
+// classes (one line on stderr, exit 2), params output re-read to the same values.
+#include "run_pdamp.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+using namespace pdamp::testing;
+
+namespace
+{
+  bool is_one_error_line(const std::string& err)
+  {
+    return err.rfind("pdamp: error: ", 0) == 0 && std::count(err.begin(), err.end(), '\n') == 1 &&
+           err.back() == '\n';
+  }
+} // namespace
+
+TEST(Params, PrintsEverySectionWithHelpAndUnits)
+{
+  const auto r = run_pdamp("params");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* section : {"beam", "cavity", "particles", "material", "structure", "solid", "drive", "time",
+                              "steady", "sweep", "impact", "shake"})
+    EXPECT_NE(r.out.find(std::string("subsection ") + section + "\n"), std::string::npos) << section;
+  EXPECT_NE(r.out.find("# Young's modulus E [Pa]"), std::string::npos);
+  EXPECT_NE(r.out.find("set E0             = 1.896e+11"), std::string::npos);
+  EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
+TEST(Params, OutputReparsesToSameValues)
+{
+  const std::string dir   = scratch_dir("reparse");
+  const auto        first = run_pdamp("params --set beam/length=0.5 --set sweep/frequencies='36, 37.5' "
+                                      "--set material/contact_law=hertz-mindlin --seed 11");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  write_file(dir + "/case.prm", first.out);
+
+  const auto again = run_pdamp("params '" + dir + "/case.prm'");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(again.out, first.out);
+
+  // The JSON view of both agrees too (values, defaults, patterns).
+  const auto json_first = run_pdamp("params --json --set beam/length=0.5 --set sweep/frequencies='36, 37.5' "
+                                    "--set material/contact_law=hertz-mindlin --seed 11");
+  const auto json_again = run_pdamp("params --json '" + dir + "/case.prm'");
+  ASSERT_EQ(json_first.exit_code, 0);
+  EXPECT_EQ(json_again.out, json_first.out);
+  EXPECT_NE(json_first.out.find("\"value\": \"hertz-mindlin\""), std::string::npos);
+}
+
+TEST(Params, SetOverridesWinOverFile)
+{
+  const std::string dir = scratch_dir("override");
+  write_file(dir + "/case.prm", "subsection beam\n  set length = 0.5\n  set elements = 7\nend\n");
+  const auto r = run_pdamp("params '" + dir + "/case.prm' --set beam/length=0.4");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("set length         = 0.4 "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("set elements       = 7 "), std::string::npos) << "file entries not overridden stay";
+}
+
+TEST(Params, SeedOptionSetsParticleSeed)
+{
+  const auto r = run_pdamp("params --set particles/seed=3 --seed 9");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("set seed       = 9 "), std::string::npos) << "--seed is applied after --set";
+}
+
+TEST(Params, JsonIsOneObjectOnStdout)
+{
+  const auto r = run_pdamp("params --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_FALSE(r.out.empty());
+  EXPECT_EQ(r.out.front(), '{');
+  int depth = 0, objects = 0;
+  for (const char c : r.out)
+  {
+    if (c == '{' && depth++ == 0)
+      ++objects;
+    if (c == '}')
+      --depth;
+  }
+  EXPECT_EQ(depth, 0);
+  EXPECT_EQ(objects, 1);
+  EXPECT_TRUE(r.err.empty());
+}
+
+// Every class of bad input: exit code 2, one line naming the entry and the value.
+struct BadInput
+{
+  const char* name;
+  const char* case_text; // written to case.prm when not null
+  const char* args;      // after `params`; CASE stands for the case file's path
+  const char* expected;  // must appear in the error line
+};
+
+class ParamsErrors : public ::testing::TestWithParam<BadInput>
+{
+};
+
+TEST_P(ParamsErrors, ExitTwoWithOneLine)
+{
+  const BadInput&   bad  = GetParam();
+  const std::string dir  = scratch_dir(std::string("error_") + bad.name);
+  std::string       args = bad.args;
+  if (bad.case_text != nullptr)
+    write_file(dir + "/case.prm", bad.case_text);
+  if (const auto at = args.find("CASE"); at != std::string::npos)
+    args.replace(at, 4, "'" + dir + "/case.prm'");
+  if (const auto at = args.find("DIR"); at != std::string::npos)
+    args.replace(at, 3, "'" + dir + "'");
+
+  const auto r = run_pdamp("params " + args);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(is_one_error_line(r.err)) << r.err;
+  EXPECT_NE(r.err.find(bad.expected), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << "nothing on stdout after an error";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+  EveryClass, ParamsErrors,
+  ::testing::Values(
+    BadInput{"unknown_key_in_file", "subsection beam\n  set lenght = 1\nend\n", "CASE", "<lenght>"},
+    BadInput{"unknown_section_in_file", "subsection bream\n  set length = 1\nend\n", "CASE", "bream"},
+    BadInput{"out_of_range_in_file", "subsection beam\n  set length = 30.48\nend\n", "CASE", "30.48"},
+    BadInput{"not_a_number_in_file", "subsection time\n  set dt = fast\nend\n", "CASE", "fast"},
+    BadInput{"unknown_key_set", nullptr, "--set beam/lenght=1", "beam/lenght=1"},
+    BadInput{"unknown_section_set", nullptr, "--set bream/length=1", "bream"},
+    BadInput{"out_of_range_set", nullptr, "--set beam/damping_ratio=2", "beam/damping_ratio=2"},
+    BadInput{"bad_selection_set", nullptr, "--set structure/model=timoshenko", "timoshenko"},
+    BadInput{"malformed_set_no_equals", nullptr, "--set beam/length", "beam/length"},
+    BadInput{"malformed_set_no_section", nullptr, "--set length=1", "length=1"},
+    BadInput{"missing_file", nullptr, "DIR/absent.prm", "absent.prm"},
+    BadInput{"unreadable_file", nullptr, "DIR", "cannot read case file"},
+    BadInput{"invalid_relation", nullptr, "--set particles/diameter=0.02", "particles/diameter = 0.02"},
+    BadInput{"zero_step", nullptr, "--set time/dt=0", "time/dt = 0"},
+    BadInput{"bad_sweep_list", nullptr, "--set sweep/frequencies=30:20:1", "sweep/frequencies = 30:20:1"},
+    BadInput{"unknown_option", nullptr, "--bogus", "--bogus"},
+    BadInput{"bad_seed", nullptr, "--seed minus", "minus"},
+    BadInput{"unwritable_output", nullptr, "-o DIR/no/such/dir.h5", "-o"}),
+  [](const ::testing::TestParamInfo<BadInput>& param_info) { return std::string(param_info.param.name); });

@@ -1,0 +1,59 @@
+#pragma once
+// Runs the pdamp program as a user would and captures exit code, stdout and stderr.
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace pdamp::testing
+{
+  struct Outcome
+  {
+    int         exit_code = -1;
+    std::string out;
+    std::string err;
+  };
+
+  /// A fresh scratch directory for one test, removed by nobody: the build tree is disposable.
+  inline std::string scratch_dir(const std::string& name)
+  {
+    const std::string dir = std::string(PDAMP_TEST_SCRATCH) + "/" + name;
+    const std::string cmd = "rm -rf '" + dir + "' && mkdir -p '" + dir + "'";
+    if (std::system(cmd.c_str()) != 0)
+      throw std::runtime_error("cannot make " + dir);
+    return dir;
+  }
+
+  inline std::string read_file(const std::string& path)
+  {
+    std::ifstream     in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+
+  inline void write_file(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+  /// `args` is passed to /bin/sh after the program's path; quote as in a shell.
+  inline Outcome run_pdamp(const std::string& args)
+  {
+    const std::string err_path = std::string(PDAMP_TEST_SCRATCH) + "/stderr." + std::to_string(getpid());
+    const std::string cmd      = std::string(PDAMP_BINARY) + " " + args + " 2>'" + err_path + "' </dev/null";
+    Outcome           outcome;
+    FILE*             pipe = popen(cmd.c_str(), "r");
+    if (pipe == nullptr)
+      return outcome;
+    std::array<char, 4096> buffer{};
+    for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
+      outcome.out.append(buffer.data(), n);
+    const int status  = pclose(pipe);
+    outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    outcome.err       = read_file(err_path);
+    std::remove(err_path.c_str());
+    return outcome;
+  }
+} // namespace pdamp::testing
