@@ -12,7 +12,9 @@ add_custom_target(pdamp_build_info
 
 add_library(pdamp_app STATIC
   case_parameters.cc
+  command_modes.cc
   command_params.cc
+  command_run.cc
   json.cc
   parameter_file.cc
   progress.cc

@@ -15,4 +15,16 @@ namespace pdamp
 {
   /** @brief `pdamp params [CASE.prm]`: every parameter with value, default, unit and help. */
   void register_params_command(CLI::App& app, const std::string& command_line);
+
+  /** @brief `pdamp impact`: one sphere against a wall or an identical sphere. */
+  void register_impact_command(CLI::App& app, const std::string& command_line);
+
+  /** @brief `pdamp modes`: frequencies, masses and shapes of the structure model. */
+  void register_modes_command(CLI::App& app, const std::string& command_line);
+
+  /** @brief `pdamp run`: harmonic drive at one frequency until steady state. */
+  void register_run_command(CLI::App& app, const std::string& command_line);
+
+  /** @brief `pdamp shake`: the fill in the cavity on a prescribed vertical motion. */
+  void register_shake_command(CLI::App& app, const std::string& command_line);
 } // namespace pdamp

@@ -21,6 +21,8 @@ int main(int argc, char** argv)
                                       build_info::git_commit() + (build_info::git_dirty() ? ", dirty" : "") + ", " +
                                       build_info::build_type() + ")");
   register_params_command(app, command_line);
+  register_modes_command(app, command_line);
+  register_run_command(app, command_line);
 
   try
   {

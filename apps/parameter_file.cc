@@ -35,6 +35,9 @@ namespace pdamp
                         Patterns::Double(0.0, 1.0));
       prm.add_parameter("elements", p.elements, "Euler-Bernoulli elements along the beam [-]",
                         Patterns::Integer(1, 10000));
+      prm.add_parameter("mass_matrix", p.mass_matrix,
+                        "Euler-Bernoulli mass matrix: consistent, or lumped (HRZ diagonal; larger stable step)",
+                        Patterns::Selection("consistent|lumped"));
       prm.leave_subsection();
     }
 

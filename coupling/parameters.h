@@ -25,7 +25,10 @@ namespace pdamp::coupling
   {
     double dt     = 0.5e-6; ///< time step [s] (paper: 0.5 us)
     double settle = 0.05;   ///< settling of the fill with the structure at rest [s]
-    double min    = 1.0;    ///< least simulated drive time of a frequency point [s]
+    /// least simulated drive time of a frequency point [s]. 10 s is five decay times
+    /// 1/(zeta omega_1) of the empty beam's start transient (e^-5 < 1 %); earlier, its beat with
+    /// the drive can make two windows agree by chance (measured: 2.9 % error at 6.8 s).
+    double min    = 10.0;
     double max    = 15.0;   ///< most simulated drive time of a frequency point [s] (paper: 15 s)
 
     void validate() const;

@@ -2,6 +2,17 @@
 # the deal.II solid model joins as its own library so that only it and its programs see deal.II.
 add_library(pdamp_fem
   parameters.cc
+  tip_body.cc
+  euler_bernoulli_beam.cc
+  modal_data.cc
+  modal_reduction.cc
+  beam_model.cc
+  linear_system.cc
+  linear_structure.cc
+  structure_factory.cc
+  drive_calibration.cc
+  harmonic_fit.cc
+  steady_state.cc
 )
 add_library(pd::fem ALIAS pdamp_fem)
 target_include_directories(pdamp_fem PUBLIC ${PROJECT_SOURCE_DIR})

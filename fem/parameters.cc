@@ -22,6 +22,8 @@ namespace pdamp::fem
       reject_parameter("beam/damping_ratio", damping_ratio, "must lie in [0, 1)");
     if (elements < 1)
       reject_parameter("beam/elements", elements, "must be at least 1");
+    if (mass_matrix != "consistent" && mass_matrix != "lumped")
+      reject_parameter("beam/mass_matrix", mass_matrix, "must be consistent or lumped");
   }
 
   void CavityParameters::validate() const

@@ -22,6 +22,7 @@ namespace pdamp::fem
     double       density        = 2700.0;  ///< rho [kg/m^3]
     double       damping_ratio  = 0.002;   ///< modal damping ratio of mode 1 [-] (loss factor 0.004)
     unsigned int elements       = 20;      ///< Euler-Bernoulli elements [-]
+    std::string  mass_matrix    = "consistent"; ///< EB beam mass: `consistent` or `lumped` (HRZ) (pdamp's addition)
 
     void validate() const;
   };

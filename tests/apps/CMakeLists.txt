@@ -3,10 +3,11 @@ set(PDAMP_TEST_SCRATCH ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 file(MAKE_DIRECTORY ${PDAMP_TEST_SCRATCH})
 
 pdamp_add_test(test_apps
-  SOURCES cli_test.cc results_file_test.cc
+  SOURCES cli_test.cc progress_test.cc results_file_test.cc structure_cli_test.cc
   LIBS pdamp_app pdamp_dealii)
 target_compile_definitions(test_apps PRIVATE
   PDAMP_BINARY="$<TARGET_FILE:pdamp>"
   PDAMP_TEST_SCRATCH="${PDAMP_TEST_SCRATCH}"
-  PDAMP_VERSION="${PROJECT_VERSION}")
+  PDAMP_VERSION="${PROJECT_VERSION}"
+  PDAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_apps pdamp)

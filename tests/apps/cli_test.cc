@@ -95,6 +95,9 @@ struct BadInput
   const char* expected;  // must appear in the error line
 };
 
+// Test names in ctest show the case's name, not its bytes.
+void PrintTo(const BadInput& bad, std::ostream* os) { *os << bad.name; }
+
 class ParamsErrors : public ::testing::TestWithParam<BadInput>
 {
 };

@@ -1,3 +1,9 @@
 pdamp_add_test(test_fem
-  SOURCES parameters_test.cc
+  SOURCES
+    parameters_test.cc
+    beam_frequencies_test.cc
+    lumped_modal_test.cc
+    explicit_stepping_test.cc
+    steady_state_test.cc
+    attachment_test.cc
   LIBS pd::fem)

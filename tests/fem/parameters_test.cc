@@ -20,3 +20,12 @@ TEST(FemParameters, UnknownModelRejected)
   s.model = "timoshenko";
   EXPECT_THROW(s.validate(), std::invalid_argument);
 }
+
+TEST(FemParameters, UnknownMassMatrixRejected)
+{
+  BeamParameters b;
+  b.mass_matrix = "diagonal";
+  EXPECT_THROW(b.validate(), std::invalid_argument);
+  b.mass_matrix = "lumped";
+  EXPECT_NO_THROW(b.validate());
+}

@@ -1,0 +1,47 @@
+#pragma once
+/**
+ * @file harmonic_fit.h
+ * @brief Least-squares first-harmonic fit x(t) ~ c + a cos(Omega t) + b sin(Omega t) of a sampled
+ * signal (DESIGN.md section 5), accumulated sample by sample through the 3 x 3 normal
+ * equations, so nothing is stored. A pure helper (no structure, no parameters): the coupling may
+ * move it.
+ *
+ * Reported as x ~ c + A sin(Omega t + phi): A = sqrt(a^2 + b^2), phi = atan2(a, b), i.e. the
+ * phase relative to a drive F sin(Omega t) (negative: the response lags).
+ */
+#include <Eigen/Core>
+
+namespace pdamp::fem
+{
+  /** @brief Result of a first-harmonic fit. */
+  struct HarmonicEstimate
+  {
+    double amplitude = 0.0; ///< A [signal units]
+    double phase     = 0.0; ///< phi relative to sin(Omega t) [rad], in (-pi, pi]
+    double mean      = 0.0; ///< c [signal units]
+    unsigned long n_samples = 0; ///< samples fitted [-]
+  };
+
+  /** @brief Incremental least-squares fit at a fixed frequency. */
+  class HarmonicFit
+  {
+  public:
+    /** @param[in] frequency Omega / (2 pi) [Hz], positive */
+    explicit HarmonicFit(double frequency);
+
+    /** @brief Add one sample x(t). */
+    void add(double t, double x);
+
+    /** @brief Forget all samples. */
+    void clear();
+
+    /** @brief The fit so far (needs 3 samples spread over a cycle; std::runtime_error else). */
+    HarmonicEstimate estimate() const;
+
+  private:
+    double          omega_;
+    Eigen::Matrix3d normal_ = Eigen::Matrix3d::Zero(); ///< sum of g g^T, g = (1, cos, sin)
+    Eigen::Vector3d rhs_    = Eigen::Vector3d::Zero(); ///< sum of g x
+    unsigned long   n_      = 0;
+  };
+} // namespace pdamp::fem

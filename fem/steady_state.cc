@@ -1,0 +1,113 @@
+#include "fem/steady_state.h"
+
+#include "dem/invalid_parameter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pdamp::fem
+{
+  void SteadyOptions::validate() const
+  {
+    if (window_cycles < 1)
+      reject_parameter("steady/window_cycles", window_cycles, "must be at least 1");
+    if (!(tolerance > 0.0))
+      reject_parameter("steady/tolerance", tolerance, "must be positive");
+    if (!(min_time >= 0.0))
+      reject_parameter("time/min", min_time, "must not be negative");
+    if (!(max_time >= min_time) || !std::isfinite(max_time))
+      reject_parameter("time/max", max_time, "must be finite and not below time/min");
+  }
+
+  SteadyStateDetector::SteadyStateDetector(const double         frequency,
+                                           const SteadyOptions& options,
+                                           const double         start)
+    : options_(options)
+    , start_(start)
+    , window_length_(options.window_cycles / frequency)
+    , window_end_(start + options.window_cycles / frequency)
+    , fit_(frequency)
+    , last_change_(std::numeric_limits<double>::infinity())
+  {
+    options_.validate();
+  }
+
+  bool SteadyStateDetector::add(const double t, const double x, const double y)
+  {
+    if (t >= window_end_)
+    {
+      // The window [end - length, end) is complete: compare its amplitude with the last one.
+      const HarmonicEstimate e = fit_.estimate();
+      if (n_windows_ > 0)
+      {
+        last_change_ = std::abs(e.amplitude - last_.amplitude) /
+                       std::max(e.amplitude, std::numeric_limits<double>::min());
+        converged_   = last_change_ < options_.tolerance && window_end_ - start_ >= options_.min_time;
+      }
+      last_     = e;
+      last_rms_ = std::sqrt(sum_y2_ / static_cast<double>(n_y_));
+      ++n_windows_;
+      fit_.clear();
+      sum_y2_ = 0.0;
+      n_y_    = 0;
+      // A step longer than a window (very coarse dt) skips window ends instead of closing
+      // windows with a single sample.
+      while (window_end_ <= t)
+        window_end_ += window_length_;
+    }
+    fit_.add(t, x);
+    sum_y2_ += y * y;
+    ++n_y_;
+    return converged_ || t - start_ >= options_.max_time;
+  }
+
+  HarmonicEstimate SteadyStateDetector::estimate() const
+  {
+    return n_windows_ > 0 ? last_ : fit_.estimate();
+  }
+
+  double SteadyStateDetector::rms() const
+  {
+    if (n_windows_ > 0)
+      return last_rms_;
+    return n_y_ > 0 ? std::sqrt(sum_y2_ / static_cast<double>(n_y_)) : 0.0;
+  }
+
+  SteadyResult run_steady_harmonic(Structure&           structure,
+                                   const HarmonicDrive& drive,
+                                   const double         dt,
+                                   const SteadyOptions& options)
+  {
+    // Refuse a bad step or frequency before anything is changed: step() throws for such a dt
+    // before touching the state (structure.h), the detector for a frequency <= 0.
+    if (!(dt > 0.0) || dt > structure.stable_step())
+      structure.step(dt);
+    SteadyStateDetector detector(drive.frequency, options, structure.time());
+    structure.set_drive(drive);
+    SteadyResult        r;
+    detector.add(structure.time(), structure.tip_displacement(), structure.tip_acceleration());
+    bool done = false;
+    while (!done)
+    {
+      structure.step(dt);
+      ++r.steps;
+      done = detector.add(structure.time(), structure.tip_displacement(),
+                          structure.tip_acceleration());
+    }
+    const HarmonicEstimate  e   = detector.estimate();
+    const StructureEnergies led = structure.energies();
+    r.tip_amplitude             = e.amplitude;
+    r.tip_phase                 = e.phase;
+    const double omega          = 6.283185307179586476925286766559 * drive.frequency;
+    r.tip_amplitude_from_rms    = detector.rms() * std::sqrt(2.0) / (omega * omega);
+    r.simulated_time            = structure.time();
+    r.energy_residual           = led.residual();
+    r.energy_residual_relative =
+      std::abs(led.drive_work) > 0.0 ? led.residual() / std::abs(led.drive_work) : 0.0;
+    r.converged   = detector.converged();
+    r.windows     = detector.n_windows();
+    r.last_change = detector.last_change();
+    return r;
+  }
+} // namespace pdamp::fem

@@ -1,0 +1,102 @@
+#pragma once
+/**
+ * @file steady_state.h
+ * @brief Steady state of a driven run (DESIGN.md section 5): the signal is cut into windows of
+ * whole drive cycles, each window gets its own first-harmonic fit, and the run is steady when
+ * the amplitude of one window differs from the previous window's by less than a relative
+ * tolerance, once a minimum time has passed; a maximum time ends it regardless. Pure helpers
+ * (the coupling may move them): the detector sees samples only, and run_steady_harmonic() needs
+ * only the Structure interface.
+ */
+#include "fem/harmonic_fit.h"
+#include "fem/structure.h"
+
+namespace pdamp::fem
+{
+  /** @brief Window and stop rules (the `steady` and `time` sections without the coupling). */
+  struct SteadyOptions
+  {
+    unsigned int window_cycles = 20;   ///< whole drive cycles per window [-]
+    double       tolerance     = 1e-3; ///< relative amplitude change between windows [-]
+    double       min_time      = 1.0;  ///< least simulated time, counted from the start [s]
+    double       max_time      = 15.0; ///< most simulated time, counted from the start [s]
+
+    /** @brief std::invalid_argument naming `steady/...` or `time/...` for a bad entry. */
+    void validate() const;
+  };
+
+  /** @brief Feeds on samples (t, x) in time order and says when the signal is steady. */
+  class SteadyStateDetector
+  {
+  public:
+    /**
+     * @param[in] frequency drive frequency [Hz], positive
+     * @param[in] options   window and stop rules (validated)
+     * @param[in] start     time of the first window's start; min/max time count from it [s]
+     */
+    SteadyStateDetector(double frequency, const SteadyOptions& options, double start = 0.0);
+
+    /**
+     * @brief Add a sample; closes a window when t passes its end.
+     * @param[in] t time [s]
+     * @param[in] x the fitted signal (tip displacement) [m]
+     * @param[in] y a second signal whose RMS is kept per window (tip acceleration) [any]
+     * @return true when the run should stop (steady, or t - start >= max_time)
+     */
+    bool add(double t, double x, double y = 0.0);
+
+    /** @brief Whether the last closed window met the tolerance after min_time. */
+    bool converged() const { return converged_; }
+    /** @brief Fit of the last closed window (the current one if none closed yet). */
+    HarmonicEstimate estimate() const;
+    /** @brief RMS of the second signal over the last closed window (current if none). */
+    double rms() const;
+    /** @brief Windows closed so far [-]. */
+    unsigned int n_windows() const { return n_windows_; }
+    /** @brief Relative amplitude change of the last two closed windows [-] (inf before two). */
+    double last_change() const { return last_change_; }
+
+  private:
+    SteadyOptions    options_;
+    double           start_;
+    double           window_length_;
+    double           window_end_;
+    HarmonicFit      fit_;
+    HarmonicEstimate last_;
+    double           sum_y2_   = 0.0; ///< sum of y^2 in the current window
+    unsigned long    n_y_      = 0;   ///< samples in the current window
+    double           last_rms_ = 0.0;
+    unsigned int     n_windows_   = 0;
+    double           last_change_;
+    bool             converged_   = false;
+  };
+
+  /** @brief Outcome of a steady harmonic run of a structure alone. */
+  struct SteadyResult
+  {
+    double        tip_amplitude            = 0.0; ///< first-harmonic tip amplitude [m]
+    double        tip_phase                = 0.0; ///< its phase relative to the drive [rad]
+    /** @brief The paper's test processing: tip acceleration RMS x sqrt(2) / Omega^2 over the
+     * last window (DESIGN.md section 5) [m]. */
+    double        tip_amplitude_from_rms   = 0.0;
+    double        simulated_time           = 0.0; ///< [s]
+    unsigned long steps                    = 0;   ///< [-]
+    double        energy_residual          = 0.0; ///< StructureEnergies::residual() [J]
+    double        energy_residual_relative = 0.0; ///< residual / drive work [-]
+    bool          converged                = false; ///< steady before max_time
+    unsigned int  windows                  = 0;   ///< windows closed [-]
+    double        last_change              = 0.0; ///< relative change of the last two [-]
+  };
+
+  /**
+   * @brief Drive the structure from its current state at a frequency until steady.
+   * @param[in,out] structure the model (its drive is replaced)
+   * @param[in] drive  amplitude [N] (tip-equivalent) and frequency [Hz]
+   * @param[in] dt     step [s]; above structure.stable_step() it is refused (std::invalid_argument)
+   * @param[in] options window and stop rules
+   */
+  SteadyResult run_steady_harmonic(Structure&           structure,
+                                   const HarmonicDrive& drive,
+                                   double               dt,
+                                   const SteadyOptions& options);
+} // namespace pdamp::fem

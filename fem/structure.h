@@ -1,0 +1,112 @@
+#pragma once
+/**
+ * @file structure.h
+ * @brief The one interface every structure model implements (DESIGN.md section 3): the lumped
+ * mass-spring, the Euler-Bernoulli beam, modal reductions and, later, the deal.II solid. The
+ * coupling talks to a structure only through this class and the two boundary structs of
+ * dem/rigid_motion.h; one virtual call per step, nothing per unknown.
+ *
+ * Conventions shared by all models:
+ * - world frame: origin at the beam root on the neutral axis, x along the beam, z up (the
+ *   vibration direction);
+ * - the attachment point is the cavity's inside centre; "tip" displacement means the z
+ *   displacement of that point (the lumped model's mass, the paper's "master cavity node");
+ * - the drive is a harmonic force F sin(2 pi f t) with t = 0 at the start of the run; F is the
+ *   tip-equivalent amplitude: the lumped model applies it at the mass, continuum models apply
+ *   F phi_c1 / phi_s1 at the stinger so that every model sees the same first-mode modal force
+ *   (DESIGN.md section 1; phi_c1, phi_s1: mode-1 displacement at cavity and stinger).
+ */
+#include "dem/rigid_motion.h"
+
+#include <complex>
+#include <string>
+
+namespace pdamp::fem
+{
+  /** @brief The harmonic drive F sin(2 pi f t). */
+  struct HarmonicDrive
+  {
+    double amplitude = 0.0; ///< tip-equivalent force amplitude F [N]
+    double frequency = 0.0; ///< f [Hz]
+  };
+
+  /**
+   * @brief Energy ledger of a structure since its initial state [J].
+   *
+   * Work and dissipation are accumulated with the step-midpoint velocity, dt f_mid . v_mid and
+   * dt v_mid^T C v_mid, which makes the residual of a central-difference run exactly
+   * (dt^2/4) sum u_mid^T K (a_{n+1} - a_n): bounded and O(dt^2).
+   */
+  struct StructureEnergies
+  {
+    double kinetic        = 0.0; ///< 1/2 v^T M v [J]
+    double strain         = 0.0; ///< 1/2 u^T K u [J]
+    double dissipated     = 0.0; ///< work absorbed by structural damping [J]
+    double drive_work     = 0.0; ///< work done by the harmonic drive [J]
+    double wrench_work    = 0.0; ///< work done by the applied cavity wrench (the particles) [J]
+    double initial_stored = 0.0; ///< kinetic + strain energy of the initial state [J]
+
+    /** @brief Input minus stored minus dissipated [J]; zero for an exact integrator. */
+    double residual() const
+    {
+      return drive_work + wrench_work + initial_stored - kinetic - strain - dissipated;
+    }
+  };
+
+  /** @brief A linear structure carrying the cavity, stepped explicitly. */
+  class Structure
+  {
+  public:
+    virtual ~Structure() = default;
+
+    /** @brief Model keyword as in `structure/model` (`lumped`, `eb`, `eb-modal`, ...). */
+    virtual std::string model() const = 0;
+
+    /** @brief Number of unknowns (physical DoFs or modal coordinates) [-]. */
+    virtual unsigned int n_unknowns() const = 0;
+
+    /** @brief Largest step the explicit scheme accepts, 2 / omega_max [s]. */
+    virtual double stable_step() const = 0;
+
+    /** @brief Current time [s], 0 at the initial state. */
+    virtual double time() const = 0;
+
+    /**
+     * @brief Advance one central-difference step from t to t + dt. The drive is evaluated at
+     * t + dt and the wrench last passed to apply_wrench() is taken as the load at t + dt.
+     * @param[in] dt step [s]; must be positive and not above stable_step()
+     * @throws std::invalid_argument naming `time/dt` and the value, before any state changes
+     */
+    virtual void step(double dt) = 0;
+
+    /** @brief Rigid-body motion of the cavity's inside centre at time(). */
+    virtual CavityMotion attachment_motion() const = 0;
+
+    /**
+     * @brief Set the load the particles exert on the cavity; it stays until replaced.
+     * @param[in] wrench force [N] and moment about the inside centre [N m], world frame
+     */
+    virtual void apply_wrench(const CavityWrench& wrench) = 0;
+
+    /** @brief Set the harmonic drive; it takes effect from the next step on. */
+    virtual void set_drive(const HarmonicDrive& drive) = 0;
+
+    /** @brief z displacement of the cavity's inside centre at time() [m]. */
+    virtual double tip_displacement() const = 0;
+
+    /** @brief z acceleration of the cavity's inside centre at time() [m/s^2] (the paper's
+     * accelerometer signal, DESIGN.md section 5). */
+    virtual double tip_acceleration() const = 0;
+
+    /** @brief The energy ledger at time(). */
+    virtual StructureEnergies energies() const = 0;
+
+    /**
+     * @brief Analytic steady-state tip response to the drive at frequency f: the complex H with
+     * tip displacement |H| F sin(2 pi f t + arg H) under F sin(2 pi f t).
+     * @param[in] frequency f [Hz]
+     * @return H [m/N]
+     */
+    virtual std::complex<double> tip_receptance(double frequency) const = 0;
+  };
+} // namespace pdamp::fem

@@ -1,0 +1,100 @@
+#include "fem/structure_factory.h"
+
+#include "dem/invalid_parameter.h"
+#include "fem/beam_model.h"
+#include "fem/linear_structure.h"
+#include "fem/modal_reduction.h"
+#include "fem/tip_body.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace pdamp::fem
+{
+  namespace
+  {
+    BeamModel case_beam_model(const StructureCase& c)
+    {
+      c.beam.validate();
+      c.cavity.validate();
+      c.structure.validate();
+      return build_beam_model(c.beam, cavity_tip_body(c.beam, c.cavity, c.added_mass),
+                              parse_mass_matrix(c.beam.mass_matrix), c.drive_location);
+    }
+
+    void refuse_solid(const std::string& model)
+    {
+      if (model == "solid" || model == "solid-modal")
+        reject_parameter("structure/model", model,
+                         "is built by the deal.II solid library, not by pdamp_fem");
+    }
+
+    unsigned int kept_modes(const StructureCase& c, const BeamModel& m)
+    {
+      if (c.structure.modes > m.beam.n_unknowns())
+        reject_parameter("structure/modes", c.structure.modes,
+                         "must not exceed the beam's 2 x beam/elements unknowns");
+      return c.structure.modes;
+    }
+  } // namespace
+
+  LinearSystem build_system(const StructureCase& c)
+  {
+    refuse_solid(c.structure.model);
+    const BeamModel m = case_beam_model(c);
+    if (c.structure.model == "eb")
+      return m.system;
+    if (c.structure.model == "eb-modal")
+      return modal_system(m.modal_data(kept_modes(c, m)));
+    // lumped (validate() admits nothing else)
+    return lumped_system(lumped_equivalent(m.modal_data(1)), m.system.attachment_rest_world);
+  }
+
+  std::unique_ptr<Structure> make_structure(const StructureCase& c)
+  {
+    return std::make_unique<LinearStructure>(build_system(c));
+  }
+
+  ModesReport describe_modes(const StructureCase& c)
+  {
+    refuse_solid(c.structure.model);
+    const BeamModel m = case_beam_model(c);
+    ModesReport     r;
+    r.model = c.structure.model;
+
+    if (c.structure.model == "lumped")
+    {
+      const LumpedEquivalent l = lumped_equivalent(m.modal_data(1));
+      const LinearSystem     s = lumped_system(l, m.system.attachment_rest_world);
+      r.modes = project_modes(s, solve_eigenmodes(s.stiffness, s.mass, s.attachment),
+                              Eigen::VectorXd::Constant(1, m.damping_ratio), 1);
+      r.modes.model    = "lumped";
+      r.stable_step    = 2.0 / r.modes.omega[0];
+      r.node_coordinates = Eigen::VectorXd::Constant(1, s.attachment_rest_world.x());
+      r.node_translation = Eigen::MatrixXd::Constant(1, 1, r.modes.attachment(2, 0));
+      r.node_rotation    = Eigen::MatrixXd::Zero(1, 1);
+      return r;
+    }
+
+    const unsigned int k = c.structure.model == "eb-modal"
+                             ? kept_modes(c, m)
+                             : std::min(c.structure.modes, m.beam.n_unknowns());
+    r.modes = m.modal_data(k);
+    // The EB model is stepped with all its unknowns, the modal one with the kept modes.
+    r.stable_step = c.structure.model == "eb" ? 2.0 / m.modes.omega.maxCoeff()
+                                              : 2.0 / r.modes.omega[k - 1];
+    r.node_coordinates = m.beam.node_coordinates();
+    const Eigen::Index n_nodes = r.node_coordinates.size();
+    r.node_translation.resize(n_nodes, k);
+    r.node_rotation.resize(n_nodes, k);
+    for (unsigned int i = 0; i < k; ++i)
+    {
+      Eigen::VectorXd w, theta;
+      m.beam.nodal_values(m.modes.shapes.col(i), w, theta);
+      r.node_translation.col(i) = w;
+      r.node_rotation.col(i)    = theta;
+    }
+    return r;
+  }
+} // namespace pdamp::fem

@@ -1,0 +1,62 @@
+#pragma once
+/**
+ * @file structure_factory.h
+ * @brief From case parameters to a structure model (`structure/model` = `lumped`, `eb`,
+ * `eb-modal`) and to the modal summary that `pdamp modes` prints. The deal.II models
+ * (`solid`, `solid-modal`) are built by their own library and are refused here.
+ */
+#include "fem/linear_system.h"
+#include "fem/modal_data.h"
+#include "fem/parameters.h"
+#include "fem/structure.h"
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <string>
+
+namespace pdamp::fem
+{
+  /** @brief Everything that defines an Eigen structure model of a case. */
+  struct StructureCase
+  {
+    BeamParameters      beam;      ///< section `beam` (also `mass_matrix`)
+    CavityParameters    cavity;    ///< section `cavity` (the empty cavity's mass)
+    StructureParameters structure; ///< section `structure`: model and modes K
+    /** @brief Rigid mass carried at the cavity centre, e.g. the fill's mass for the DESIGN
+     * "added mass" case; 0 when particles are simulated [kg]. */
+    double added_mass = 0.0;
+    double drive_location = 0.0254; ///< stinger x_s from the root (`drive/location`) [m]
+  };
+
+  /**
+   * @brief The LinearSystem of the case's model. `lumped`: m_eq, k_eq from mode 1 of the EB beam
+   * with cavity and added mass (beam/elements elements); `eb`: the beam itself; `eb-modal`: its
+   * first structure/modes modes.
+   * @throws std::invalid_argument for invalid parameters, a deal.II model, or K > 2 N
+   */
+  LinearSystem build_system(const StructureCase& c);
+
+  /** @brief build_system() as a steppable Structure (a LinearStructure). */
+  std::unique_ptr<Structure> make_structure(const StructureCase& c);
+
+  /** @brief What `pdamp modes` reports for a case. */
+  struct ModesReport
+  {
+    std::string model;       ///< `lumped`, `eb`, `eb-modal`
+    ModalData   modes;       ///< frequencies, masses, projections (modal_data.h)
+    double      stable_step; ///< 2 / omega_max of the model as stepped [s]
+    /** @brief Node x coordinates [m], root included (lumped: the cavity centre only). */
+    Eigen::VectorXd node_coordinates;
+    /** @brief z deflection at the nodes of each mass-normalised mode, nodes x modes [m/(sqrt(kg) m)]. */
+    Eigen::MatrixXd node_translation;
+    /** @brief Slope dw/dx at the nodes of each mode, nodes x modes [rad/(sqrt(kg) m)]. */
+    Eigen::MatrixXd node_rotation;
+  };
+
+  /**
+   * @brief The first structure/modes modes of the case's model (all it has if fewer: 1 for
+   * `lumped`, 2N for `eb`, K for `eb-modal`), with shapes at the EB nodes.
+   */
+  ModesReport describe_modes(const StructureCase& c);
+} // namespace pdamp::fem

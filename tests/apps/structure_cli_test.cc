@@ -1,0 +1,77 @@
+// `pdamp modes` and `pdamp run` on the shipped beam cases: the program's wiring of the structure
+// models (their physics is tested in tests/fem) checked against closed forms.
+#include "run_pdamp.h"
+
+#include <deal.II/base/hdf5.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+
+using namespace pdamp::testing;
+
+namespace
+{
+  /// The first number after `"key":` in a JSON line (the summaries are flat where we look).
+  double json_number(const std::string& json, const std::string& key)
+  {
+    std::smatch m;
+    if (!std::regex_search(json, m, std::regex("\"" + key + "\":\\[?([-+0-9.eE]+)")))
+      return NAN;
+    return std::stod(m[1]);
+  }
+
+  const std::string cases = PDAMP_SOURCE_DIR "/apps/cases/beam/";
+} // namespace
+
+TEST(ModesCommand, BareBeamMatchesBeamTheory)
+{
+  // 40 elements: the FE error of f1 is then ~1e-8 relative, far below the 1e-4 asked for.
+  const auto r = run_pdamp("modes '" + cases + "bare_beam.prm' --json --set beam/elements=40");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const double E = 68.9e9, rho = 2700.0, L = 0.3048, b = 0.0381, h = 4.45e-3;
+  const double EI = E * b * h * h * h / 12.0, rhoA = rho * b * h;
+  const double f1 = 1.87510 * 1.87510 / (2.0 * M_PI * L * L) * std::sqrt(EI / rhoA);
+  EXPECT_NEAR(json_number(r.out, "frequencies_hz"), f1, 1e-4 * f1); // relative 1e-4: beta_1 L has 6 digits
+  EXPECT_NE(r.out.find("\"model\":\"eb\""), std::string::npos);
+}
+
+TEST(ModesCommand, WritesShapesWithUnits)
+{
+  const std::string dir = scratch_dir("modes_h5");
+  const auto        r   = run_pdamp("modes '" + cases + "empty_cavity.prm' -o '" + dir + "/modes.h5'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  dealii::HDF5::File file(dir + "/modes.h5", dealii::HDF5::File::FileAccessMode::open);
+  auto               modes = file.open_group("modes");
+  EXPECT_EQ(modes.open_dataset("frequencies").get_attribute<std::string>("units"), "Hz");
+  EXPECT_EQ(modes.open_dataset("frequencies").get_dimensions(), (std::vector<hsize_t>{4}));
+  // 20 elements: 21 nodes (root included) x 4 modes.
+  EXPECT_EQ(modes.open_dataset("shape_translation_z").get_dimensions(), (std::vector<hsize_t>{21, 4}));
+  EXPECT_EQ(file.open_group("nodes").open_dataset("x").get_attribute<std::string>("units"), "m");
+}
+
+TEST(RunCommand, LumpedResonanceGivesCalibratedAmplitude)
+{
+  // The 200mV level is defined as 0.2 mm undamped resonant tip amplitude of this model.
+  const auto modes = run_pdamp("modes --json");
+  ASSERT_EQ(modes.exit_code, 0) << modes.err;
+  const double f1   = json_number(modes.out, "frequencies_hz");
+  const double zeta = 0.002;
+  const double f_peak = f1 * std::sqrt(1.0 - 2.0 * zeta * zeta); // displacement resonance
+  char         set[64];
+  std::snprintf(set, sizeof set, "--set drive/frequency=%.12g", f_peak);
+  // At resonance the start transient dies as exp(-zeta omega_1 t), time constant 2.1 s: 20 s
+  // (9.6 time constants) leaves e^-9.6 = 7e-5 of it, well inside the 1e-3 asked for.
+  const auto r = run_pdamp("run --json " + std::string(set) + " --set time/min=20 --set time/max=25");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NEAR(json_number(r.out, "tip_amplitude_m"), 0.2e-3, 1e-3 * 0.2e-3); // relative 1e-3 (issue 4)
+  EXPECT_NE(r.out.find("\"converged\":true"), std::string::npos);
+}
+
+TEST(RunCommand, StepAboveStableStepRefused)
+{
+  const auto r = run_pdamp("run '" + cases + "empty_cavity.prm' --set time/dt=2e-6 --set time/min=0 --set time/max=0.01");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("pdamp: error: time/dt = 2e-06"), std::string::npos) << r.err;
+}
