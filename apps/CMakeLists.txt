@@ -1,5 +1,5 @@
 # apps: the pdamp program. deal.II is compiled in few translation units (parameter_file.cc,
-# results_file.cc; ~13 s each): everything else includes only our plain headers.
+# results_file.cc, mpi_session.cc; ~13 s each): everything else includes only our plain headers.
 
 # build_info.cc is rewritten on every build with the current git commit and dirty flag.
 set(PDAMP_BUILD_INFO ${CMAKE_CURRENT_BINARY_DIR}/build_info.cc)
@@ -16,6 +16,7 @@ add_library(pdamp_app STATIC
   command_params.cc
   command_run.cc
   json.cc
+  mpi_session.cc
   parameter_file.cc
   progress.cc
   results_file.cc

@@ -6,6 +6,8 @@
 #include "apps/results_file.h"
 #include "apps/run_context.h"
 
+#include "apps/mpi_session.h"
+
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -13,6 +15,7 @@
 int main(int argc, char** argv)
 {
   using namespace pdamp;
+  remember_arguments_for_mpi(argc, argv);
   const std::string command_line = join_command_line(argc, argv);
 
   CLI::App app{"pdamp: particle-damper simulation (DEM + FE), after Olson, J. Sound Vib. 264 (2003)"};

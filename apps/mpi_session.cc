@@ -1,0 +1,31 @@
+#include "apps/mpi_session.h"
+
+#include <deal.II/base/mpi.h>
+
+#include <memory>
+
+namespace pdamp
+{
+  namespace
+  {
+    int    saved_argc = 0;
+    char** saved_argv = nullptr;
+    std::unique_ptr<dealii::Utilities::MPI::MPI_InitFinalize> session; // finalised at exit
+  } // namespace
+
+  void remember_arguments_for_mpi(const int argc, char** argv)
+  {
+    saved_argc = argc;
+    saved_argv = argv;
+  }
+
+  void require_mpi()
+  {
+    if (!session)
+      session = std::make_unique<dealii::Utilities::MPI::MPI_InitFinalize>(saved_argc, saved_argv, 1);
+  }
+
+  unsigned int mpi_rank() { return session ? dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) : 0; }
+
+  unsigned int mpi_size() { return session ? dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) : 1; }
+} // namespace pdamp
