@@ -12,12 +12,17 @@ add_custom_target(pdamp_build_info
 
 add_library(pdamp_app STATIC
   case_parameters.cc
+  command_bench.cc
+  command_impact.cc
   command_modes.cc
   command_params.cc
   command_run.cc
+  command_shake.cc
   json.cc
+  lammps_peer.cc
   mpi_session.cc
   parameter_file.cc
+  particle_snapshots.cc
   progress.cc
   results_file.cc
   run_context.cc
@@ -26,6 +31,8 @@ add_library(pdamp_app STATIC
 add_dependencies(pdamp_app pdamp_build_info)
 target_include_directories(pdamp_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pdamp_app PUBLIC pd::coupling PRIVATE pdamp_dealii pdamp_warnings)
+# The shipped start files and LAMMPS deck of `pdamp bench`, found beside the sources it was built from.
+target_compile_definitions(pdamp_app PRIVATE PDAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(pdamp main.cc)
 target_link_libraries(pdamp PRIVATE pdamp_app pdamp_warnings)

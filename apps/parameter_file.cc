@@ -92,6 +92,10 @@ namespace pdamp
                         "Particle-wall contact stiffness: rigid (E* = E/(1-nu^2), R* = R; DESIGN.md section 2) "
                         "or pair (the particle-particle E* and G*, as the peers' decks give their walls)",
                         Patterns::Selection("rigid|pair"));
+      prm.add_parameter("olson_increment", p.olson_increment,
+                        "olson load increment alpha^(1/2) alpha-dot dt: midpoint (paper eqs. 11-12 as printed) or "
+                        "exact (integral over the step; exact Hertz when E1 = 0, second order at contact onset)",
+                        Patterns::Selection("midpoint|exact"));
       prm.leave_subsection();
     }
 
@@ -173,6 +177,10 @@ namespace pdamp
       prm.add_parameter("frequency", shake.frequency, "Shaking frequency [Hz]", Patterns::Double(0.0, 1e6));
       prm.add_parameter("duration", shake.duration, "Shaking time after settling [s]", nonnegative());
       prm.add_parameter("window", shake.window, "Averaging window at the end of the shaking [s]", nonnegative());
+      prm.add_parameter("sample_interval", shake.sample_interval, "Time between samples of the series in -o [s]",
+                        nonnegative());
+      prm.add_parameter("snapshot_interval", shake.snapshot_interval,
+                        "Time between particle snapshots in -o (0: none) [s]", nonnegative());
       prm.leave_subsection();
     }
 

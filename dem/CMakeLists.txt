@@ -8,7 +8,21 @@ target_link_libraries(pdamp_interface INTERFACE Eigen3::Eigen)
 
 add_library(pdamp_dem
   parameters.cc
+  particles.cc
+  contact_kinematics.cc
+  box_cavity.cc
+  neighbour_grid.cc
+  granular_stepper.cc
+  contact_law_registry.cc
+  initial_fill.cc
+  impact.cc
+  shake.cc
+  settle.cc
 )
 add_library(pd::dem ALIAS pdamp_dem)
 target_include_directories(pdamp_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pdamp_dem PUBLIC Eigen3::Eigen pdamp_interface PRIVATE pdamp_warnings)
+# sqrt() need not set errno: without this GCC guards every sqrt in the contact loops with a branch.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(pdamp_dem PRIVATE -fno-math-errno)
+endif()

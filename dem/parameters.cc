@@ -32,6 +32,8 @@ namespace pdamp::dem
       reject_parameter("material/youngs_modulus", youngs_modulus, "must be positive");
     if (!(restitution > 0.0 && restitution <= 1.0))
       reject_parameter("material/restitution", restitution, "must lie in (0, 1]");
+    if (olson_increment != "midpoint" && olson_increment != "exact")
+      reject_parameter("material/olson_increment", olson_increment, "must be midpoint or exact");
     if (wall_stiffness != "rigid" && wall_stiffness != "pair")
       reject_parameter("material/wall_stiffness", wall_stiffness, "must be rigid or pair");
   }
@@ -56,6 +58,10 @@ namespace pdamp::dem
       reject_parameter("shake/frequency", frequency, "must be positive");
     if (!(duration > 0.0))
       reject_parameter("shake/duration", duration, "must be positive");
+    if (!(sample_interval > 0.0))
+      reject_parameter("shake/sample_interval", sample_interval, "must be positive");
+    if (!(snapshot_interval >= 0.0))
+      reject_parameter("shake/snapshot_interval", snapshot_interval, "must not be negative");
     if (!(window > 0.0 && window <= duration))
       reject_parameter("shake/window", window, "must lie in (0, shake/duration]");
   }

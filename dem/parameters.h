@@ -40,6 +40,9 @@ namespace pdamp::dem
      *  G/(2-nu), R* = R) or `pair` (the walls use the particle-particle E* and G*, as the peers'
      *  LAMMPS/LIGGGHTS decks do by passing the pair coefficients to their walls). */
     std::string wall_stiffness  = "rigid";
+    /** Load increment of `olson` (olson_normal.h): `midpoint` (the paper's eqs. 11-12 as
+     *  printed) or `exact` (the step's integral of alpha^(1/2) d(alpha): Hertz-exact at E1 = 0). */
+    std::string olson_increment = "midpoint";
 
     void validate() const;
   };
@@ -63,6 +66,8 @@ namespace pdamp::dem
     double      frequency = 40.0;        ///< [Hz]
     double      duration  = 0.1;         ///< shaking time after settling [s]
     double      window    = 0.1;         ///< averaging window at the end of the run [s]
+    double      sample_interval   = 1e-4; ///< time between samples of the series written with -o [s]
+    double      snapshot_interval = 1e-3; ///< time between particle snapshots written with -o; 0: none [s]
 
     void validate() const;
   };

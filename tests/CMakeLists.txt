@@ -4,12 +4,16 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# pdamp_add_test(NAME SOURCES... LIBS ...): one test executable, its cases discovered by ctest.
+# pdamp_add_test(NAME SOURCES... LIBS ... [LABELS ...]): one test executable, its cases discovered
+# by ctest with the given labels (default `unit`; long studies pass LABELS long).
 function(pdamp_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main pdamp_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
 add_subdirectory(dem)

@@ -37,3 +37,13 @@ TEST(DemParameters, WindowLongerThanDurationRejected)
   s.window = 2.0 * s.duration;
   EXPECT_THROW(s.validate(), std::invalid_argument);
 }
+
+TEST(DemParameters, WallStiffnessIsRigidOrPair)
+{
+  MaterialParameters m;
+  EXPECT_EQ(m.wall_stiffness, "rigid");
+  m.wall_stiffness = "pair";
+  EXPECT_NO_THROW(m.validate());
+  m.wall_stiffness = "soft";
+  EXPECT_THROW(m.validate(), std::invalid_argument);
+}

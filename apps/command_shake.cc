@@ -1,0 +1,190 @@
+// `pdamp shake`: the fill settles in the cavity at rest, then the cavity follows z(t)
+// (dem/shake.h). Time series and particle snapshots go to the results file.
+#include "apps/commands.h"
+#include "apps/particle_snapshots.h"
+#include "apps/progress.h"
+#include "apps/run_context.h"
+#include "dem/initial_fill.h"
+#include "dem/shake.h"
+
+#include <CLI/CLI.hpp>
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+namespace pdamp
+{
+  namespace
+  {
+    /// The fill: the start file's positions (cavity corner at the file's origin, as the peers'
+    /// decks place their walls at 0..L) or a random placement from the seed.
+    dem::Particles initial_fill(const CaseParameters& p, const Eigen::Vector3d& inside)
+    {
+      if (p.particles.start_file.empty())
+      {
+        try
+        {
+          return dem::random_fill(p.particles, p.material, inside);
+        }
+        catch (const std::invalid_argument& e)
+        {
+          throw UsageError(e.what());
+        }
+      }
+      std::ifstream in(p.particles.start_file);
+      if (!in)
+        throw UsageError("particles/start_file = " + p.particles.start_file + ": cannot read");
+      dem::LammpsData data;
+      try
+      {
+        data = dem::read_lammps_data(in);
+      }
+      catch (const std::runtime_error& e)
+      {
+        throw UsageError("particles/start_file = " + p.particles.start_file + ": " + e.what());
+      }
+      if (data.atoms.size() != p.particles.count)
+        throw UsageError("particles/count = " + std::to_string(p.particles.count) + ": the start file " +
+                         p.particles.start_file + " holds " + std::to_string(data.atoms.size()) + " spheres");
+      dem::Particles particles = dem::particles_from_lammps(data, 0.5 * inside, false);
+      // Every sphere inside the cavity, touching a wall at most (round-off of the file's 10 digits).
+      for (std::uint32_t i = 0; i < particles.size(); ++i)
+      {
+        const double r = particles.radius[i];
+        if ((particles.position_world[i].cwiseAbs() - 0.5 * inside).maxCoeff() > -r * (1.0 - 1e-6))
+          throw UsageError("particles/start_file = " + p.particles.start_file + ": sphere " +
+                           std::to_string(data.atoms[i].id) + " is not inside the " +
+                           std::to_string(inside.x() * 1e3) + " x " + std::to_string(inside.y() * 1e3) + " x " +
+                           std::to_string(inside.z() * 1e3) + " mm cavity (cavity/length, width, height)");
+      }
+      return particles;
+    }
+
+    /// The time series, kept as columns for the results file.
+    struct Series
+    {
+      std::vector<double> time, z, vz, fx, fy, fz, work_walls, dissipated_normal, dissipated_pp, dissipated_pw,
+        kinetic, residual;
+      std::vector<int> n_contacts;
+
+      void add(const dem::ShakeSample& s)
+      {
+        time.push_back(s.time_s);
+        z.push_back(s.cavity_z_m);
+        vz.push_back(s.cavity_vz_m_s);
+        fx.push_back(s.wall_force_n.x());
+        fy.push_back(s.wall_force_n.y());
+        fz.push_back(s.wall_force_n.z());
+        work_walls.push_back(s.ledger.work_walls);
+        dissipated_normal.push_back(s.ledger.dissipated_normal);
+        dissipated_pp.push_back(s.ledger.dissipated_friction_pp);
+        dissipated_pw.push_back(s.ledger.dissipated_friction_pw);
+        kinetic.push_back(s.ledger.kinetic_translational + s.ledger.kinetic_rotational);
+        residual.push_back(s.ledger.residual());
+        n_contacts.push_back(static_cast<int>(s.n_contacts));
+      }
+
+      void write(ResultsFile& f) const
+      {
+        f.write("series/time", time, "s");
+        f.write("series/cavity_z", z, "m");
+        f.write("series/cavity_vz", vz, "m/s");
+        f.write("series/wall_force_x", fx, "N");
+        f.write("series/wall_force_y", fy, "N");
+        f.write("series/wall_force_z", fz, "N");
+        f.write("series/work_walls", work_walls, "J");
+        f.write("series/dissipated_normal", dissipated_normal, "J");
+        f.write("series/dissipated_friction_pp", dissipated_pp, "J");
+        f.write("series/dissipated_friction_pw", dissipated_pw, "J");
+        f.write("series/kinetic", kinetic, "J");
+        f.write("series/energy_residual", residual, "J");
+        f.write_integers("series/n_contacts", n_contacts, "1");
+      }
+    };
+  } // namespace
+
+  void register_shake_command(CLI::App& app, const std::string& command_line)
+  {
+    auto* command = app.add_subcommand("shake", "The fill in the cavity on a prescribed vertical motion z(t)");
+    auto  options = std::make_shared<CommonOptions>();
+    add_common_options(*command, *options);
+    command->callback([options, command_line] {
+      RunContext            run(*options, "shake", command_line);
+      const CaseParameters& p       = run.parameters();
+      ResultsFile*          results = run.results();
+
+      dem::ShakeSetup setup;
+      setup.shake                = p.shake;
+      setup.stepper.material     = p.material;
+      setup.stepper.inside_size  = Eigen::Vector3d(p.cavity.length, p.cavity.width, p.cavity.height);
+      setup.stepper.dt           = p.time.dt;
+      setup.settle_s             = p.time.settle;
+      setup.sample_interval_s    = results != nullptr ? p.shake.sample_interval : 0.0;
+      dem::Particles particles   = initial_fill(p, setup.stepper.inside_size);
+
+      Series            series;
+      ParticleSnapshots snapshots(p.shake.snapshot_interval);
+      setup.on_sample = [&](const dem::ShakeSample& s) {
+        series.add(s);
+        if (s.particles != nullptr)
+          snapshots.offer(s.time_s, *s.particles);
+      };
+      Progress progress("shake " + std::to_string(p.particles.count) + " spheres", run.quiet() || run.json());
+      setup.on_progress = [&](const double fraction) { progress.update(fraction); };
+
+      dem::ShakeResult r;
+      try
+      {
+        r = dem::run_shake(setup, std::move(particles));
+      }
+      catch (const std::exception& e)
+      {
+        // Whatever was sampled before the failure is kept.
+        if (results != nullptr)
+        {
+          series.write(*results);
+          snapshots.write(*results);
+        }
+        throw RunFailure(std::string("shake: ") + e.what());
+      }
+      progress.finish();
+
+      JsonObject by_mechanism;
+      by_mechanism.add("normal", r.power_by_mechanism_w.normal_w)
+        .add("friction_particle_particle", r.power_by_mechanism_w.friction_pp_w)
+        .add("friction_particle_wall", r.power_by_mechanism_w.friction_pw_w);
+      JsonObject summary;
+      summary.add("power_w", r.power_w)
+        .add("power_by_mechanism_w", by_mechanism)
+        .add("input_power_w", r.input_power_w)
+        .add("wall_force_rms_n", r.wall_force_rms_n)
+        .add("energy_residual_j", r.energy_residual_j)
+        .add("n_particles", static_cast<unsigned long long>(r.n_particles))
+        .add("steps", static_cast<unsigned long long>(r.steps))
+        .add("us_per_step", r.us_per_step);
+      run.print_summary(summary);
+      if (!run.json() && !run.quiet())
+        std::cout << "shake " << r.n_particles << " spheres (" << p.material.contact_law << "), "
+                  << p.shake.frequency << " Hz: dissipated " << r.power_w * 1e3 << " mW (normal "
+                  << r.power_by_mechanism_w.normal_w * 1e3 << ", friction p-p "
+                  << r.power_by_mechanism_w.friction_pp_w * 1e3 << ", p-w "
+                  << r.power_by_mechanism_w.friction_pw_w * 1e3 << "), wall force rms " << r.wall_force_rms_n
+                  << " N, residual " << r.energy_residual_j << " J, " << r.steps << " steps at " << r.us_per_step
+                  << " us/step\n";
+      if (results != nullptr)
+      {
+        series.write(*results);
+        snapshots.write(*results);
+        results->write_scalar("summary/power", r.power_w, "W");
+        results->write_scalar("summary/power_normal", r.power_by_mechanism_w.normal_w, "W");
+        results->write_scalar("summary/power_friction_pp", r.power_by_mechanism_w.friction_pp_w, "W");
+        results->write_scalar("summary/power_friction_pw", r.power_by_mechanism_w.friction_pw_w, "W");
+        results->write_scalar("summary/input_power", r.input_power_w, "W");
+        results->write_scalar("summary/wall_force_rms", r.wall_force_rms_n, "N");
+        results->write_scalar("summary/energy_residual", r.energy_residual_j, "J");
+        results->write_scalar("summary/us_per_step", r.us_per_step, "us");
+      }
+    });
+  }
+} // namespace pdamp

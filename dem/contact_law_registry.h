@@ -1,0 +1,37 @@
+#pragma once
+/**
+ * @file contact_law_registry.h
+ * @brief Run-time choice of the contact law: one table, keyword -> factory of the stepper
+ * templated on that law (STYLE.md section 2, like LAMMPS gran_sub_mod_register.cpp). A new law =
+ * one header + one row here + one instantiation in granular_stepper.cc + one test.
+ */
+#include "dem/particles.h"
+#include "dem/stepper.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pdamp::dem
+{
+  /** @brief Factory of a stepper for one law. */
+  using StepperFactory = std::unique_ptr<DemStepper> (*)(Particles, const StepperSetup&);
+
+  /** @brief One row of the registry. */
+  struct ContactLawEntry
+  {
+    const char*    name;        ///< value of material/contact_law
+    StepperFactory create;      ///< builds GranularStepper<Law>
+    const char*    description; ///< one line for `pdamp params` / help strings
+  };
+
+  /** @brief All laws, the default (`olson`) first. */
+  const std::vector<ContactLawEntry>& contact_law_registry();
+
+  /**
+   * @brief Build the stepper of setup.material.contact_law.
+   * @throws std::invalid_argument naming material/contact_law if the name is unknown, or any
+   * material entry validate() rejects.
+   */
+  std::unique_ptr<DemStepper> make_stepper(Particles particles, const StepperSetup& setup);
+} // namespace pdamp::dem

@@ -1,0 +1,69 @@
+#pragma once
+/**
+ * @file hertz_tsuji_normal.h
+ * @brief Hertz normal force with Tsuji damping from a restitution coefficient, as LAMMPS'
+ * `pair granular hertz kn e ... damping tsuji` (the peers' law, peers/README.md).
+ */
+#include "dem/contact_kinematics.h"
+#include "dem/parameters.h"
+
+#include <cmath>
+
+namespace pdamp::dem
+{
+  /** @brief Stateless normal law: the history is empty. */
+  struct HertzTsujiHistory
+  {
+  };
+
+  /**
+   * @brief Tsuji damping prefactor alpha(e), the polynomial LAMMPS uses for `damping tsuji`
+   * (pair_granular.cpp; Tsuji et al. 1992 fit); alpha(0.8) = 0.1127042 [-].
+   */
+  inline double tsuji_alpha(double e)
+  {
+    const double e2 = e * e, e3 = e2 * e;
+    return 1.2728 - 4.2783 * e + 11.087 * e2 - 22.348 * e3 + 27.467 * e2 * e2 -
+           18.022 * e2 * e3 + 4.8218 * e3 * e3;
+  }
+
+  /**
+   * @brief F_N = k_n a alpha - eta_n v_n with k_n = 4/3 E*, a = sqrt(R* alpha), eta_n = alpha(e)
+   * sqrt(m* k_n a). No tensile clamp (LAMMPS without `limit_damping`, as the peers' decks).
+   */
+  class HertzTsujiNormal
+  {
+  public:
+    using History = HertzTsujiHistory;
+
+    /**
+     * @param[in] m    material (youngs_modulus, poisson, restitution, wall_stiffness)
+     * @param[in] kind particle-particle or particle-wall
+     */
+    HertzTsujiNormal(const MaterialParameters& m, ContactKind kind, double /*dt*/)
+      : E_star_(m.youngs_modulus * effective_moduli(m, kind).E_scale),
+        k_n_(4.0 / 3.0 * E_star_),
+        alpha_(tsuji_alpha(m.restitution))
+    {}
+
+    /** @brief Normal force and eta_n of this contact (history unused). */
+    NormalForce force(const PairKinematics& k, History&) const noexcept
+    {
+      const double kn_a = k_n_ * std::sqrt(k.R_star * k.overlap);
+      const double eta  = alpha_ * std::sqrt(k.m_star * kn_a); // damping tsuji
+      return {kn_a * k.overlap - eta * k.v_n, eta};
+    }
+
+    /** @brief Hertz elastic energy 8/15 E* sqrt(R*) alpha^(5/2) [J]. */
+    double stored_energy(double overlap, double R_star, const History&) const noexcept
+    {
+      return 8.0 / 15.0 * E_star_ * std::sqrt(R_star) * overlap * overlap * std::sqrt(overlap);
+    }
+
+    /** @brief Effective modulus E* [Pa]. */
+    double instantaneous_modulus() const noexcept { return E_star_; }
+
+  private:
+    double E_star_, k_n_, alpha_;
+  };
+} // namespace pdamp::dem

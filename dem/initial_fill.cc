@@ -1,0 +1,131 @@
+#include "dem/initial_fill.h"
+
+#include "dem/invalid_parameter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+namespace pdamp::dem
+{
+  Particles random_fill(const ParticlesParameters& pp, const MaterialParameters& material,
+                        const Eigen::Vector3d& inside_size, double gap)
+  {
+    pp.validate();
+    const double    R    = 0.5 * pp.diameter;
+    const double    clr  = R + gap;
+    const Eigen::Vector3d span = 0.5 * inside_size - Eigen::Vector3d::Constant(clr);
+    if (pp.count > 0 && !(span.minCoeff() >= 0.0))
+      pdamp::reject_parameter("particles/diameter", pp.diameter, "does not fit in the cavity");
+    std::mt19937_64                        rng(pp.seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    // Hash grid of cell 2R + gap: a candidate is checked against the 27 surrounding cells only.
+    const double  cell = 2.0 * R + gap;
+    auto cell_key = [&](const Eigen::Vector3d& x) {
+      const auto c = [&](int d) { return static_cast<std::int64_t>(std::floor(x[d] / cell)) + (1 << 20); };
+      return (c(2) << 42) | (c(1) << 21) | c(0);
+    };
+    std::unordered_multimap<std::int64_t, std::uint32_t> grid;
+    std::vector<Eigen::Vector3d>                        placed;
+    const double min_d2 = cell * cell;
+    for (unsigned int k = 0; k < pp.count; ++k)
+    {
+      bool ok = false;
+      for (int attempt = 0; attempt < 1000 && !ok; ++attempt)
+      {
+        const Eigen::Vector3d x(span[0] * u(rng), span[1] * u(rng), span[2] * u(rng));
+        ok = true;
+        for (int dz = -1; dz <= 1 && ok; ++dz)
+          for (int dy = -1; dy <= 1 && ok; ++dy)
+            for (int dx = -1; dx <= 1 && ok; ++dx)
+            {
+              const auto range = grid.equal_range(cell_key(x + cell * Eigen::Vector3d(dx, dy, dz)));
+              for (auto it = range.first; it != range.second && ok; ++it)
+                ok = (placed[it->second] - x).squaredNorm() >= min_d2;
+            }
+        if (ok)
+        {
+          grid.emplace(cell_key(x), static_cast<std::uint32_t>(placed.size()));
+          placed.push_back(x);
+        }
+      }
+      if (!ok)
+        pdamp::reject_parameter("particles/count", pp.count, "too many spheres for a random fill of this cavity");
+    }
+    Particles p;
+    for (const Eigen::Vector3d& x : placed)
+      p.add(x, Eigen::Vector3d::Zero(), R, material.density);
+    return p;
+  }
+
+  LammpsData read_lammps_data(std::istream& in)
+  {
+    LammpsData  data;
+    std::string line;
+    long        n_atoms = -1;
+    auto fail = [](const std::string& why) { throw std::runtime_error("LAMMPS data file: " + why); };
+    std::getline(in, line); // title line
+    while (std::getline(in, line))
+    {
+      const std::string body = line.substr(0, line.find('#'));
+      std::istringstream ls(body);
+      double a = 0.0, b = 0.0;
+      std::string w1, w2;
+      if (body.find("atoms") != std::string::npos && (ls >> n_atoms))
+        continue;
+      ls.clear();
+      ls.str(body);
+      if ((ls >> a >> b >> w1 >> w2) && (w1 == "xlo" || w1 == "ylo" || w1 == "zlo"))
+      {
+        const int d = w1[0] - 'x';
+        data.lo[d]  = a;
+        data.hi[d]  = b;
+        continue;
+      }
+      ls.clear();
+      ls.str(body);
+      std::string section;
+      if ((ls >> section) && section == "Atoms")
+      {
+        if (n_atoms < 0)
+          fail("Atoms section before the atom count");
+        while (static_cast<long>(data.atoms.size()) < n_atoms && std::getline(in, line))
+        {
+          std::istringstream as(line.substr(0, line.find('#')));
+          LammpsAtom atom{};
+          long       id = 0, type = 0;
+          if (!(as >> id))
+            continue; // blank line
+          if (!(as >> type >> atom.diameter >> atom.density >> atom.position[0] >> atom.position[1] >>
+                atom.position[2]) || id < 1)
+            fail("bad Atoms line: " + line);
+          atom.id = static_cast<std::uint32_t>(id);
+          data.atoms.push_back(atom);
+        }
+      }
+    }
+    if (n_atoms < 0 || static_cast<long>(data.atoms.size()) != n_atoms)
+      fail("atom count does not match the Atoms section");
+    std::sort(data.atoms.begin(), data.atoms.end(),
+              [](const LammpsAtom& x, const LammpsAtom& y) { return x.id < y.id; });
+    return data;
+  }
+
+  Particles particles_from_lammps(const LammpsData& data, const Eigen::Vector3d& inside_centre,
+                                  bool swap_xy)
+  {
+    Particles p;
+    for (const LammpsAtom& a : data.atoms)
+    {
+      Eigen::Vector3d x = a.position - inside_centre;
+      if (swap_xy)
+        std::swap(x[0], x[1]);
+      p.add(x, Eigen::Vector3d::Zero(), 0.5 * a.diameter, a.density);
+    }
+    return p;
+  }
+} // namespace pdamp::dem

@@ -1,0 +1,109 @@
+#pragma once
+/**
+ * @file olson_normal.h
+ * @brief Lee-Radok viscoelastic Hertz normal force of Olson (2003), eqs. 6-12, with the tensile
+ * clamp of section 2. With E1 = 0 it is incremental elastic Hertz.
+ */
+#include "dem/contact_kinematics.h"
+#include "dem/parameters.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pdamp::dem
+{
+  /** @brief Per-contact state of OlsonViscoelasticNormal; zero when the contact opens. */
+  struct OlsonNormalHistory
+  {
+    double F0         = 0.0; ///< long-time branch F_0^N (eq. 11) [N]
+    double F1         = 0.0; ///< relaxing branch F_1^N (eq. 12) [N]
+    double alpha_prev = 0.0; ///< overlap at the previous step [m]
+  };
+
+  /**
+   * @brief Olson's normal law. Relaxation Psi(t) = E0 + E1 exp(-t/tau1) (eq. 6); the two branch
+   * forces advance with the midpoint rule (eqs. 11-12): relaxation factors exp(-dt/tau1) and
+   * exp(-dt/(2 tau1)) of eq. 12, and the load increment alpha^(1/2) alpha-dot dt at t+dt/2 over
+   * the step's overlap change (velocity-Verlet moves the centres with the half-step velocity).
+   * `material/olson_increment` chooses how that increment is evaluated:
+   * - `midpoint` (default, the paper's eqs. 11-12 as printed): alpha(t+dt/2) = the mean of the
+   *   overlaps at t and t+dt, so the increment is R^(1/2) alpha_mid^(1/2) (alpha - alpha_prev);
+   * - `exact`: the integral of R^(1/2) alpha^(1/2) d(alpha) over the step,
+   *   2/3 R^(1/2) (alpha^(3/2) - alpha_prev^(3/2)). The two agree to second order in a smooth
+   *   contact, but alpha^(1/2) is singular at contact onset: with `midpoint` the E1 = 0 peak
+   *   force converges to Hertz only about as dt (measured, tests/dem/olson_test.cc), with
+   *   `exact` the law is Hertz at every step and the impact converges as dt^2.
+   * F_N = max(0, F0 + F1) (tensile clamp); F0, F1 keep evolving while the clamp is active.
+   */
+  class OlsonViscoelasticNormal
+  {
+  public:
+    using History = OlsonNormalHistory;
+
+    /**
+     * @param[in] m    material (E0, E1, tau1, poisson)
+     * @param[in] kind particle-particle or particle-wall (sets E* / E)
+     * @param[in] dt   time step [s], > 0
+     */
+    OlsonViscoelasticNormal(const MaterialParameters& m, ContactKind kind, double dt)
+    {
+      const double scale = effective_moduli(m, kind).E_scale;
+      // eqs. 11-12 for identical spheres carry R^(1/2) E_i/(1-nu^2) = 2 E_i* sqrt(R*); the same
+      // 2 E_i* sqrt(R*) holds for a wall with its own E_i* (DESIGN section 2).
+      two_E0_star_ = 2.0 * m.E0 * scale;
+      two_E1_star_ = 2.0 * m.E1 * scale;
+      decay_       = std::exp(-dt / m.tau1);
+      half_decay_  = std::exp(-0.5 * dt / m.tau1);
+      E0_star_     = m.E0 * scale;
+      E_inst_star_ = (m.E0 + m.E1) * scale;
+      exact_       = m.olson_increment == "exact";
+    }
+
+    /**
+     * @brief Advance the branch forces to this step and return F_N (eqs. 10-12, clamp).
+     * @param[in] k kinematics (overlap > 0)
+     * @param[in,out] h contact state
+     */
+    NormalForce force(const PairKinematics& k, History& h) const noexcept
+    {
+      // R^(1/2) alpha^(1/2) alpha-dot dt at t+dt/2 of eqs. 11-12 (see the class comment).
+      const double root_R    = std::sqrt(k.R_star);
+      const double increment =
+        exact_ ? 2.0 / 3.0 * root_R * (k.overlap * std::sqrt(k.overlap) - h.alpha_prev * std::sqrt(h.alpha_prev))
+               : root_R * std::sqrt(0.5 * (k.overlap + h.alpha_prev)) * (k.overlap - h.alpha_prev);
+      h.F0 += two_E0_star_ * increment;                                     // eq. 11
+      h.F1  = h.F1 * decay_ + two_E1_star_ * half_decay_ * increment;       // eq. 12
+      h.alpha_prev = k.overlap;
+      return {std::max(0.0, h.F0 + h.F1), 0.0}; // tensile clamp (section 2)
+    }
+
+    /** @brief Elastic energy held by the long-time branch, 8/15 E0* sqrt(R*) alpha^(5/2) [J]. */
+    double stored_energy(double overlap, double R_star, const History&) const noexcept
+    {
+      return 8.0 / 15.0 * E0_star_ * std::sqrt(R_star) * overlap * overlap * std::sqrt(overlap);
+    }
+
+    /** @brief Instantaneous effective modulus (E0 + E1)* [Pa]: the stiffest, for the time step. */
+    double instantaneous_modulus() const noexcept { return E_inst_star_; }
+
+  private:
+    double two_E0_star_, two_E1_star_, decay_, half_decay_, E0_star_, E_inst_star_;
+    bool   exact_;
+  };
+
+  /**
+   * @brief Loss factor of the standard linear solid Psi(t) of eq. 6 at angular frequency omega:
+   * E'' / E' with E(omega) = E0 + E1 i omega tau1 / (1 + i omega tau1) [-].
+   */
+  inline double olson_loss_factor(const MaterialParameters& m, double omega)
+  {
+    const double wt = omega * m.tau1, d = 1.0 + wt * wt;
+    return (m.E1 * wt / d) / (m.E0 + m.E1 * wt * wt / d);
+  }
+
+  /** @brief Maximum loss factor E1 / (2 sqrt(E0 (E0 + E1))) (DESIGN section 2) [-]. */
+  inline double olson_max_loss_factor(const MaterialParameters& m)
+  {
+    return m.E1 / (2.0 * std::sqrt(m.E0 * (m.E0 + m.E1)));
+  }
+} // namespace pdamp::dem

@@ -1,0 +1,105 @@
+#include "dem/shake.h"
+
+#include "dem/contact_kinematics.h"
+#include "dem/contact_law_registry.h"
+
+#include <chrono>
+#include <ctime>
+#include <cmath>
+
+namespace pdamp::dem
+{
+  pdamp::CavityMotion shake_motion(const ShakeParameters& s, double t)
+  {
+    pdamp::CavityMotion m;
+    if (t <= 0.0)
+      return m;
+    const double w = 2.0 * pi * s.frequency;
+    if (s.form == "sin")
+    {
+      m.position_world.z() = s.amplitude * std::sin(w * t);
+      m.velocity_world.z() = s.amplitude * w * std::cos(w * t);
+    }
+    else
+    {
+      m.position_world.z() = s.amplitude * (1.0 - std::cos(w * t));
+      m.velocity_world.z() = s.amplitude * w * std::sin(w * t);
+    }
+    return m;
+  }
+
+  ShakeResult run_shake(const ShakeSetup& setup, Particles particles)
+  {
+    setup.shake.validate();
+    StepperSetup ss = setup.stepper;
+    ss.motion       = pdamp::CavityMotion{};
+    const std::uint32_t n_particles = particles.size();
+    auto stepper = make_stepper(std::move(particles), ss);
+    const double dt = ss.dt;
+    const auto n_settle = static_cast<std::uint64_t>(std::llround(setup.settle_s / dt));
+    const auto n_shake  = static_cast<std::uint64_t>(std::llround(setup.shake.duration / dt));
+    const auto n_window = static_cast<std::uint64_t>(std::llround(setup.shake.window / dt));
+    const std::uint64_t n_total  = n_settle + n_shake;
+    const std::uint64_t window_k = n_total - n_window; // step count where the window opens
+    const std::uint64_t sample_every =
+      setup.sample_interval_s > 0.0
+        ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(setup.sample_interval_s / dt)))
+        : 0;
+    const std::uint64_t progress_every = std::max<std::uint64_t>(1, n_total / 100);
+
+    auto sample = [&](std::uint64_t k) {
+      const double t = static_cast<double>(k) * dt - static_cast<double>(n_settle) * dt;
+      const pdamp::CavityMotion& m = stepper->cavity().motion();
+      setup.on_sample({t, m.position_world.z(), m.velocity_world.z(), stepper->wrench().force_world,
+                       stepper->ledger(), stepper->n_touching_pairs() + stepper->n_touching_walls(),
+                       &stepper->particles()});
+    };
+
+    EnergyLedger       at_window = stepper->ledger();
+    double             f2_sum    = 0.0;
+    auto               start     = std::chrono::steady_clock::now();
+    std::clock_t       cpu_start = std::clock();
+    if (sample_every && setup.on_sample)
+      sample(0);
+    for (std::uint64_t k = 1; k <= n_total; ++k)
+    {
+      const double t = (static_cast<double>(k) - static_cast<double>(n_settle)) * dt;
+      if (k == n_settle + 1)
+      {
+        // Timing covers the shaking phase only, as LAMMPS' loop time of its shaking run.
+        start     = std::chrono::steady_clock::now();
+        cpu_start = std::clock();
+      }
+      stepper->step(shake_motion(setup.shake, t));
+      if (k > window_k)
+        f2_sum += stepper->wrench().force_world.z() * stepper->wrench().force_world.z();
+      if (k == window_k)
+        at_window = stepper->ledger();
+      if (sample_every && setup.on_sample && k % sample_every == 0)
+        sample(k);
+      if (setup.on_progress && (k % progress_every == 0 || k == n_total))
+        setup.on_progress(static_cast<double>(k) / static_cast<double>(n_total));
+    }
+    const auto         stop     = std::chrono::steady_clock::now();
+    const std::clock_t cpu_stop = std::clock();
+    const EnergyLedger end = stepper->ledger();
+
+    ShakeResult r{};
+    const double T = static_cast<double>(n_window) * dt;
+    r.dissipated_j = end.dissipated() - at_window.dissipated();
+    r.power_w      = r.dissipated_j / T;
+    r.power_by_mechanism_w = {(end.dissipated_normal - at_window.dissipated_normal) / T,
+                              (end.dissipated_friction_pp - at_window.dissipated_friction_pp) / T,
+                              (end.dissipated_friction_pw - at_window.dissipated_friction_pw) / T};
+    r.input_power_w     = (end.work_walls - at_window.work_walls) / T;
+    r.wall_force_rms_n  = std::sqrt(f2_sum / static_cast<double>(std::max<std::uint64_t>(1, n_window)));
+    r.energy_residual_j = end.residual();
+    r.n_particles       = n_particles;
+    r.steps             = stepper->n_steps();
+    const double n_timed = static_cast<double>(std::max<std::uint64_t>(1, n_shake));
+    r.us_per_step = std::chrono::duration<double, std::micro>(stop - start).count() / n_timed;
+    r.cpu_us_per_step = 1e6 * static_cast<double>(cpu_stop - cpu_start) / CLOCKS_PER_SEC / n_timed;
+    r.n_rebuilds = stepper->n_rebuilds();
+    return r;
+  }
+} // namespace pdamp::dem

@@ -1,0 +1,79 @@
+#pragma once
+/**
+ * @file shake.h
+ * @brief The shake experiment (`pdamp shake`): spheres settle in the cavity at rest, then the
+ * cavity follows a prescribed vertical motion z(t). No I/O: time series go to a callback.
+ */
+#include "dem/energy_ledger.h"
+#include "dem/parameters.h"
+#include "dem/particles.h"
+#include "dem/rigid_motion.h"
+#include "dem/stepper.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <functional>
+
+namespace pdamp::dem
+{
+  /**
+   * @brief Cavity state at shaking time t (t = 0 when shaking starts; at rest before):
+   * `sin`: z = A sin(w t); `one-minus-cos`: z = A (1 - cos w t), as the peers' `wiggle`.
+   */
+  pdamp::CavityMotion shake_motion(const ShakeParameters& shake, double t);
+
+  /** @brief One sample of the shaken run's time series. */
+  struct ShakeSample
+  {
+    double          time_s;       ///< shaking time (negative while settling) [s]
+    double          cavity_z_m;   ///< cavity displacement [m]
+    double          cavity_vz_m_s; ///< cavity velocity [m/s]
+    Eigen::Vector3d wall_force_n; ///< force of the particles on the cavity [N]
+    EnergyLedger    ledger;       ///< energy account [J]
+    std::size_t     n_contacts;   ///< touching contacts, pairs and walls [-]
+    const Particles* particles;   ///< state for snapshots (full-step velocities); valid during the callback only
+  };
+
+  /** @brief Inputs of a shaken run. */
+  struct ShakeSetup
+  {
+    ShakeParameters shake;     ///< form, amplitude, frequency, duration, window
+    StepperSetup    stepper;   ///< material, cavity inside size, dt, options (motion is set here)
+    double          settle_s = 0.02; ///< settling time at rest before shaking [s]
+    double          sample_interval_s = 0.0; ///< time between samples; 0: no samples [s]
+    std::function<void(const ShakeSample&)> on_sample;  ///< receives the samples (may be empty)
+    std::function<void(double)>             on_progress; ///< fraction done in [0, 1], about every 1 % (may be empty)
+  };
+
+  /** @brief Dissipated power split by mechanism [W]. */
+  struct MechanismPower
+  {
+    double normal_w;      ///< viscoelastic / damped normal contact
+    double friction_pp_w; ///< particle-particle friction
+    double friction_pw_w; ///< particle-wall friction
+  };
+
+  /** @brief Outcome of a shaken run; powers are averages over the last `window` of shaking. */
+  struct ShakeResult
+  {
+    double         power_w;              ///< dissipated power [W]
+    MechanismPower power_by_mechanism_w; ///< its split [W]
+    double         input_power_w;        ///< power the walls put in over the window [W]
+    double         wall_force_rms_n;     ///< rms of the vertical force on the cavity over the window [N]
+    double         energy_residual_j;    ///< ledger residual at the end of the run (settling included) [J]
+    double         dissipated_j;         ///< energy dissipated over the window [J]
+    std::uint32_t  n_particles;          ///< [-]
+    std::uint64_t  steps;                ///< settling + shaking steps
+    double         us_per_step;          ///< wall-clock per shaking step (settling excluded, as LAMMPS' loop time of its shaking run), callbacks included [us]
+    double         cpu_us_per_step;      ///< process CPU time per shaking step (std::clock), callbacks included [us]
+    std::uint64_t  n_rebuilds;           ///< neighbour rebuilds [-]
+  };
+
+  /**
+   * @brief Settle, then shake.
+   * @param[in] setup     see ShakeSetup
+   * @param[in] particles initial state in the cavity frame (cavity at rest at the world origin)
+   */
+  ShakeResult run_shake(const ShakeSetup& setup, Particles particles);
+} // namespace pdamp::dem

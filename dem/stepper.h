@@ -1,0 +1,98 @@
+#pragma once
+/**
+ * @file stepper.h
+ * @brief The DEM time stepper seen from outside: one virtual call per step (never inside a pair
+ * loop); the contact law is a template parameter of the implementation (granular_stepper.h),
+ * chosen at run time through the registry (contact_law_registry.h).
+ */
+#include "dem/box_cavity.h"
+#include "dem/energy_ledger.h"
+#include "dem/parameters.h"
+#include "dem/particles.h"
+#include "dem/rigid_motion.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace pdamp::dem
+{
+  /** @brief Numerical settings of the stepper. */
+  struct StepperOptions
+  {
+    Eigen::Vector3d gravity_world = Eigen::Vector3d(0.0, 0.0, -9.81); ///< [m/s^2] (DESIGN section 1)
+    double skin_fraction = 0.025;      ///< neighbour skin / largest diameter [-] (peers: 0.025 best; measured best here too)
+    bool   reorder_on_rebuild = false; ///< sort particles by cell at each rebuild (locality for large n)
+  };
+
+  /** @brief Everything a stepper is built from besides the particles. */
+  struct StepperSetup
+  {
+    MaterialParameters  material;                                     ///< law and its constants
+    Eigen::Vector3d     inside_size = Eigen::Vector3d(6.68e-3, 9.45e-3, 9.45e-3); ///< cavity inside x, y, z [m]
+    double              dt          = 0.5e-6;                         ///< fixed time step [s]
+    StepperOptions      options;                                      ///< numerical settings
+    pdamp::CavityMotion motion;                                       ///< cavity state at t = 0
+  };
+
+  /**
+   * @brief Velocity-Verlet DEM stepper for spheres in a moving box cavity. Forces are
+   * evaluated once per step at positions t+dt and half-step velocities (as LAMMPS nve/sphere).
+   */
+  class DemStepper
+  {
+  public:
+    virtual ~DemStepper() = default;
+
+    /**
+     * @brief Advance by dt. @param[in] motion_next the cavity's state at the new time t + dt.
+     */
+    virtual void step(const pdamp::CavityMotion& motion_next) = 0;
+
+    /**
+     * @brief Particles at the current time level, velocities at full steps. The reference is
+     * valid until the next call of step() or reorder(); call again after stepping.
+     */
+    virtual const Particles& particles() const = 0;
+
+    /** @brief The cavity (geometry and current motion). */
+    virtual const BoxCavity& cavity() const = 0;
+
+    /** @brief Force and moment (about the inside centre) the particles exert on the cavity at the last force evaluation. */
+    virtual const pdamp::CavityWrench& wrench() const = 0;
+
+    /** @brief Energy account now (computes the stored energies, O(n_contacts)). */
+    virtual EnergyLedger ledger() const = 0;
+
+    /** @brief Rebuild the neighbour lists now (history is carried over by key). */
+    virtual void rebuild_neighbours() = 0;
+
+    /** @brief Reorder the particles (new index k = old new_to_old[k]) and rebuild; history kept. */
+    virtual void reorder(const std::vector<std::uint32_t>& new_to_old) = 0;
+
+    /** @brief Simulated time since construction [s]. */
+    virtual double time() const = 0;
+
+    /** @brief Time step [s]. */
+    virtual double dt() const = 0;
+
+    /** @brief Steps taken. */
+    virtual std::uint64_t n_steps() const = 0;
+
+    /** @brief Neighbour rebuilds so far (construction included). */
+    virtual std::uint64_t n_rebuilds() const = 0;
+
+    /** @brief Touching particle-particle contacts at the last force evaluation. */
+    virtual std::size_t n_touching_pairs() const = 0;
+
+    /** @brief Touching particle-wall contacts at the last force evaluation. */
+    virtual std::size_t n_touching_walls() const = 0;
+
+    /**
+     * @brief Shortest elastic Hertz collision time of the law for the smallest sphere, against a
+     * sphere or a wall, at impact speed `speed` [s].
+     */
+    virtual double collision_time(double speed) const = 0;
+  };
+} // namespace pdamp::dem

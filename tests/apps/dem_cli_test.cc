@@ -1,0 +1,94 @@
+// `pdamp impact`, `pdamp shake` and `pdamp bench` as a user runs them: summaries, results files
+// with units, XDMF beside the HDF5, start files, bad input. The physics is tested in tests/dem.
+#include "run_pdamp.h"
+
+#include <deal.II/base/hdf5.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+using namespace pdamp::testing;
+
+namespace
+{
+  const std::string peers = PDAMP_SOURCE_DIR "/apps/cases/peers/";
+
+  bool has_keys(const std::string& json, std::initializer_list<const char*> keys)
+  {
+    for (const char* key : keys)
+      if (json.find(std::string("\"") + key + "\":") == std::string::npos)
+        return false;
+    return true;
+  }
+} // namespace
+
+TEST(ImpactCommand, JsonHasTheIssueKeys)
+{
+  const auto r = run_pdamp("impact --json --set impact/angle_deg=30");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(has_keys(r.out, {"restitution", "contact_time_s", "max_force_n", "max_overlap_m",
+                               "tangential_restitution", "rebound_spin_rad_s", "steps"}))
+    << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << "one JSON line, nothing else";
+}
+
+TEST(ShakeCommand, WritesSeriesSnapshotsAndXdmf)
+{
+  const std::string dir = scratch_dir("shake_h5");
+  const auto        r   = run_pdamp("shake --json -o '" + dir + "/shake.h5' --set time/settle=0.01 "
+                                    "--set shake/duration=0.01 --set shake/window=0.01 --set shake/snapshot_interval=2e-3");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(has_keys(r.out, {"power_w", "power_by_mechanism_w", "wall_force_rms_n", "energy_residual_j",
+                               "n_particles", "steps", "us_per_step"}))
+    << r.out;
+
+  dealii::HDF5::File file(dir + "/shake.h5", dealii::HDF5::File::FileAccessMode::open);
+  auto               series = file.open_group("series");
+  EXPECT_EQ(series.open_dataset("time").get_attribute<std::string>("units"), "s");
+  EXPECT_EQ(series.open_dataset("wall_force_z").get_attribute<std::string>("units"), "N");
+  EXPECT_EQ(series.open_dataset("dissipated_normal").get_attribute<std::string>("units"), "J");
+  auto snapshots = file.open_group("snapshots");
+  // Snapshots from the start of settling (-0.01 s) to the end (0.01 s), every 2 ms: 11.
+  EXPECT_EQ(snapshots.open_dataset("time").get_dimensions(), (std::vector<hsize_t>{11}));
+  EXPECT_EQ(snapshots.open_dataset("position_0").get_dimensions(), (std::vector<hsize_t>{64, 3}));
+
+  const std::string xdmf = read_file(dir + "/shake.xdmf");
+  EXPECT_NE(xdmf.find("<Xdmf Version=\"3.0\">"), std::string::npos);
+  EXPECT_NE(xdmf.find("shake.h5:/snapshots/position_10"), std::string::npos);
+  EXPECT_NE(xdmf.find("</Xdmf>"), std::string::npos);
+}
+
+TEST(ShakeCommand, StartFileIsUsedAndChecked)
+{
+  // The shipped peers' case (its box is 9.45 mm along x); the start file's path in it is relative
+  // to the repository root, ctest runs elsewhere, so the test names it absolutely.
+  const auto ok = run_pdamp("shake '" + peers + "shake_fill64.prm' --json --set particles/start_file='" + peers +
+                            "data.fill64' --set time/settle=0.005 --set shake/duration=0.005 --set shake/window=0.005");
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const auto wrong_count = run_pdamp("shake '" + peers + "shake_fill64.prm' --set particles/start_file='" + peers +
+                                     "data.fill512'");
+  EXPECT_EQ(wrong_count.exit_code, 2);
+  EXPECT_NE(wrong_count.err.find("particles/count = 64"), std::string::npos) << wrong_count.err;
+  const auto outside = run_pdamp("shake --set particles/start_file='" + peers + "data.fill64'");
+  EXPECT_EQ(outside.exit_code, 2) << "the peers' spheres do not fit DESIGN's cavity turned by 90 degrees";
+  EXPECT_NE(outside.err.find("is not inside the"), std::string::npos) << outside.err;
+  const auto missing = run_pdamp("shake --set particles/start_file=/nonexistent/data.fill64");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("particles/start_file = /nonexistent/data.fill64"), std::string::npos) << missing.err;
+}
+
+TEST(ShakeCommand, TooManySpheresIsBadInput)
+{
+  const auto r = run_pdamp("shake --set particles/count=100000");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.rfind("pdamp: error: ", 0), 0u) << r.err;
+}
+
+TEST(BenchCommand, RunsWithoutThePeer)
+{
+  const auto r = run_pdamp("bench --json --no-lammps --fills 1 64 --duration 0.001");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"fills\":{\"1\":{"), std::string::npos) << r.out;
+  EXPECT_TRUE(has_keys(r.out, {"us_per_step", "power_w", "olson_us_per_step", "lammps"})) << r.out;
+}
