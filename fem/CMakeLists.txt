@@ -17,3 +17,7 @@ add_library(pdamp_fem
 add_library(pd::fem ALIAS pdamp_fem)
 target_include_directories(pdamp_fem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pdamp_fem PUBLIC Eigen3::Eigen pdamp_interface PRIVATE pdamp_warnings)
+
+if(PDAMP_WITH_DEALII)
+  add_subdirectory(solid)
+endif()

@@ -7,3 +7,7 @@ pdamp_add_test(test_fem
     steady_state_test.cc
     attachment_test.cc
   LIBS pd::fem)
+
+if(PDAMP_WITH_DEALII)
+  add_subdirectory(solid)
+endif()

@@ -1,0 +1,110 @@
+#include "fem/solid/solid_factory.h"
+
+#include "dem/invalid_parameter.h"
+#include "fem/linear_structure.h"
+#include "fem/modal_reduction.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace pdamp::fem
+{
+  namespace
+  {
+    void require_solid(const StructureCase& c)
+    {
+      c.structure.validate();
+      if (c.structure.model != "solid" && c.structure.model != "solid-modal")
+        reject_parameter("structure/model", c.structure.model,
+                         "is not a solid model (solid or solid-modal)");
+    }
+
+    // The full model's damped lumped-mass modes.
+    SolidModes damped_modes(const SolidModel& m)
+    {
+      return m.modes(SolidMass::lumped, std::max(m.structure_case().structure.modes, solid_damped_modes));
+    }
+
+    struct Described
+    {
+      SolidModesReport report;
+      Eigen::MatrixXd  shapes; // reduced shapes of the reported modes
+    };
+
+    Described describe(const SolidModel& m, const SolidModeSelection which)
+    {
+      const StructureCase& c = m.structure_case();
+      const unsigned int   k = c.structure.modes;
+      Described            out;
+      SolidModesReport&    r = out.report;
+      r.model                = c.structure.model;
+      r.mesh                 = m.discretization().stats();
+
+      const SolidModes     lumped = damped_modes(m);
+      const SolidExplicitStructure full(m.explicit_setup(lumped));
+      r.explicit_stable_step = full.stable_step();
+      r.power_iterations     = full.power_iterations();
+
+      const bool       modal = c.structure.model == "solid-modal";
+      const SolidModes modes =
+        modal ? m.modes_for(SolidMass::consistent, which, k) : lumped;
+      const std::vector<unsigned int> kept =
+        modes.selection(modal ? which : SolidModeSelection::first, k);
+      r.mass          = modal ? "consistent" : "lumped";
+      r.modes         = modes.selected(modal ? which : SolidModeSelection::first, k);
+      r.solve_seconds = modes.solve_seconds;
+      r.drive_scale   = modes.drive_scale;
+      r.stable_step   = modal ? 2.0 / r.modes.omega[r.modes.omega.size() - 1] : r.explicit_stable_step;
+      out.shapes.resize(modes.shapes.rows(), static_cast<Eigen::Index>(kept.size()));
+      for (std::size_t i = 0; i < kept.size(); ++i)
+      {
+        r.classes.push_back(modes.classes[kept[i]]);
+        r.mode_numbers.push_back(kept[i] + 1);
+        out.shapes.col(static_cast<Eigen::Index>(i)) = modes.shapes.col(kept[i]);
+      }
+      return out;
+    }
+  } // namespace
+
+  std::unique_ptr<Structure> make_solid_structure(const StructureCase&     c,
+                                                  const SolidParameters&   solid,
+                                                  const SolidModeSelection which)
+  {
+    require_solid(c);
+    const SolidModel m(c, solid);
+    if (c.structure.model == "solid")
+      return std::make_unique<SolidExplicitStructure>(m.explicit_setup(damped_modes(m)));
+    const SolidModes modes = m.modes_for(SolidMass::consistent, which, c.structure.modes);
+    return std::make_unique<LinearStructure>(modal_system(modes.selected(which, c.structure.modes)));
+  }
+
+  SolidModesReport describe_solid_modes(const StructureCase&     c,
+                                        const SolidParameters&   solid,
+                                        const SolidModeSelection which)
+  {
+    require_solid(c);
+    return describe(SolidModel(c, solid), which).report;
+  }
+
+  SolidModesReport write_solid_modes(const std::string&       path_without_extension,
+                                     const StructureCase&     c,
+                                     const SolidParameters&   solid,
+                                     const SolidModeSelection which)
+  {
+    require_solid(c);
+    const SolidModel m = SolidModel(c, solid);
+    const Described  d = describe(m, which);
+    std::vector<std::string> names, labels;
+    std::vector<double>      hz;
+    for (std::size_t i = 0; i < d.report.classes.size(); ++i)
+    {
+      char name[16];
+      std::snprintf(name, sizeof name, "mode_%02u", d.report.mode_numbers[i]);
+      names.emplace_back(name);
+      labels.push_back(d.report.classes[i].label());
+      hz.push_back(d.report.modes.frequencies_hz()[static_cast<Eigen::Index>(i)]);
+    }
+    m.discretization().write_fields(path_without_extension, d.shapes, names, hz, labels);
+    return d.report;
+  }
+} // namespace pdamp::fem
