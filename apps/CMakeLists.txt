@@ -18,11 +18,14 @@ add_library(pdamp_app STATIC
   command_params.cc
   command_run.cc
   command_shake.cc
+  coupled_case.cc
+  fill.cc
   json.cc
   lammps_peer.cc
   mpi_session.cc
   parameter_file.cc
   particle_snapshots.cc
+  point_summary.cc
   progress.cc
   results_file.cc
   run_context.cc

@@ -1,15 +1,14 @@
 // `pdamp shake`: the fill settles in the cavity at rest, then the cavity follows z(t)
 // (dem/shake.h). Time series and particle snapshots go to the results file.
 #include "apps/commands.h"
+#include "apps/fill.h"
 #include "apps/particle_snapshots.h"
 #include "apps/progress.h"
 #include "apps/run_context.h"
-#include "dem/initial_fill.h"
 #include "dem/shake.h"
 
 #include <CLI/CLI.hpp>
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -17,50 +16,6 @@ namespace pdamp
 {
   namespace
   {
-    /// The fill: the start file's positions (cavity corner at the file's origin, as the peers'
-    /// decks place their walls at 0..L) or a random placement from the seed.
-    dem::Particles initial_fill(const CaseParameters& p, const Eigen::Vector3d& inside)
-    {
-      if (p.particles.start_file.empty())
-      {
-        try
-        {
-          return dem::random_fill(p.particles, p.material, inside);
-        }
-        catch (const std::invalid_argument& e)
-        {
-          throw UsageError(e.what());
-        }
-      }
-      std::ifstream in(p.particles.start_file);
-      if (!in)
-        throw UsageError("particles/start_file = " + p.particles.start_file + ": cannot read");
-      dem::LammpsData data;
-      try
-      {
-        data = dem::read_lammps_data(in);
-      }
-      catch (const std::runtime_error& e)
-      {
-        throw UsageError("particles/start_file = " + p.particles.start_file + ": " + e.what());
-      }
-      if (data.atoms.size() != p.particles.count)
-        throw UsageError("particles/count = " + std::to_string(p.particles.count) + ": the start file " +
-                         p.particles.start_file + " holds " + std::to_string(data.atoms.size()) + " spheres");
-      dem::Particles particles = dem::particles_from_lammps(data, 0.5 * inside, false);
-      // Every sphere inside the cavity, touching a wall at most (round-off of the file's 10 digits).
-      for (std::uint32_t i = 0; i < particles.size(); ++i)
-      {
-        const double r = particles.radius[i];
-        if ((particles.position_world[i].cwiseAbs() - 0.5 * inside).maxCoeff() > -r * (1.0 - 1e-6))
-          throw UsageError("particles/start_file = " + p.particles.start_file + ": sphere " +
-                           std::to_string(data.atoms[i].id) + " is not inside the " +
-                           std::to_string(inside.x() * 1e3) + " x " + std::to_string(inside.y() * 1e3) + " x " +
-                           std::to_string(inside.z() * 1e3) + " mm cavity (cavity/length, width, height)");
-      }
-      return particles;
-    }
-
     /// The time series, kept as columns for the results file.
     struct Series
     {
@@ -117,11 +72,11 @@ namespace pdamp
       dem::ShakeSetup setup;
       setup.shake                = p.shake;
       setup.stepper.material     = p.material;
-      setup.stepper.inside_size  = Eigen::Vector3d(p.cavity.length, p.cavity.width, p.cavity.height);
+      setup.stepper.inside_size  = inside_size(p);
       setup.stepper.dt           = p.time.dt;
       setup.settle_s             = p.time.settle;
       setup.sample_interval_s    = results != nullptr ? p.shake.sample_interval : 0.0;
-      dem::Particles particles   = initial_fill(p, setup.stepper.inside_size);
+      dem::Particles particles   = initial_fill(p);
 
       Series            series;
       ParticleSnapshots snapshots(p.shake.snapshot_interval);

@@ -62,8 +62,13 @@ namespace pdamp
       prm.add_parameter("diameter", p.diameter, "Sphere diameter [m]", length(1.0));
       prm.add_parameter("seed", p.seed, "Seed of the random initial placement [-]", Patterns::Integer(0));
       prm.add_parameter("start_file", p.start_file,
-                        "LAMMPS data file with start positions (empty: random placement from the seed)",
+                        "LAMMPS data file with start positions (empty: random placement from the seed); a "
+                        "relative path is relative to the current directory",
                         Patterns::Anything());
+      prm.add_parameter("rigid", p.rigid,
+                        "true: the fill's mass rides as a rigid mass at the cavity centre instead of being "
+                        "simulated (the paper's added-mass case)",
+                        Patterns::Bool());
       prm.leave_subsection();
     }
 
@@ -139,6 +144,10 @@ namespace pdamp
       prm.add_parameter("min", c.time.min, "Least simulated drive time of a frequency point [s]", nonnegative());
       prm.add_parameter("max", c.time.max, "Most simulated drive time of a frequency point [s] (paper: 15)",
                         nonnegative());
+      prm.add_parameter("substeps", c.time.substeps,
+                        "DEM steps per structure step (multi-rate) [-]; 0: automatic, the most that keeps "
+                        "omega_max of the structure times its step below 0.3",
+                        Patterns::Integer(0, 100000));
       prm.leave_subsection();
 
       prm.enter_subsection("steady");

@@ -1,5 +1,7 @@
 # coupling: the cavity on the structure, coupled stepping, drive, steady state, sweeps.
 add_library(pdamp_coupling
+  coupled_stepper.cc
+  frequency_point.cc
   parameters.cc
 )
 add_library(pd::coupling ALIAS pdamp_coupling)

@@ -20,6 +20,7 @@ namespace pdamp::dem
     double       diameter = 1.59e-3;  ///< sphere diameter [m]
     unsigned int seed     = 1;        ///< seed of the random initial placement [-]
     std::string  start_file;          ///< LAMMPS data file with start positions; empty: random fill
+    bool         rigid = false;       ///< the fill's mass as a rigid mass at the cavity centre (the paper's added-mass case)
 
     void validate() const;
   };

@@ -102,7 +102,15 @@ namespace pdamp::fem
 
   void LinearStructure::step(const double dt)
   {
+    drift(dt);
+    kick();
+  }
+
+  void LinearStructure::drift(const double dt)
+  {
     check_step(dt);
+    if (pending_dt_ != 0.0)
+      throw std::logic_error("LinearStructure::drift: the previous step was not kicked");
     if (dt != factor_dt_)
       factorise(dt);
 
@@ -110,9 +118,18 @@ namespace pdamp::fem
     v_.noalias() += (0.5 * dt) * a_; // v*
     u_.noalias() += dt * v_;
     // Compensated (Kahan) sum: 10^7 steps of a plain sum would shift the drive phase.
-    const double dt_c  = dt - time_carry_;
-    const double t_new = time_ + dt_c;
-    time_carry_        = (t_new - time_) - dt_c;
+    const double dt_c = dt - time_carry_;
+    pending_time_     = time_ + dt_c;
+    time_carry_       = (pending_time_ - time_) - dt_c;
+    pending_dt_       = dt;
+  }
+
+  void LinearStructure::kick()
+  {
+    if (pending_dt_ == 0.0)
+      throw std::logic_error("LinearStructure::kick: no step begun by drift()");
+    const double dt        = pending_dt_;
+    const double t_new     = pending_time_;
     const double drive_new = drive_value(t_new);
 
     rhs_ = drive_new * system_.drive + wrench_load_;
@@ -132,13 +149,17 @@ namespace pdamp::fem
     drive_prev_       = drive_new;
     wrench_load_prev_ = wrench_load_;
     time_             = t_new;
+    pending_dt_       = 0.0;
     ++n_steps_;
   }
 
   CavityMotion LinearStructure::attachment_motion() const
   {
     const Eigen::Matrix<double, 6, 1> x = system_.attachment * u_;
-    const Eigen::Matrix<double, 6, 1> w = system_.attachment * v_;
+    // Between drift() and kick() v_ is the half-step velocity: predict v_{n+1} = v* + dt/2 a_n.
+    const Eigen::Matrix<double, 6, 1> w =
+      pending_dt_ == 0.0 ? Eigen::Matrix<double, 6, 1>(system_.attachment * v_)
+                         : Eigen::Matrix<double, 6, 1>(system_.attachment * (v_ + (0.5 * pending_dt_) * a_));
     CavityMotion motion;
     motion.position_world         = system_.attachment_rest_world + x.head<3>();
     motion.velocity_world         = w.head<3>();

@@ -36,6 +36,8 @@ namespace pdamp::fem
     double               stable_step() const override { return stable_step_; }
     double               time() const override { return time_; }
     void                 step(double dt) override;
+    void                 drift(double dt) override;
+    void                 kick() override;
     CavityMotion         attachment_motion() const override;
     void                 apply_wrench(const CavityWrench& wrench) override;
     void                 set_drive(const HarmonicDrive& drive) override;
@@ -83,6 +85,8 @@ namespace pdamp::fem
     Eigen::VectorXd v_old_, rhs_, v_mid_;  ///< work vectors, kept to avoid allocation per step
 
     double        time_    = 0.0;
+    double        pending_dt_ = 0.0;      ///< step begun by drift() and not yet kicked; 0: none
+    double        pending_time_ = 0.0;    ///< its end time
     double        time_carry_ = 0.0;      ///< rounding carried by the compensated time sum
     unsigned long n_steps_ = 0;
     StructureEnergies ledger_;             ///< the work and dissipation parts

@@ -79,6 +79,21 @@ namespace pdamp::fem
      */
     virtual void step(double dt) = 0;
 
+    /**
+     * @brief First part of step() for a coupled run (velocity-Verlet order, DESIGN.md section 4):
+     * half kick and drift to t + dt, so that attachment_motion() gives the cavity at t + dt
+     * (velocity predicted as v_n + dt a_n) before the particles' load there is known. Then
+     * apply_wrench() with that load and kick() finish the step: one force evaluation per step,
+     * and the coupling force is not lagged by a step (which would make the coupled energy
+     * residual first order in dt). The default runs the whole step with the held wrench, for a
+     * model that cannot split; kick() is then a no-op.
+     * @param[in] dt step [s], as for step()
+     */
+    virtual void drift(double dt) { step(dt); }
+
+    /** @brief Second part of the step begun by drift(): second half kick with the held wrench. */
+    virtual void kick() {}
+
     /** @brief Rigid-body motion of the cavity's inside centre at time(). */
     virtual CavityMotion attachment_motion() const = 0;
 

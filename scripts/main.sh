@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_deps.sh
-scripts/build.sh
+scripts/build.sh pdamp
 mkdir -p results
 pdamp=build/apps/pdamp
 plot=apps/plot_results.py
@@ -15,7 +15,7 @@ $pdamp params >results/case.prm
 # The structure: modes of the Euler-Bernoulli beam with the empty cavity, and its steady
 # response at the first resonance under the 200mV drive (0.2 mm by calibration).
 $pdamp modes apps/cases/beam/empty_cavity.prm -o results/modes.h5
-$pdamp run --set drive/frequency=38.0557 --set time/min=20 --set time/max=25 -o results/run_structure.h5
+$pdamp run --set particles/count=0 --set drive/frequency=38.0557 --set time/min=20 --set time/max=25 -o results/run_structure.h5
 
 # The damper: one 1.59 mm sphere dropped on the cavity floor at 0.2 m/s (Olson's law), then the
 # default fill (64 x 1.59 mm) settled in the cavity and shaken at 5 g, 40 Hz for 0.1 s.

@@ -5,11 +5,18 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <regex>
 
 using namespace pdamp::testing;
 
 namespace
 {
+  /// `set KEY = VALUE` in .prm output, whatever the alignment padding (it follows the longest key).
+  bool has_entry(const std::string& prm, const std::string& key, const std::string& value)
+  {
+    return std::regex_search(prm, std::regex("set " + key + " += " + value + "( |\n)"));
+  }
+
   bool is_one_error_line(const std::string& err)
   {
     return err.rfind("pdamp: error: ", 0) == 0 && std::count(err.begin(), err.end(), '\n') == 1 &&
@@ -25,7 +32,7 @@ TEST(Params, PrintsEverySectionWithHelpAndUnits)
                               "steady", "sweep", "impact", "shake"})
     EXPECT_NE(r.out.find(std::string("subsection ") + section + "\n"), std::string::npos) << section;
   EXPECT_NE(r.out.find("# Young's modulus E [Pa]"), std::string::npos);
-  EXPECT_NE(r.out.find("set E0             = 1.896e+11"), std::string::npos);
+  EXPECT_TRUE(has_entry(r.out, "E0", "1\\.896e\\+11"));
   EXPECT_TRUE(r.err.empty()) << r.err;
 }
 
@@ -56,15 +63,15 @@ TEST(Params, SetOverridesWinOverFile)
   write_file(dir + "/case.prm", "subsection beam\n  set length = 0.5\n  set elements = 7\nend\n");
   const auto r = run_pdamp("params '" + dir + "/case.prm' --set beam/length=0.4");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("set length         = 0.4 "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("set elements       = 7 "), std::string::npos) << "file entries not overridden stay";
+  EXPECT_TRUE(has_entry(r.out, "length", "0\\.4")) << r.out;
+  EXPECT_TRUE(has_entry(r.out, "elements", "7")) << "file entries not overridden stay";
 }
 
 TEST(Params, SeedOptionSetsParticleSeed)
 {
   const auto r = run_pdamp("params --set particles/seed=3 --seed 9");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("set seed       = 9 "), std::string::npos) << "--seed is applied after --set";
+  EXPECT_TRUE(has_entry(r.out, "seed", "9")) << "--seed is applied after --set";
 }
 
 TEST(Params, JsonIsOneObjectOnStdout)

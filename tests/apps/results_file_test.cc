@@ -31,7 +31,7 @@ TEST(ResultsFile, RootAttributesDescribeTheRun)
   EXPECT_NE(file.get_attribute<std::string>("command_line").find("--set beam/elements=12 --seed 5"),
             std::string::npos);
   const auto parameters = file.get_attribute<std::string>("parameters");
-  EXPECT_NE(parameters.find("set elements       = 12"), std::string::npos) << parameters;
+  EXPECT_TRUE(std::regex_search(parameters, std::regex("set elements += 12\n"))) << parameters;
   EXPECT_NE(parameters.find("subsection shake"), std::string::npos) << "the full set, every section";
   EXPECT_EQ(file.get_attribute<unsigned int>("seed"), 5u);
   EXPECT_TRUE(std::regex_match(file.get_attribute<std::string>("created_utc"),

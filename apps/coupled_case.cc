@@ -1,0 +1,69 @@
+#include "apps/coupled_case.h"
+
+#include "apps/fill.h"
+#include "apps/run_context.h"
+#include "apps/structure_case.h"
+#include "dem/contact_law_registry.h"
+#include "fem/drive_calibration.h"
+
+namespace pdamp
+{
+  CoupledCase::CoupledCase(const CaseParameters& p)
+    : p_(p)
+  {
+    try
+    {
+      // The drive levels are calibrated on the empty-cavity beam (DESIGN.md section 1).
+      force_ = fem::level_tip_force(p.drive.level, p.drive.force, fem::calibrated_tip_force(p.beam, p.cavity));
+      fem::StructureCase c = structure_case(p);
+      if (p.particles.rigid)
+        c.added_mass = fill_mass(p);
+      structure_ = fem::make_structure(c);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw UsageError(e.what());
+    }
+    if (p.particles.count == 0 || p.particles.rigid)
+      return;
+
+    // The fill, placed in the cavity at the structure's rest position.
+    dem::Particles        particles = initial_fill(p);
+    const CavityMotion    rest      = structure_->attachment_motion();
+    for (auto& x : particles.position_world)
+      x = rest.rotation_world * x + rest.position_world;
+    dem::StepperSetup setup;
+    setup.material    = p.material;
+    setup.inside_size = inside_size(p);
+    setup.dt          = p.time.dt;
+    setup.motion      = rest;
+    dem_              = dem::make_stepper(std::move(particles), setup);
+  }
+
+  coupling::PointResult CoupledCase::run(const double frequency, const std::function<void(double)>& progress)
+  {
+    coupling::PointSetup setup;
+    setup.drive                = fem::HarmonicDrive{force_, frequency};
+    setup.dt                   = p_.time.dt;
+    setup.substeps             = p_.time.substeps;
+    setup.settle               = settled_ ? 0.0 : p_.time.settle;
+    setup.steady.window_cycles = p_.steady.window_cycles;
+    setup.steady.tolerance     = p_.steady.tolerance;
+    setup.steady.min_time      = p_.time.min;
+    setup.steady.max_time      = p_.time.max;
+    setup.on_progress          = progress;
+    settled_                   = true;
+    try
+    {
+      return coupling::run_frequency_point(*structure_, dem_.get(), setup);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw UsageError(e.what());
+    }
+    catch (const std::runtime_error& e)
+    {
+      throw RunFailure(e.what());
+    }
+  }
+} // namespace pdamp

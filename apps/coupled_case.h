@@ -1,0 +1,47 @@
+#pragma once
+/**
+ * @file coupled_case.h
+ * @brief A case's structure with its damper, ready to run frequency points: the structure model
+ * of `structure/model` carrying the cavity, and the DEM fill in it (none for an empty cavity; a
+ * rigid mass instead for `particles/rigid`). Used by `pdamp run` and `pdamp sweep`.
+ */
+#include "apps/case_parameters.h"
+#include "coupling/frequency_point.h"
+#include "dem/stepper.h"
+#include "fem/structure.h"
+
+#include <functional>
+#include <memory>
+
+namespace pdamp
+{
+  /** @brief Structure + fill of one case; successive points continue from the state reached. */
+  class CoupledCase
+  {
+  public:
+    /** @throws UsageError for inconsistent input (a step the structure cannot take, a bad fill) */
+    explicit CoupledCase(const CaseParameters& p);
+
+    /**
+     * @brief Run one frequency point from the current state: the first one settles the fill.
+     * @param[in] frequency drive frequency [Hz]
+     * @param[in] progress  fraction of time/max done (may be empty)
+     * @throws RunFailure when the run goes unstable
+     */
+    coupling::PointResult run(double frequency, const std::function<void(double)>& progress = {});
+
+    /** @brief The drive's tip-equivalent force amplitude for drive/level [N]. */
+    double tip_force() const { return force_; }
+    /** @brief True when particles are simulated. */
+    bool has_particles() const { return dem_ != nullptr; }
+    /** @brief The structure (for its time series). */
+    const fem::Structure& structure() const { return *structure_; }
+
+  private:
+    CaseParameters                   p_;
+    double                           force_ = 0.0;
+    std::unique_ptr<fem::Structure>  structure_;
+    std::unique_ptr<dem::DemStepper> dem_;
+    bool                             settled_ = false;
+  };
+} // namespace pdamp

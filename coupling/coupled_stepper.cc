@@ -1,0 +1,115 @@
+#include "coupling/coupled_stepper.h"
+
+#include "dem/invalid_parameter.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+namespace pdamp::coupling
+{
+  namespace
+  {
+    Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& R)
+    {
+      const Eigen::AngleAxisd a(R);
+      return a.angle() * a.axis();
+    }
+
+    Eigen::Matrix3d rotation_matrix(const Eigen::Vector3d& r)
+    {
+      const double angle = r.norm();
+      return angle > 0.0 ? Eigen::AngleAxisd(angle, r / angle).toRotationMatrix() : Eigen::Matrix3d::Identity();
+    }
+
+    /// Cavity state at fraction s of a step of length h: cubic Hermite in position (exact at both
+    /// ends, C1), rotation vector and angular velocity linear (the rotations are small).
+    CavityMotion interpolate(const CavityMotion& a, const CavityMotion& b, const double s, const double h)
+    {
+      if (s >= 1.0)
+        return b;
+      const double s2 = s * s, s3 = s2 * s;
+      CavityMotion m;
+      m.position_world = (2 * s3 - 3 * s2 + 1) * a.position_world + (s3 - 2 * s2 + s) * h * a.velocity_world +
+                         (-2 * s3 + 3 * s2) * b.position_world + (s3 - s2) * h * b.velocity_world;
+      m.velocity_world = ((6 * s2 - 6 * s) * a.position_world + (-6 * s2 + 6 * s) * b.position_world) / h +
+                         (3 * s2 - 4 * s + 1) * a.velocity_world + (3 * s2 - 2 * s) * b.velocity_world;
+      m.rotation_world =
+        rotation_matrix((1 - s) * rotation_vector(a.rotation_world) + s * rotation_vector(b.rotation_world));
+      m.angular_velocity_world = (1 - s) * a.angular_velocity_world + s * b.angular_velocity_world;
+      return m;
+    }
+  } // namespace
+
+  CoupledStepper::CoupledStepper(fem::Structure& structure, dem::DemStepper* particles, const double dt,
+                                 const unsigned int substeps, const double accuracy_step)
+    : structure_(structure)
+    , dem_(particles)
+    , dt_(dt)
+    , n_sub_(substeps)
+    , t0_(structure.time())
+  {
+    if (!(dt > 0.0))
+      reject_parameter("time/dt", dt, "must be positive");
+    const double stable = structure.stable_step();
+    if (n_sub_ == 0)
+      // omega_max Dt <= 0.3 with omega_max = 2 / stable: the Hermite wall path and the mean
+      // wrench then resolve the structure's fastest mode with 20 steps per period; and Dt no
+      // longer than the caller's accuracy step (the drive period's resolution).
+      n_sub_ = static_cast<unsigned int>(
+        std::fmin(1000.0, std::fmax(1.0, std::floor(std::fmin(0.15 * stable, accuracy_step) / dt))));
+    if (dt * n_sub_ > stable)
+      reject_parameter(n_sub_ == 1 ? "time/dt" : "time/substeps", n_sub_ == 1 ? dt : double(n_sub_),
+                       "the structure step exceeds the structure's stable step");
+    structure_start_ = structure.energies();
+    if (dem_ != nullptr)
+      dem_start_ = dem_->ledger();
+  }
+
+  void CoupledStepper::step()
+  {
+    const double h = structure_step();
+    if (dem_ == nullptr)
+    {
+      structure_.step(h);
+      return;
+    }
+    const CavityMotion before = structure_.attachment_motion();
+    structure_.drift(h);
+    const CavityMotion after = structure_.attachment_motion();
+    CavityWrench       mean;
+    for (unsigned int k = 1; k <= n_sub_; ++k)
+    {
+      dem_->step(interpolate(before, after, static_cast<double>(k) / n_sub_, h));
+      mean.force_world += dem_->wrench().force_world;
+      mean.moment_world += dem_->wrench().moment_world;
+    }
+    mean.force_world /= n_sub_;
+    mean.moment_world /= n_sub_;
+    dem_steps_ += n_sub_;
+    structure_.apply_wrench(mean);
+    structure_.kick();
+  }
+
+  CoupledEnergies CoupledStepper::energies() const
+  {
+    const fem::StructureEnergies s = structure_.energies();
+    CoupledEnergies              e;
+    e.drive_work         = s.drive_work - structure_start_.drive_work;
+    e.structure_stored   = (s.kinetic + s.strain) - (structure_start_.kinetic + structure_start_.strain);
+    e.structural_damping = s.dissipated - structure_start_.dissipated;
+    const double wrench_work = s.wrench_work - structure_start_.wrench_work;
+    if (dem_ != nullptr)
+    {
+      const dem::EnergyLedger d = dem_->ledger();
+      e.particles_stored        = d.mechanical() - dem_start_.mechanical();
+      e.dissipated_normal       = d.dissipated_normal - dem_start_.dissipated_normal;
+      e.dissipated_friction_pp  = d.dissipated_friction_pp - dem_start_.dissipated_friction_pp;
+      e.dissipated_friction_pw  = d.dissipated_friction_pw - dem_start_.dissipated_friction_pw;
+      e.coupling_mismatch       = wrench_work + (d.work_walls - dem_start_.work_walls);
+    }
+    else
+      e.coupling_mismatch = wrench_work;
+    return e;
+  }
+} // namespace pdamp::coupling
