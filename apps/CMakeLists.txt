@@ -18,6 +18,7 @@ add_library(pdamp_app STATIC
   command_params.cc
   command_run.cc
   command_shake.cc
+  command_sweep.cc
   coupled_case.cc
   fill.cc
   json.cc
@@ -28,6 +29,7 @@ add_library(pdamp_app STATIC
   point_summary.cc
   progress.cc
   results_file.cc
+  sweep_results.cc
   run_context.cc
   ${PDAMP_BUILD_INFO}
 )

@@ -25,6 +25,9 @@ namespace pdamp
   /** @brief `pdamp run`: harmonic drive at one frequency until steady state. */
   void register_run_command(CLI::App& app, const std::string& command_line);
 
+  /** @brief `pdamp sweep`: stepped-sine sweep over sweep/frequencies, serial or over MPI ranks. */
+  void register_sweep_command(CLI::App& app, const std::string& command_line);
+
   /** @brief `pdamp shake`: the fill in the cavity on a prescribed vertical motion. */
   void register_shake_command(CLI::App& app, const std::string& command_line);
 

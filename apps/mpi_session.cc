@@ -2,7 +2,9 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <cstdlib>
 #include <memory>
+#include <string>
 
 namespace pdamp
 {
@@ -28,4 +30,18 @@ namespace pdamp
   unsigned int mpi_rank() { return session ? dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) : 0; }
 
   unsigned int mpi_size() { return session ? dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) : 1; }
+
+  bool launched_as_several_ranks()
+  {
+    for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "MPI_LOCALNRANKS"})
+      if (const char* v = std::getenv(name); v != nullptr && std::atoi(v) > 1)
+        return true;
+    return false;
+  }
+
+  void sum_over_ranks(std::vector<double>& values)
+  {
+    if (mpi_size() > 1)
+      dealii::Utilities::MPI::sum(values, MPI_COMM_WORLD, values);
+  }
 } // namespace pdamp

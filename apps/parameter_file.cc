@@ -145,8 +145,9 @@ namespace pdamp
       prm.add_parameter("max", c.time.max, "Most simulated drive time of a frequency point [s] (paper: 15)",
                         nonnegative());
       prm.add_parameter("substeps", c.time.substeps,
-                        "DEM steps per structure step (multi-rate) [-]; 0: automatic, the most that keeps "
-                        "omega_max of the structure times its step below 0.3",
+                        "DEM steps per structure step (multi-rate, mean wall force) [-]; 0: automatic: 1 "
+                        "with particles (exact energy exchange), else the most with omega_max Dt <= 0.3 "
+                        "and omega_drive Dt <= 0.005",
                         Patterns::Integer(0, 100000));
       prm.leave_subsection();
 

@@ -27,6 +27,8 @@ namespace pdamp
       .add("dissipated_per_cycle_j", dissipation_json(r.per_cycle))
       .add("energy_residual_j", r.total.residual())
       .add("drive_work_j", r.total.drive_work)
+      .add("dissipated_j", r.total.dissipated())
+      .add("coupling_mismatch_j", r.total.coupling_mismatch)
       .add("substeps", static_cast<unsigned long long>(r.substeps));
     return j;
   }

@@ -38,15 +38,18 @@ namespace pdamp
     if (options_.output.empty())
       return nullptr;
     if (!results_)
-    {
-      RunRecord record;
-      record.command        = command_;
-      record.command_line   = command_line_;
-      record.parameters_prm = file_.effective_prm();
-      record.seed           = file_.values().particles.seed;
-      results_              = std::make_unique<ResultsFile>(options_.output, record);
-    }
+      results_ = std::make_unique<ResultsFile>(options_.output, record());
     return results_.get();
+  }
+
+  RunRecord RunContext::record() const
+  {
+    RunRecord record;
+    record.command        = command_;
+    record.command_line   = command_line_;
+    record.parameters_prm = file_.effective_prm();
+    record.seed           = file_.values().particles.seed;
+    return record;
   }
 
   void RunContext::print_summary(const JsonObject& summary) const

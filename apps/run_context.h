@@ -62,6 +62,10 @@ namespace pdamp
 
     /** @brief The results file of `-o`, created on first use; nullptr without `-o`. */
     ResultsFile* results();
+    /** @brief The path of `-o` (empty without it). */
+    const std::string& output_path() const { return options_.output; }
+    /** @brief What every results file of this run records (command, parameters, seed). */
+    RunRecord record() const;
 
     /** @brief Print the run's summary on stdout as one JSON object line (only with `--json`). */
     void print_summary(const JsonObject& summary) const;

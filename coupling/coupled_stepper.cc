@@ -53,11 +53,21 @@ namespace pdamp::coupling
       reject_parameter("time/dt", dt, "must be positive");
     const double stable = structure.stable_step();
     if (n_sub_ == 0)
-      // omega_max Dt <= 0.3 with omega_max = 2 / stable: the Hermite wall path and the mean
-      // wrench then resolve the structure's fastest mode with 20 steps per period; and Dt no
-      // longer than the caller's accuracy step (the drive period's resolution).
-      n_sub_ = static_cast<unsigned int>(
-        std::fmin(1000.0, std::fmax(1.0, std::floor(std::fmin(0.15 * stable, accuracy_step) / dt))));
+    {
+      if (dem_ != nullptr)
+        // With particles one DEM step per structure step. Longer structure steps lag each
+        // contact impulse by up to Dt/2 (the mean wrench over [t, t + Dt] acts at t + Dt), which
+        // puts an O(Dt / contact time) error into the energy exchange. Measured (lumped, 400mV,
+        // 37.5 Hz, 1 s): 1 x 6.35 mm, mismatch / dissipated = 1e-8, 1.8e-2, 4.6e-2 for 1, 4, 8
+        // sub-steps; 64 x 1.59 mm: 1e-8, 2.8e-4 (2), 2.0e-3 (8), 1.2e-2 (41). The structure step
+        // is a small part of the cost of a step with particles, so exactness wins by default.
+        n_sub_ = 1;
+      else
+        // omega_max Dt <= 0.3 with omega_max = 2 / stable (20 steps per period of the fastest
+        // mode), and no longer than the caller's accuracy step (the drive period's resolution).
+        n_sub_ = static_cast<unsigned int>(
+          std::fmin(1e6, std::fmax(1.0, std::floor(std::fmin(0.15 * stable, accuracy_step) / dt))));
+    }
     if (dt * n_sub_ > stable)
       reject_parameter(n_sub_ == 1 ? "time/dt" : "time/substeps", n_sub_ == 1 ? dt : double(n_sub_),
                        "the structure step exceeds the structure's stable step");
@@ -80,13 +90,14 @@ namespace pdamp::coupling
     CavityWrench       mean;
     for (unsigned int k = 1; k <= n_sub_; ++k)
     {
-      dem_->step(interpolate(before, after, static_cast<double>(k) / n_sub_, h));
+      dem_->step(k == n_sub_ ? after : interpolate(before, after, static_cast<double>(k) / n_sub_, h));
       mean.force_world += dem_->wrench().force_world;
       mean.moment_world += dem_->wrench().moment_world;
     }
     mean.force_world /= n_sub_;
     mean.moment_world /= n_sub_;
     dem_steps_ += n_sub_;
+    impulse_ += h * mean.force_world;
     structure_.apply_wrench(mean);
     structure_.kick();
   }

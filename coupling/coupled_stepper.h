@@ -49,9 +49,10 @@ namespace pdamp::coupling
      * @param[in,out] structure the structure model (its drive is set by the caller)
      * @param[in,out] particles the DEM in the cavity, or nullptr for the structure alone
      * @param[in] dt        DEM step [s]
-     * @param[in] substeps  DEM steps per structure step; 0: the most that keeps
+     * @param[in] substeps  DEM steps per structure step; 0: automatic, 1 with particles (exact
+     *                      energy exchange, see the .cc), and without them the most that keeps
      *                      omega_max Dt <= 0.3 (20 structure steps per period of its highest mode)
-     *                      and Dt <= accuracy_step, at most 1000
+     *                      and Dt <= accuracy_step
      * @param[in] accuracy_step longest structure step the answer's accuracy allows [s]
      * @throws std::invalid_argument naming time/dt or time/substeps when the structure step
      *         would exceed its stable step
@@ -70,6 +71,8 @@ namespace pdamp::coupling
     double time() const { return structure_.time() - t0_; }
     /** @brief DEM steps taken [-]. */
     std::uint64_t dem_steps() const { return dem_steps_; }
+    /** @brief Impulse of the particles' force on the cavity since the stepper was built [N s]. */
+    const Eigen::Vector3d& impulse() const { return impulse_; }
     /** @brief Energies since the stepper was built (O(contacts) for the DEM part). */
     CoupledEnergies energies() const;
 
@@ -80,6 +83,7 @@ namespace pdamp::coupling
     unsigned int      n_sub_;
     double            t0_;
     std::uint64_t     dem_steps_ = 0;
+    Eigen::Vector3d   impulse_   = Eigen::Vector3d::Zero();
     fem::StructureEnergies structure_start_;
     dem::EnergyLedger      dem_start_;
   };

@@ -30,8 +30,9 @@ namespace pdamp::coupling
     /// the drive can make two windows agree by chance (measured: 2.9 % error at 6.8 s).
     double min    = 10.0;
     double max    = 15.0;   ///< most simulated drive time of a frequency point [s] (paper: 15 s)
-    /// DEM steps per structure step (multi-rate); 0: automatic, the most that keeps
-    /// omega_max Dt <= 0.3 for the structure's highest mode (coupling/coupled_stepper.h).
+    /// DEM steps per structure step (multi-rate, the wall force averaged over them); 0:
+    /// automatic, 1 with particles (energy-exact; n > 1 lags each impulse by up to n dt / 2:
+    /// measured errors in coupling/coupled_stepper.cc), the stable and accurate maximum without.
     unsigned int substeps = 0;
 
     void validate() const;

@@ -41,9 +41,28 @@ namespace pdamp::fem
       const HarmonicEstimate e = fit_.estimate();
       if (n_windows_ > 0)
       {
-        last_change_ = std::abs(e.amplitude - last_.amplitude) /
-                       std::max(e.amplitude, std::numeric_limits<double>::min());
-        converged_   = last_change_ < options_.tolerance && window_end_ - start_ >= options_.min_time;
+        // The amplitude still moving by d per window, with d shrinking by q = d / d_previous,
+        // has |d| q / (1 - q) left to go (Aitken): a start transient decaying by exp(-zeta w T)
+        // per window of length T gives q near 1 at resonance, where |d| alone says "steady"
+        // far too early (measured: a 20-cycle window at 38 Hz stopped 2.7e-3 short). A
+        // beat (q < 0) is bounded by |d|; a growing change (q >= 1) is not converging at all.
+        const double d     = e.amplitude - last_.amplitude;
+        const double scale = std::max(e.amplitude, std::numeric_limits<double>::min());
+        double       left  = 0.0;
+        // Below 1e-6 relative a change is rounding and fit noise, whose ratio q means nothing
+        // (a physical transient with zeta = 2e-3 decays by q <= 0.9 per window of >= 20 cycles).
+        if (std::abs(d) < 1e-6 * scale)
+          left = 0.0;
+        else if (n_windows_ > 1 && last_difference_ != 0.0)
+        {
+          const double q = d / last_difference_;
+          left           = q >= 1.0 ? std::numeric_limits<double>::infinity() : (q > 0.0 ? std::abs(d) * q / (1.0 - q) : 0.0);
+        }
+        else
+          left = std::numeric_limits<double>::infinity(); // two changes are needed for q
+        last_difference_ = d;
+        last_change_     = (std::abs(d) + left) / scale;
+        converged_       = last_change_ < options_.tolerance && window_end_ - start_ >= options_.min_time;
       }
       last_     = e;
       last_rms_ = std::sqrt(sum_y2_ / static_cast<double>(n_y_));

@@ -3,8 +3,9 @@
  * @file steady_state.h
  * @brief Steady state of a driven run (DESIGN.md section 5): the signal is cut into windows of
  * whole drive cycles, each window gets its own first-harmonic fit, and the run is steady when
- * the amplitude of one window differs from the previous window's by less than a relative
- * tolerance, once a minimum time has passed; a maximum time ends it regardless. Pure helpers
+ * the amplitude's estimated distance from its limit (the change between the last two windows
+ * plus what its geometric decay still leaves) is below a relative tolerance, once a minimum
+ * time has passed; a maximum time ends it regardless. Pure helpers
  * (the coupling may move them): the detector sees samples only, and run_steady_harmonic() needs
  * only the Structure interface.
  */
@@ -53,7 +54,8 @@ namespace pdamp::fem
     double rms() const;
     /** @brief Windows closed so far [-]. */
     unsigned int n_windows() const { return n_windows_; }
-    /** @brief Relative amplitude change of the last two closed windows [-] (inf before two). */
+    /** @brief Estimated relative distance of the last window's amplitude from the steady one:
+     * the last change plus what its geometric decay leaves (Aitken) [-] (inf before three windows). */
     double last_change() const { return last_change_; }
 
   private:
@@ -68,6 +70,7 @@ namespace pdamp::fem
     double           last_rms_ = 0.0;
     unsigned int     n_windows_   = 0;
     double           last_change_;
+    double           last_difference_ = 0.0; ///< signed amplitude change of the last two windows [m]
     bool             converged_   = false;
   };
 

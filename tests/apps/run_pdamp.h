@@ -8,6 +8,7 @@
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vector>
 
 namespace pdamp::testing
 {
@@ -38,11 +39,11 @@ namespace pdamp::testing
 
   inline void write_file(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
-  /// `args` is passed to /bin/sh after the program's path; quote as in a shell.
-  inline Outcome run_pdamp(const std::string& args)
+  /// `command` is passed to /bin/sh; quote as in a shell.
+  inline Outcome run_shell(const std::string& command)
   {
     const std::string err_path = std::string(PDAMP_TEST_SCRATCH) + "/stderr." + std::to_string(getpid());
-    const std::string cmd      = std::string(PDAMP_BINARY) + " " + args + " 2>'" + err_path + "' </dev/null";
+    const std::string cmd      = command + " 2>'" + err_path + "' </dev/null";
     Outcome           outcome;
     FILE*             pipe = popen(cmd.c_str(), "r");
     if (pipe == nullptr)
@@ -55,5 +56,36 @@ namespace pdamp::testing
     outcome.err       = read_file(err_path);
     std::remove(err_path.c_str());
     return outcome;
+  }
+
+  /// `args` is passed to /bin/sh after the program's path; quote as in a shell.
+  inline Outcome run_pdamp(const std::string& args) { return run_shell(std::string(PDAMP_BINARY) + " " + args); }
+
+  /// The program under `mpirun -np n` (as root, as in CI; --oversubscribe for n above the cores).
+  inline Outcome run_pdamp_mpi(const unsigned int n, const std::string& args)
+  {
+    return run_shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
+                     "mpirun -np " + std::to_string(n) + " " + std::string(PDAMP_BINARY) + " " + args);
+  }
+
+  /// The text of the JSON array under `key` (between the brackets), "" when absent.
+  inline std::string json_array_text(const std::string& json, const std::string& key)
+  {
+    const std::string tag = "\"" + key + "\":[";
+    const auto        at  = json.find(tag);
+    if (at == std::string::npos)
+      return "";
+    const auto from = at + tag.size();
+    return json.substr(from, json.find(']', from) - from);
+  }
+
+  /// The numbers of the JSON array under `key`.
+  inline std::vector<double> json_array(const std::string& json, const std::string& key)
+  {
+    std::vector<double> values;
+    std::stringstream   in(json_array_text(json, key));
+    for (std::string item; std::getline(in, item, ',');)
+      values.push_back(std::stod(item));
+    return values;
   }
 } // namespace pdamp::testing

@@ -1,0 +1,231 @@
+#include "apps/sweep_results.h"
+
+#include "apps/mpi_session.h"
+#include "apps/point_summary.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace pdamp
+{
+  namespace
+  {
+    // The numbers of a PointResult in a fixed order; slot 0 is 1 for a finished point, so a
+    // point nobody finished sums to all zeros.
+    constexpr std::size_t n_energy_fields = 8;
+    constexpr std::size_t n_fields        = 11 + 2 * n_energy_fields;
+
+    void pack_energies(const coupling::CoupledEnergies& e, double* out)
+    {
+      const double v[n_energy_fields] = {e.drive_work,         e.structure_stored,       e.particles_stored,
+                                         e.structural_damping, e.dissipated_normal,      e.dissipated_friction_pp,
+                                         e.dissipated_friction_pw, e.coupling_mismatch};
+      std::copy(v, v + n_energy_fields, out);
+    }
+
+    coupling::CoupledEnergies unpack_energies(const double* in)
+    {
+      coupling::CoupledEnergies e;
+      e.drive_work             = in[0];
+      e.structure_stored       = in[1];
+      e.particles_stored       = in[2];
+      e.structural_damping     = in[3];
+      e.dissipated_normal      = in[4];
+      e.dissipated_friction_pp = in[5];
+      e.dissipated_friction_pw = in[6];
+      e.coupling_mismatch      = in[7];
+      return e;
+    }
+
+    void pack(const coupling::PointResult& r, double* out)
+    {
+      const double v[11] = {1.0,
+                            r.frequency_hz,
+                            r.tip_amplitude_m,
+                            r.tip_phase_rad,
+                            r.tip_amplitude_accel_m,
+                            r.converged ? 1.0 : 0.0,
+                            r.simulated_time_s,
+                            static_cast<double>(r.steps), // exact below 2^53
+                            r.wall_time_s,
+                            static_cast<double>(r.substeps),
+                            0.0};
+      std::copy(v, v + 11, out);
+      pack_energies(r.per_cycle, out + 11);
+      pack_energies(r.total, out + 11 + n_energy_fields);
+    }
+
+    coupling::PointResult unpack(const double* in)
+    {
+      coupling::PointResult r;
+      r.frequency_hz          = in[1];
+      r.tip_amplitude_m       = in[2];
+      r.tip_phase_rad         = in[3];
+      r.tip_amplitude_accel_m = in[4];
+      r.converged             = in[5] > 0.5;
+      r.simulated_time_s      = in[6];
+      r.steps                 = static_cast<std::uint64_t>(in[7]);
+      r.wall_time_s           = in[8];
+      r.substeps              = static_cast<unsigned int>(in[9]);
+      r.per_cycle             = unpack_energies(in + 11);
+      r.total                 = unpack_energies(in + 11 + n_energy_fields);
+      return r;
+    }
+  } // namespace
+
+  SweepResults::SweepResults(std::vector<coupling::SweepPoint> plan)
+    : plan_(std::move(plan))
+    , done_(plan_.size())
+  {}
+
+  std::size_t SweepResults::n_done() const
+  {
+    std::size_t n = 0;
+    for (const auto& d : done_)
+      n += d.has_value();
+    return n;
+  }
+
+  void SweepResults::set(const std::size_t k, const coupling::PointResult& r) { done_.at(k) = r; }
+
+  void SweepResults::merge_over_ranks()
+  {
+    if (mpi_size() == 1)
+      return;
+    // Only the points this rank finished are packed; the others' slots stay zero.
+    std::vector<double> packed(plan_.size() * n_fields, 0.0);
+    for (std::size_t k = 0; k < plan_.size(); ++k)
+      if (done_[k])
+        pack(*done_[k], &packed[k * n_fields]);
+    // A point every rank already holds (merged before) is left out, so that no point is summed
+    // twice: one rank finished each of the others.
+    std::vector<double> known(plan_.size(), 0.0);
+    for (std::size_t k = 0; k < plan_.size(); ++k)
+      known[k] = done_[k] ? 1.0 : 0.0;
+    sum_over_ranks(known);
+    const double n_ranks = mpi_size();
+    for (std::size_t k = 0; k < plan_.size(); ++k)
+      if (known[k] == n_ranks)
+        std::fill(&packed[k * n_fields], &packed[(k + 1) * n_fields], 0.0);
+    sum_over_ranks(packed);
+    for (std::size_t k = 0; k < plan_.size(); ++k)
+      if (packed[k * n_fields] > 0.5)
+        done_[k] = unpack(&packed[k * n_fields]);
+  }
+
+  void SweepResults::write(const std::string& path, const RunRecord& record, const std::string& model,
+                           const double tip_force) const
+  {
+    const std::string part = path + ".part";
+    {
+      ResultsFile         f(part, record);
+      std::vector<double> freq, amp, phase, accel, sim, wall, steps, dis_s, dis_n, dis_pp, dis_pw, residual, work;
+      std::vector<int>    converged, direction, branch;
+      for (std::size_t k = 0; k < plan_.size(); ++k)
+      {
+        if (!done_[k])
+          continue;
+        const auto& r = *done_[k];
+        freq.push_back(r.frequency_hz);
+        amp.push_back(r.tip_amplitude_m);
+        phase.push_back(r.tip_phase_rad);
+        accel.push_back(r.tip_amplitude_accel_m);
+        sim.push_back(r.simulated_time_s);
+        wall.push_back(r.wall_time_s);
+        steps.push_back(static_cast<double>(r.steps));
+        dis_s.push_back(r.per_cycle.structural_damping);
+        dis_n.push_back(r.per_cycle.dissipated_normal);
+        dis_pp.push_back(r.per_cycle.dissipated_friction_pp);
+        dis_pw.push_back(r.per_cycle.dissipated_friction_pw);
+        residual.push_back(r.total.residual());
+        work.push_back(r.total.drive_work);
+        converged.push_back(r.converged ? 1 : 0);
+        direction.push_back(plan_[k].direction);
+        branch.push_back(static_cast<int>(plan_[k].branch));
+      }
+      f.set_attribute("sweep", "model", model);
+      f.set_attribute("sweep", "points_planned", std::to_string(plan_.size()));
+      f.set_attribute("sweep", "points_done", std::to_string(freq.size()));
+      f.write_scalar("sweep/tip_force", tip_force, "N");
+      f.write("sweep/frequency", freq, "Hz");
+      f.write("sweep/tip_amplitude", amp, "m");
+      f.write("sweep/tip_phase", phase, "rad");
+      f.write("sweep/tip_amplitude_accel", accel, "m");
+      f.write_integers("sweep/converged", converged, "1");
+      f.write_integers("sweep/direction", direction, "1");
+      f.write_integers("sweep/branch", branch, "1");
+      f.write("sweep/simulated_time", sim, "s");
+      f.write("sweep/wall_time", wall, "s");
+      f.write("sweep/steps", steps, "1");
+      f.write("sweep/dissipated_per_cycle_structural", dis_s, "J");
+      f.write("sweep/dissipated_per_cycle_normal", dis_n, "J");
+      f.write("sweep/dissipated_per_cycle_friction_pp", dis_pp, "J");
+      f.write("sweep/dissipated_per_cycle_friction_pw", dis_pw, "J");
+      f.write("sweep/energy_residual", residual, "J");
+      f.write("sweep/drive_work", work, "J");
+    }
+    if (std::rename(part.c_str(), path.c_str()) != 0)
+      throw std::runtime_error("cannot rename " + part + " to " + path);
+  }
+
+  void SweepResults::print_table(std::ostream& out) const
+  {
+    out << "  frequency [Hz]  dir  tip amplitude [m]  phase [rad]  accel. amplitude [m]  steady  drive time [s]  wall [s]\n";
+    for (std::size_t k = 0; k < plan_.size(); ++k)
+    {
+      if (!done_[k])
+        continue;
+      const auto& r = *done_[k];
+      char        line[200];
+      std::snprintf(line, sizeof line, "  %14.4f  %3s  %17.6e  %11.4f  %20.6e  %6s  %14.3f  %8.2f\n", r.frequency_hz,
+                    plan_[k].direction == 0 ? "-" : (plan_[k].direction > 0 ? "up" : "dn"), r.tip_amplitude_m,
+                    r.tip_phase_rad, r.tip_amplitude_accel_m, r.converged ? "yes" : "no", r.simulated_time_s,
+                    r.wall_time_s);
+      out << line;
+    }
+  }
+
+  JsonObject SweepResults::summary() const
+  {
+    std::vector<double> freq, amp, phase, accel, converged, direction, sim, wall;
+    double              peak_f[3] = {0, 0, 0}, peak_a[3] = {-1, -1, -1}; // by direction -1, 0, +1
+    for (std::size_t k = 0; k < plan_.size(); ++k)
+    {
+      if (!done_[k])
+        continue;
+      const auto& r = *done_[k];
+      freq.push_back(r.frequency_hz);
+      amp.push_back(r.tip_amplitude_m);
+      phase.push_back(r.tip_phase_rad);
+      accel.push_back(r.tip_amplitude_accel_m);
+      converged.push_back(r.converged ? 1.0 : 0.0);
+      direction.push_back(plan_[k].direction);
+      sim.push_back(r.simulated_time_s);
+      wall.push_back(r.wall_time_s);
+      const int d = plan_[k].direction + 1;
+      if (r.tip_amplitude_m > peak_a[d])
+      {
+        peak_a[d] = r.tip_amplitude_m;
+        peak_f[d] = r.frequency_hz;
+      }
+    }
+    JsonObject j;
+    j.add("points", static_cast<unsigned long long>(freq.size()))
+      .add("frequency_hz", freq)
+      .add("tip_amplitude_m", amp)
+      .add("tip_phase_rad", phase)
+      .add("tip_amplitude_accel_m", accel)
+      .add("converged", converged)
+      .add("direction", direction)
+      .add("simulated_time_s", sim)
+      .add("wall_time_s", wall);
+    // The largest sampled amplitude per direction (the fresh or the increasing branch first).
+    for (const int d : {0, 1, -1})
+      if (peak_a[d + 1] >= 0.0)
+      {
+        const std::string suffix = d == 0 ? "" : (d > 0 ? "_up" : "_down");
+        j.add("peak_frequency_hz" + suffix, peak_f[d + 1]).add("peak_amplitude_m" + suffix, peak_a[d + 1]);
+      }
+    return j;
+  }
+} // namespace pdamp

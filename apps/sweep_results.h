@@ -1,0 +1,54 @@
+#pragma once
+/**
+ * @file sweep_results.h
+ * @brief The points of a sweep as they finish: packed into numbers for the sum over MPI ranks,
+ * written to the results file after every round (so an interrupted sweep keeps what it
+ * finished), and summarised as JSON.
+ */
+#include "apps/json.h"
+#include "apps/results_file.h"
+#include "coupling/frequency_point.h"
+#include "coupling/sweep_plan.h"
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace pdamp
+{
+  /** @brief The sweep's plan and the results of the points finished so far. */
+  class SweepResults
+  {
+  public:
+    explicit SweepResults(std::vector<coupling::SweepPoint> plan);
+
+    const std::vector<coupling::SweepPoint>& plan() const { return plan_; }
+    std::size_t n_done() const;
+
+    /** @brief Record point k (by this rank). */
+    void set(std::size_t k, const coupling::PointResult& r);
+
+    /**
+     * @brief Merge what every rank finished since the last merge (collective over MPI ranks:
+     * each point is computed by exactly one rank, so a sum of the packed numbers merges them).
+     */
+    void merge_over_ranks();
+
+    /**
+     * @brief Write the finished points, in plan order, as datasets `sweep/...` with units, to
+     * `path` (via `path.part` and a rename, so the file on disk is always complete).
+     */
+    void write(const std::string& path, const RunRecord& record, const std::string& model, double tip_force) const;
+
+    /** @brief The finished points as a text table. */
+    void print_table(std::ostream& out) const;
+
+    /** @brief Summary: the finished points' arrays and the largest amplitude of each direction. */
+    JsonObject summary() const;
+
+  private:
+    std::vector<coupling::SweepPoint>                  plan_;
+    std::vector<std::optional<coupling::PointResult>> done_;
+  };
+} // namespace pdamp

@@ -1,0 +1,49 @@
+#include "coupling/sweep_plan.h"
+
+#include "dem/invalid_parameter.h"
+
+#include <algorithm>
+
+namespace pdamp::coupling
+{
+  std::vector<SweepPoint> plan_sweep(const std::vector<double>& frequencies, const std::string& mode)
+  {
+    if (frequencies.empty())
+      reject_parameter("sweep/frequencies", "", "is empty");
+    std::vector<SweepPoint> plan;
+    const auto add_branch = [&](std::vector<double> f, const int direction) {
+      const unsigned int branch = plan.empty() ? 0 : plan.back().branch + 1;
+      if (direction > 0)
+        std::sort(f.begin(), f.end());
+      else
+        std::sort(f.begin(), f.end(), std::greater<>());
+      for (std::size_t k = 0; k < f.size(); ++k)
+        plan.push_back({f[k], direction, branch, k == 0});
+    };
+    if (mode == "fresh")
+      for (std::size_t k = 0; k < frequencies.size(); ++k)
+        plan.push_back({frequencies[k], 0, static_cast<unsigned int>(k), true});
+    else if (mode == "up")
+      add_branch(frequencies, +1);
+    else if (mode == "down")
+      add_branch(frequencies, -1);
+    else if (mode == "both")
+    {
+      add_branch(frequencies, +1);
+      add_branch(frequencies, -1);
+    }
+    else
+      reject_parameter("sweep/mode", mode, "must be fresh, up, down or both");
+    return plan;
+  }
+
+  std::vector<std::size_t> points_of_rank(const std::vector<SweepPoint>& plan, const unsigned int rank,
+                                          const unsigned int n_ranks)
+  {
+    std::vector<std::size_t> mine;
+    for (std::size_t k = 0; k < plan.size(); ++k)
+      if (plan[k].branch % n_ranks == rank)
+        mine.push_back(k);
+    return mine;
+  }
+} // namespace pdamp::coupling

@@ -1,0 +1,117 @@
+// `pdamp sweep` as a user runs it: fresh and continued sweeps, MPI ranks against a serial run,
+// order independence of fresh points, an interrupted sweep's results file, bad input.
+#include "tests/apps/run_pdamp.h"
+
+#include <deal.II/base/hdf5.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <thread>
+
+using namespace pdamp::testing;
+
+namespace
+{
+  // One 6.35 mm sphere, 0.3 s per point after 20 ms of settling: short and cheap (~0.2 s a point),
+  // and at 200mV near resonance the sphere bounces, so the points are not trivially linear.
+  const std::string one_sphere = "--set particles/count=1 --set particles/diameter=6.35e-3 --set time/settle=0.02 "
+                                 "--set time/min=0.3 --set time/max=0.3 --quiet";
+} // namespace
+
+// The same fresh sweep on 2 MPI ranks and on one: each point is computed whole by one rank
+// from the same seeded fill, so every number must be identical, to the last printed digit.
+TEST(SweepCommand, TwoRanksEqualSerial)
+{
+  const std::string args   = "sweep --json " + one_sphere + " --set sweep/frequencies=36:39:1";
+  const auto        serial = run_pdamp(args);
+  ASSERT_EQ(serial.exit_code, 0) << serial.err;
+  const auto mpi = run_pdamp_mpi(2, args);
+  ASSERT_EQ(mpi.exit_code, 0) << mpi.err;
+  EXPECT_NE(mpi.out.find("\"ranks\":2"), std::string::npos) << mpi.out;
+  for (const char* key : {"frequency_hz", "tip_amplitude_m", "tip_phase_rad", "tip_amplitude_accel_m", "converged",
+                          "simulated_time_s"})
+  {
+    EXPECT_EQ(json_array_text(mpi.out, key), json_array_text(serial.out, key)) << key;
+    EXPECT_EQ(json_array(serial.out, key).size(), 4u) << key;
+  }
+}
+
+// Fresh points do not depend on which other points ran before them, or in which order.
+TEST(SweepCommand, FreshPointsAreIndependentOfOrder)
+{
+  const auto a = run_pdamp("sweep --json " + one_sphere + " --set 'sweep/frequencies=36, 38'");
+  const auto b = run_pdamp("sweep --json " + one_sphere + " --set 'sweep/frequencies=38, 36'");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const auto amp_a = json_array(a.out, "tip_amplitude_m"), amp_b = json_array(b.out, "tip_amplitude_m");
+  ASSERT_EQ(amp_a.size(), 2u);
+  ASSERT_EQ(amp_b.size(), 2u);
+  EXPECT_EQ(amp_a[0], amp_b[1]);
+  EXPECT_EQ(amp_a[1], amp_b[0]);
+}
+
+// `both`: an increasing branch then a decreasing one, each point continuing from the last
+// (the first of each branch from a settled fill); the results file holds every point with its
+// direction and units.
+TEST(SweepCommand, BothDirectionsContinueAndAreWritten)
+{
+  const std::string dir = scratch_dir("sweep_both");
+  const auto        r   = run_pdamp("sweep --json " + one_sphere +
+                           " --set sweep/frequencies=36:38:1 --set sweep/mode=both -o '" + dir + "/s.h5'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json_array(r.out, "frequency_hz"), (std::vector<double>{36, 37, 38, 38, 37, 36}));
+  EXPECT_EQ(json_array(r.out, "direction"), (std::vector<double>{1, 1, 1, -1, -1, -1}));
+  // The decreasing branch starts at 38 Hz from a settled fill, like the increasing branch's
+  // last point's start; the two 38 Hz answers differ because one continued from 37 Hz.
+  const auto amp = json_array(r.out, "tip_amplitude_m");
+  ASSERT_EQ(amp.size(), 6u);
+  EXPECT_NE(amp[2], amp[3]);
+
+  dealii::HDF5::File f(dir + "/s.h5", dealii::HDF5::File::FileAccessMode::open);
+  auto               sweep = f.open_group("sweep");
+  EXPECT_EQ(sweep.open_dataset("frequency").read<std::vector<double>>(), (std::vector<double>{36, 37, 38, 38, 37, 36}));
+  EXPECT_EQ(sweep.open_dataset("tip_amplitude").get_attribute<std::string>("units"), "m");
+  EXPECT_EQ(sweep.open_dataset("direction").read<std::vector<int>>(), (std::vector<int>{1, 1, 1, -1, -1, -1}));
+  EXPECT_EQ(sweep.open_dataset("tip_amplitude").read<std::vector<double>>(), amp);
+}
+
+// A sweep killed part-way leaves a complete results file with the points it finished (the file
+// is rewritten through a rename after every point, so it is never half-written).
+TEST(SweepCommand, InterruptedSweepKeepsFinishedPoints)
+{
+  const std::string dir  = scratch_dir("sweep_killed");
+  const std::string path = dir + "/s.h5";
+  const std::string cmd  = std::string(PDAMP_BINARY) + " sweep " + one_sphere +
+                          " --set sweep/frequencies=30:45:0.1 -o '" + path + "' >/dev/null 2>&1 & echo $!";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  int pid = 0;
+  ASSERT_EQ(std::fscanf(pipe, "%d", &pid), 1);
+  pclose(pipe);
+  // Wait (at most 60 s) for the first rewrite, then a little more, then kill without warning.
+  for (int i = 0; i < 600 && !std::ifstream(path).good(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ::kill(pid, SIGKILL);
+  ASSERT_TRUE(std::ifstream(path).good()) << "no results file after 60 s";
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+
+  dealii::HDF5::File f(path, dealii::HDF5::File::FileAccessMode::open);
+  auto               sweep = f.open_group("sweep");
+  const auto         freq  = sweep.open_dataset("frequency").read<std::vector<double>>();
+  const auto         amp   = sweep.open_dataset("tip_amplitude").read<std::vector<double>>();
+  ASSERT_GE(freq.size(), 1u);
+  EXPECT_LT(freq.size(), 151u) << "the sweep was not interrupted";
+  EXPECT_EQ(amp.size(), freq.size());
+  EXPECT_EQ(freq[0], 30.0);
+  EXPECT_EQ(sweep.get_attribute<std::string>("points_planned"), "151");
+}
+
+TEST(SweepCommand, BadModeExitsTwoNamingIt)
+{
+  const auto r = run_pdamp("sweep --set particles/count=0 --set sweep/mode=sideways");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("sweep/mode"), std::string::npos) << r.err;
+}

@@ -1,0 +1,206 @@
+// The coupled structure + damper against closed forms and conservation laws (issue 6): the
+// linear response against the model's exact FRF, the added-mass resonance against the tip-mass
+// frequency equation, a sphere resting on the floor as added mass, and the momentum and energy
+// balances of a bouncing fill.
+#include "coupling/frequency_point.h"
+#include "dem/contact_law_registry.h"
+#include "dem/initial_fill.h"
+#include "fem/drive_calibration.h"
+#include "fem/structure_factory.h"
+#include "fem/tip_body.h"
+#include "tests/support/cantilever_closed_forms.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+
+using namespace pdamp;
+
+namespace
+{
+  constexpr double pi = 3.14159265358979323846;
+
+  fem::StructureCase scene(const std::string& model, const unsigned int elements)
+  {
+    fem::StructureCase c;
+    c.structure.model = model;
+    c.structure.modes = 4;
+    c.beam.elements   = elements;
+    return c;
+  }
+
+  coupling::PointSetup linear_setup(const double force, const double frequency)
+  {
+    coupling::PointSetup s;
+    s.drive           = fem::HarmonicDrive{force, frequency};
+    s.settle          = 0.0;
+    s.steady.min_time = 10.0; // five decay times of the start transient (coupling/parameters.h)
+    s.steady.max_time = 40.0;
+    return s;
+  }
+
+  // One sphere of diameter d resting on the floor of the cavity at the structure's rest pose.
+  std::unique_ptr<dem::DemStepper> resting_sphere(const fem::Structure& s, const double d, const double dt)
+  {
+    dem::StepperSetup setup;
+    setup.dt     = dt;
+    setup.motion = s.attachment_motion();
+    dem::Particles p;
+    // Centre a radius above the floor (z = -height/2 in the cavity frame), in the world frame.
+    const Eigen::Vector3d local(0.0, 0.0, -0.5 * setup.inside_size.z() + 0.5 * d);
+    p.add(setup.motion.rotation_world * local + setup.motion.position_world, Eigen::Vector3d::Zero(), 0.5 * d,
+          setup.material.density);
+    return dem::make_stepper(std::move(p), setup);
+  }
+} // namespace
+
+// Without particles the coupled run is the structure alone: its steady first-harmonic
+// amplitude and phase must equal F |H(f)| and arg H of the model's exact receptance. Errors
+// left: central differences shift the period by (w Dt)^2/24 = 1e-6 at w Dt = 0.005
+// (frequency_point.cc), 1/2000 of the half-power bandwidth zeta = 2e-3, and the detector stops
+// when two 20-cycle windows agree to 1e-3 after the transient has decayed below it: 1e-3
+// relative is the issue's figure, and it holds below, on and above the resonance. The detector
+// must stop early (before time/max) in each case.
+TEST(CoupledRun, LinearPointsMatchExactFrequencyResponse)
+{
+  for (const std::string model : {"lumped", "eb", "eb-modal"})
+  {
+    const auto   c     = scene(model, 10);
+    auto         s     = fem::make_structure(c);
+    const double force = fem::calibrated_tip_force(c.beam, c.cavity);
+    for (const double f : {34.0, 38.0557, 41.0})
+    {
+      auto       structure = fem::make_structure(c);
+      const auto setup     = linear_setup(force, f);
+      // The DEM step is the structure's base step here: 0.5 us as in a coupled run, below the
+      // 10-element EB's stable step of 5.9 us.
+      const auto r = coupling::run_frequency_point(*structure, nullptr, setup);
+      const std::complex<double> h = structure->tip_receptance(f);
+      EXPECT_TRUE(r.converged) << model << " at " << f << " Hz";
+      EXPECT_LT(r.simulated_time_s, setup.steady.max_time) << model << " at " << f << " Hz";
+      EXPECT_NEAR(r.tip_amplitude_m / (force * std::abs(h)), 1.0, 1e-3) << model << " at " << f << " Hz";
+      EXPECT_NEAR(r.tip_phase_rad, std::arg(h), 1e-3) << model << " at " << f << " Hz";
+    }
+  }
+}
+
+// The added-mass case (the fill's mass carried rigidly, fem::StructureCase::added_mass) on the
+// EB beam with the cavity centre over the tip node (no setback): a tip mass M = cavity + fill
+// with rotary inertia J + M e^2 about the node (fem/tip_body.h). The response peak, located by a
+// parabola through three steady points 0.1 % apart, must sit at the displacement resonance
+// f1 sqrt(1 - 2 zeta^2) of the frequency equation's first root. Budget: the 10-element mesh
+// error of f1 (< 1e-6), the parabola's error for a resonance of half-bandwidth zeta f1 sampled
+// at +-zeta/2 (~1e-5 f1, from the curve's asymmetry), and the 1e-3 amplitude error of each point
+// moving the vertex by ~1e-3 x spacing^2 / (peak width)^2 x spacing: 5e-5 relative bounds all.
+TEST(CoupledRun, AddedMassResonanceIsTheTipMassFrequency)
+{
+  auto c           = scene("eb", 10);
+  c.cavity.setback = 0.0;
+  c.added_mass     = 64 * 7900.0 * pi / 6.0 * std::pow(1.59e-3, 3); // the 64-sphere fill
+  const fem::TipBody body = fem::cavity_tip_body(c.beam, c.cavity, c.added_mass);
+  const double       rho_a_l = c.beam.density * c.beam.width * c.beam.thickness * c.beam.length;
+  const double       mu      = body.mass / rho_a_l;
+  const double       j       = (body.rotary_inertia + body.mass * body.height * body.height) /
+                   (rho_a_l * c.beam.length * c.beam.length);
+  const double lambda = test::roots([&](double x) { return test::tip_mass_determinant(x, mu, j); }, 0.5, 3.0, 1).at(0);
+  const double ei     = c.beam.youngs_modulus * c.beam.width * std::pow(c.beam.thickness, 3) / 12.0;
+  const double f1     = lambda * lambda / (2.0 * pi * c.beam.length * c.beam.length) * std::sqrt(ei * c.beam.length / rho_a_l);
+  const double zeta   = c.beam.damping_ratio;
+  const double f_peak = f1 * std::sqrt(1.0 - 2.0 * zeta * zeta);
+
+  const double force = fem::calibrated_tip_force(c.beam, c.cavity);
+  double       a[3];
+  const double step = 1e-3 * f_peak;
+  for (int k = 0; k < 3; ++k)
+  {
+    auto       structure = fem::make_structure(c);
+    auto       setup     = linear_setup(force, f_peak + (k - 1) * step);
+    setup.steady.min_time = 20.0; // at resonance the transient decays as exp(-zeta w t), 2.1 s
+    a[k] = coupling::run_frequency_point(*structure, nullptr, setup).tip_amplitude_m;
+  }
+  const double vertex = f_peak + step * 0.5 * (a[0] - a[2]) / (a[0] - 2.0 * a[1] + a[2]);
+  EXPECT_NEAR(vertex / f_peak, 1.0, 5e-5) << "peak " << vertex << " Hz, tip-mass equation " << f_peak << " Hz";
+}
+
+// One 6.35 mm sphere resting on the cavity floor, driven far below 1 g (0.05 g: the floor
+// never pulls away), rides along as a rigid mass: the coupled run must give the added-mass
+// model's answer. The Hertz contact is a spring whose frequency (~ 1/contact time, 60 kHz) is
+// 1500 x the drive's, so its compliance changes the amplitude by (f/f_c)^2 ~ 4e-7; what is left
+// is the detector's 1e-3 tolerance, hence 2e-3 relative (two independent runs) off resonance.
+TEST(CoupledRun, RestingSphereActsAsAddedMass)
+{
+  const double d = 6.35e-3, f = 36.0, force = 2e-4;
+  auto         c = scene("lumped", 10);
+  auto         coupled_structure = fem::make_structure(c);
+  auto         sphere            = resting_sphere(*coupled_structure, d, 0.5e-6);
+  const double m_sphere          = sphere->particles().mass(0);
+
+  auto setup   = linear_setup(force, f);
+  setup.settle = 0.02; // the sphere, placed touching the floor, settles into its static overlap
+  const auto coupled = coupling::run_frequency_point(*coupled_structure, sphere.get(), setup);
+
+  c.added_mass  = m_sphere;
+  auto rigid    = fem::make_structure(c);
+  const auto r  = coupling::run_frequency_point(*rigid, nullptr, linear_setup(force, f));
+  const double g_level = r.tip_amplitude_m * std::pow(2.0 * pi * f, 2) / 9.81;
+  ASSERT_LT(g_level, 0.1) << "the drive must stay well below 1 g";
+  EXPECT_NEAR(coupled.tip_amplitude_m / r.tip_amplitude_m, 1.0, 2e-3);
+  EXPECT_NEAR(coupled.tip_phase_rad, r.tip_phase_rad, 2e-3);
+}
+
+// A fill of 64 x 1.59 mm spheres bouncing at the 400mV level near resonance: (1) the impulse of
+// the particles' force on the cavity equals minus their change of momentum plus the impulse of
+// their weight (velocity Verlet updates momentum exactly by the forces it applies, so only
+// rounding remains: 1e-9 of the weight's impulse); (2) the energy ledger closes: residual below
+// 1e-3 of the energy dissipated (issue 6), with one DEM step per structure step.
+TEST(CoupledRun, BouncingFillConservesMomentumAndEnergy)
+{
+  auto c     = scene("lumped", 10);
+  auto s     = fem::make_structure(c);
+  const double force = fem::level_tip_force("400mV", 0.0, fem::calibrated_tip_force(c.beam, c.cavity));
+
+  dem::ParticlesParameters pp;
+  pp.count    = 64;
+  pp.diameter = 1.59e-3;
+  dem::StepperSetup setup;
+  setup.motion = s->attachment_motion();
+  dem::Particles fill = dem::random_fill(pp, setup.material, setup.inside_size);
+  for (auto& x : fill.position_world)
+    x = setup.motion.rotation_world * x + setup.motion.position_world;
+  auto dem = dem::make_stepper(std::move(fill), setup);
+  for (int k = 0; k < 20000; ++k) // 10 ms of settling at rest
+    dem->step(setup.motion);
+
+  const auto momentum = [&] {
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    const auto&     q = dem->particles();
+    for (std::uint32_t i = 0; i < q.size(); ++i)
+      p += q.mass(i) * q.velocity_world[i];
+    return p;
+  };
+  double total_mass = 0.0;
+  for (std::uint32_t i = 0; i < dem->particles().size(); ++i)
+    total_mass += dem->particles().mass(i);
+
+  const Eigen::Vector3d p0 = momentum();
+  const Eigen::Vector3d f0 = dem->wrench().force_world;
+  s->set_drive(fem::HarmonicDrive{force, 37.5});
+  coupling::CoupledStepper coupled(*s, dem.get(), setup.dt, 0);
+  ASSERT_EQ(coupled.substeps(), 1u);
+  const int n = 400000; // 0.2 s, 7.5 cycles: the fill is lifted off the floor
+  for (int k = 0; k < n; ++k)
+    coupled.step();
+  const double          t      = coupled.time();
+  const Eigen::Vector3d weight = total_mass * Eigen::Vector3d(0.0, 0.0, -9.81) * t;
+  // Newton: dp = (force of the walls) + weight, and the walls' force is minus the impulse on the
+  // cavity. Velocity Verlet's trapezoid sum dt (F_0/2 + F_1 + ... + F_n/2) differs from the
+  // impulse dt (F_1 + ... + F_n) by the end terms dt/2 (F_0 - F_n).
+  const Eigen::Vector3d ends    = 0.5 * setup.dt * (dem->wrench().force_world - f0);
+  const Eigen::Vector3d balance = (momentum() - p0) - (-coupled.impulse() + ends + weight);
+  EXPECT_LT(balance.norm(), 1e-9 * weight.norm()) << balance.transpose();
+
+  const coupling::CoupledEnergies e = coupled.energies();
+  ASSERT_GT(e.dissipated_normal + e.dissipated_friction_pp + e.dissipated_friction_pw, 0.0);
+  EXPECT_LT(std::abs(e.residual()), 1e-3 * e.dissipated()) << "residual " << e.residual() << " J of " << e.dissipated();
+}
