@@ -160,7 +160,7 @@ namespace pdamp
       prm.leave_subsection();
 
       prm.enter_subsection("sweep");
-      prm.add_parameter("frequencies", c.sweep.frequencies, "Frequencies [Hz]: `f1, f2, ...` or `start:stop:step`",
+      prm.add_parameter("frequencies", c.sweep.frequencies, "Frequencies [Hz]: comma-separated frequencies or `start:stop:step` ranges",
                         Patterns::Anything());
       prm.add_parameter("mode", c.sweep.mode,
                         "fresh: new start per point (paper); up/down/both: continue from the previous point",

@@ -50,34 +50,36 @@ namespace pdamp::coupling
       while (end != nullptr && (*end == ' ' || *end == '\t'))
         ++end;
       if (token.empty() || end == token.c_str() || *end != '\0' || !std::isfinite(value) || !(value > 0.0))
-        reject_parameter("sweep/frequencies", list, "must be positive numbers `f1, f2, ...` or `start:stop:step`");
+        reject_parameter("sweep/frequencies", list, "must be positive numbers and `start:stop:step` ranges, comma-separated");
       return value;
     }
   } // namespace
 
   std::vector<double> SweepParameters::frequency_list() const
   {
+    // A comma-separated list whose items are frequencies or start:stop:step ranges, so that a
+    // grid can be refined around a sharp resonance ("34:37:0.5, 37.9:38.2:0.02, 38.5:42:0.5").
     std::vector<double> list;
-    if (frequencies.find(':') != std::string::npos)
+    std::istringstream  items(frequencies);
+    for (std::string item; std::getline(items, item, ',');)
     {
+      if (item.find(':') == std::string::npos)
+      {
+        list.push_back(parse_frequency(item, frequencies));
+        continue;
+      }
       std::vector<double> parts;
-      std::istringstream  in(frequencies);
+      std::istringstream  in(item);
       for (std::string token; std::getline(in, token, ':');)
         parts.push_back(parse_frequency(token, frequencies));
       if (parts.size() != 3 || parts[1] < parts[0])
         reject_parameter("sweep/frequencies", frequencies, "range must be start:stop:step with stop >= start");
       // Points are start + k step; the half-step slack keeps `stop` in despite rounding.
       const double n = std::floor((parts[1] - parts[0]) / parts[2] + 0.5 + 1e-9);
-      if (n > 1e5)
+      if (n + static_cast<double>(list.size()) > 1e5)
         reject_parameter("sweep/frequencies", frequencies, "more than 100000 points");
       for (double k = 0; k <= n; ++k)
         list.push_back(parts[0] + k * parts[2]);
-    }
-    else
-    {
-      std::istringstream in(frequencies);
-      for (std::string token; std::getline(in, token, ',');)
-        list.push_back(parse_frequency(token, frequencies));
     }
     if (list.empty())
       reject_parameter("sweep/frequencies", frequencies, "is empty");

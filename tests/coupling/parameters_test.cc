@@ -23,9 +23,20 @@ TEST(SweepParameters, ListParsed)
   EXPECT_EQ(s.frequency_list(), (std::vector<double>{36.0, 37.5, 39.0}));
 }
 
+TEST(SweepParameters, RangesAndFrequenciesMix)
+{
+  SweepParameters s;
+  s.frequencies = "34:35:0.5, 37.9:38:0.05,40";
+  const auto f  = s.frequency_list();
+  ASSERT_EQ(f.size(), 7u);
+  const double expected[7] = {34.0, 34.5, 35.0, 37.9, 37.95, 38.0, 40.0};
+  for (std::size_t k = 0; k < 7; ++k)
+    EXPECT_NEAR(f[k], expected[k], 1e-12) << k; // k*step in double, exact to rounding
+}
+
 TEST(SweepParameters, MalformedListsRejected)
 {
-  for (const char* bad : {"", "36,,37", "36:30:1", "30:40", "30:40:0", "abc", "36,-1", "1:2:3:4"})
+  for (const char* bad : {"", "36,,37", "36:30:1", "30:40", "30:40:0", "abc", "36,-1", "1:2:3:4", "30:31:1,,32", "30:31:-1"})
   {
     SweepParameters s;
     s.frequencies = bad;

@@ -1,0 +1,116 @@
+#!/usr/bin/python3
+"""Run the Olson (2003) validation set and write the paper's Figs. 4-7 and a table.
+
+    scripts/validate_olson2003.py [--models lumped,eb-modal] [--reduced] [--ranks N] [--out DIR]
+
+Each of the ten shipped cases of apps/cases/olson2003/ (undamped, added mass, 1 x 6.35 mm,
+64 x 1.59 mm, 512 x 0.79 mm, at 200mV and 400mV) is swept with `pdamp sweep` on each model;
+results go to DIR/<model>/<case>.h5, figures to DIR/fig4..fig7_<model>.png (tip displacement
+against frequency, as the paper's figures) and the table to DIR/table.md: resonant frequency
+and peak amplitude of every curve (largest point refined by a parabola), attenuation against
+the undamped peak of the same level and model, points, simulated time per point and wall time.
+
+--reduced keeps the case files' physics but samples fewer frequencies and shorter runs for the
+particle cases (see REDUCED below) so that the whole set fits in about an hour on 2 cores; the
+README's main job runs a smaller cut of it. --ranks N runs each sweep under mpirun -np N.
+"""
+import argparse
+import os
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(ROOT, "apps"))
+import plot_sweep  # noqa: E402
+
+CASES = ["undamped", "added_mass", "one_sphere", "spheres64", "spheres512"]
+LABELS = {"undamped": "undamped", "added_mass": "added mass", "one_sphere": "1 x 6.35 mm",
+          "spheres64": "64 x 1.59 mm", "spheres512": "512 x 0.79 mm"}
+# The paper's figures: 4 and 6 compare the undamped, added-mass and one-sphere beams; 5 and 7
+# the three dampers.
+FIGURES = {"fig4": ("200mV", ["undamped", "added_mass", "one_sphere"]),
+           "fig5": ("200mV", ["one_sphere", "spheres64", "spheres512"]),
+           "fig6": ("400mV", ["undamped", "added_mass", "one_sphere"]),
+           "fig7": ("400mV", ["one_sphere", "spheres64", "spheres512"])}
+# --reduced: frequency grid and time/min, time/max [s] per case (the structure-only cases keep
+# the case file's settings: they cost well under a second a point).
+REDUCED = {"one_sphere": ("34:42:1", 2.0, 6.0),
+           "spheres64": ("35:41:1", 2.0, 4.0),
+           "spheres512": ("35:41:2", 1.5, 2.0)}
+
+
+def sweep(pdamp, case_file, model, output, extra, ranks):
+    cmd = [pdamp, "sweep", case_file, "--quiet", "--set", f"structure/model={model}", "-o", output] + extra
+    if ranks > 1:
+        cmd = ["mpirun", "-np", str(ranks)] + cmd
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    start = time.time()
+    subprocess.run(cmd, check=True, env=env, stdout=subprocess.DEVNULL)
+    return time.time() - start, " ".join(cmd)
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--models", default="lumped,eb-modal", help="comma-separated structure models")
+    parser.add_argument("--reduced", action="store_true", help="fewer points and shorter runs (see --help)")
+    parser.add_argument("--ranks", type=int, default=1, help="MPI ranks per sweep")
+    parser.add_argument("--cases", default=",".join(CASES), help="comma-separated subset of the cases")
+    parser.add_argument("--out", default=os.path.join(ROOT, "docs", "olson2003"))
+    parser.add_argument("--pdamp", default=os.path.join(ROOT, "build", "apps", "pdamp"))
+    args = parser.parse_args(argv)
+    models = [m for m in args.models.split(",") if m]
+    cases = [c for c in args.cases.split(",") if c]
+    for c in cases:
+        if c not in CASES:
+            print(f"validate_olson2003.py: error: --cases {c}: not one of {', '.join(CASES)}", file=sys.stderr)
+            return 2
+    os.makedirs(args.out, exist_ok=True)
+
+    rows, commands, total = [], [], time.time()
+    for model in models:
+        os.makedirs(os.path.join(args.out, model), exist_ok=True)
+        for level in ("200mV", "400mV"):
+            for case in cases:
+                name = f"{case}_{level}"
+                extra = []
+                if args.reduced and case in REDUCED:
+                    grid, tmin, tmax = REDUCED[case]
+                    extra = ["--set", f"sweep/frequencies={grid}", "--set", f"time/min={tmin}",
+                             "--set", f"time/max={tmax}"]
+                output = os.path.join(args.out, model, name + ".h5")
+                wall, cmd = sweep(args.pdamp, os.path.join(ROOT, "apps", "cases", "olson2003", name + ".prm"),
+                                  model, output, extra, args.ranks)
+                commands.append(cmd)
+                print(f"{model:9s} {name:18s} {wall:8.1f} s", flush=True)
+                data = plot_sweep.read_sweep(output)
+                for suffix, f, a, conv, _ in plot_sweep.curves(data):
+                    fp, ap = plot_sweep.peak(f, a)
+                    rows.append(dict(model=model, level=level, case=case, curve=LABELS[case] + suffix, f=fp, a=ap,
+                                     n=len(f), conv=int(conv.sum()), sim=float(data["simulated_time"].mean()),
+                                     wall=wall))
+        for fig, (level, members) in FIGURES.items():
+            entries = [(os.path.join(args.out, model, f"{c}_{level}.h5"), LABELS[c]) for c in members if c in cases]
+            if entries:
+                plot_sweep.plot(entries, os.path.join(args.out, f"{fig}_{model}.png"),
+                                f"Olson (2003) {fig.replace('fig', 'Fig. ')} ({level}), pdamp {model}")
+
+    with open(os.path.join(args.out, "table.md"), "w") as t:
+        t.write("| model | level | curve | resonance [Hz] | peak [mm] | attenuation vs undamped | points (steady) "
+                "| simulated s/point | wall s (sweep) |\n|---|---|---|---|---|---|---|---|---|\n")
+        for r in rows:
+            ref = [u for u in rows if u["model"] == r["model"] and u["level"] == r["level"] and u["case"] == "undamped"]
+            att = f"{ref[0]['a'] / r['a']:.2f} x ({20 * __import__('math').log10(ref[0]['a'] / r['a']):.1f} dB)" if ref else "-"
+            t.write(f"| {r['model']} | {r['level']} | {r['curve']} | {r['f']:.2f} | {1e3 * r['a']:.4f} | {att} | "
+                    f"{r['n']} ({r['conv']}) | {r['sim']:.2f} | {r['wall']:.0f} |\n")
+        t.write(f"\nTotal wall time {time.time() - total:.0f} s on {os.cpu_count()} cores.\n\nCommands:\n\n")
+        for c in commands:
+            t.write(f"    {c}\n")
+    print(open(os.path.join(args.out, "table.md")).read())
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
