@@ -18,6 +18,7 @@ add_library(pdamp_app STATIC
   command_params.cc
   command_run.cc
   command_shake.cc
+  command_studies.cc
   command_sweep.cc
   coupled_case.cc
   fill.cc

@@ -28,6 +28,9 @@ namespace pdamp
   /** @brief `pdamp sweep`: stepped-sine sweep over sweep/frequencies, serial or over MPI ranks. */
   void register_sweep_command(CLI::App& app, const std::string& command_line);
 
+  /** @brief `pdamp validate` and `pdamp compare`: the study scripts with this program as their pdamp. */
+  void register_study_commands(CLI::App& app, const std::string& command_line);
+
   /** @brief `pdamp shake`: the fill in the cavity on a prescribed vertical motion. */
   void register_shake_command(CLI::App& app, const std::string& command_line);
 

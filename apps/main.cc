@@ -27,6 +27,7 @@ int main(int argc, char** argv)
   register_modes_command(app, command_line);
   register_run_command(app, command_line);
   register_sweep_command(app, command_line);
+  register_study_commands(app, command_line);
   register_impact_command(app, command_line);
   register_shake_command(app, command_line);
   register_bench_command(app, command_line);

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Run the Olson (2003) validation set and write the paper's Figs. 4-7 and a table.
 
-    scripts/validate_olson2003.py [--models lumped,eb-modal] [--reduced] [--ranks N] [--out DIR]
+    scripts/validate_olson2003.py [--models lumped,eb-modal] [--profile full|reduced|quick]
+                                  [--levels 200mV,400mV] [--cases ...] [--ranks N] [--out DIR]
 
 Each of the ten shipped cases of apps/cases/olson2003/ (undamped, added mass, 1 x 6.35 mm,
 64 x 1.59 mm, 512 x 0.79 mm, at 200mV and 400mV) is swept with `pdamp sweep` on each model;
@@ -10,20 +11,22 @@ against frequency, as the paper's figures) and the table to DIR/table.md: resona
 and peak amplitude of every curve (largest point refined by a parabola), attenuation against
 the undamped peak of the same level and model, points, simulated time per point and wall time.
 
---reduced keeps the case files' physics but samples fewer frequencies and shorter runs for the
-particle cases (see REDUCED below) so that the whole set fits in about an hour on 2 cores; the
-README's main job runs a smaller cut of it. --ranks N runs each sweep under mpirun -np N.
+--profile reduced keeps the case files' physics but samples fewer frequencies and shorter runs
+for the particle cases (PROFILES below) so that the whole set fits in about an hour on 2 cores;
+--profile quick is the README's main job (a few minutes: lumped, 200mV, no 512 fill). --profile
+full runs the case files as they are. --ranks N runs each sweep under mpirun -np N.
 """
 import argparse
 import os
-import subprocess
 import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "apps"))
+sys.path.insert(0, HERE)
 import plot_sweep  # noqa: E402
+from sweep_runner import run_sweep  # noqa: E402
 
 CASES = ["undamped", "added_mass", "one_sphere", "spheres64", "spheres512"]
 LABELS = {"undamped": "undamped", "added_mass": "added mass", "one_sphere": "1 x 6.35 mm",
@@ -34,28 +37,22 @@ FIGURES = {"fig4": ("200mV", ["undamped", "added_mass", "one_sphere"]),
            "fig5": ("200mV", ["one_sphere", "spheres64", "spheres512"]),
            "fig6": ("400mV", ["undamped", "added_mass", "one_sphere"]),
            "fig7": ("400mV", ["one_sphere", "spheres64", "spheres512"])}
-# --reduced: frequency grid and time/min, time/max [s] per case (the structure-only cases keep
-# the case file's settings: they cost well under a second a point).
-REDUCED = {"one_sphere": ("34:42:1", 2.0, 6.0),
-           "spheres64": ("35:41:1", 2.0, 4.0),
-           "spheres512": ("35:41:2", 1.5, 2.0)}
-
-
-def sweep(pdamp, case_file, model, output, extra, ranks):
-    cmd = [pdamp, "sweep", case_file, "--quiet", "--set", f"structure/model={model}", "-o", output] + extra
-    if ranks > 1:
-        cmd = ["mpirun", "-np", str(ranks)] + cmd
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
-    start = time.time()
-    subprocess.run(cmd, check=True, env=env, stdout=subprocess.DEVNULL)
-    return time.time() - start, " ".join(cmd)
+# Frequency grid and time/min, time/max [s] per particle case and profile (the structure-only
+# cases keep the case file's settings: they cost well under a second a point).
+PROFILES = {"full": {},
+            "reduced": {"one_sphere": ("34:42:1", 2.0, 6.0),
+                        "spheres64": ("35:41:1", 2.0, 4.0),
+                        "spheres512": ("35:41:2", 1.5, 2.0)},
+            "quick": {"one_sphere": ("34:42:1", 2.0, 4.0),
+                      "spheres64": ("35:41:2", 1.5, 2.5),
+                      "spheres512": ("35:41:3", 1.0, 1.5)}}
 
 
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--models", default="lumped,eb-modal", help="comma-separated structure models")
-    parser.add_argument("--reduced", action="store_true", help="fewer points and shorter runs (see --help)")
+    parser.add_argument("--profile", default="reduced", choices=sorted(PROFILES), help="points and run lengths")
+    parser.add_argument("--levels", default="200mV,400mV", help="comma-separated drive levels")
     parser.add_argument("--ranks", type=int, default=1, help="MPI ranks per sweep")
     parser.add_argument("--cases", default=",".join(CASES), help="comma-separated subset of the cases")
     parser.add_argument("--out", default=os.path.join(ROOT, "docs", "olson2003"))
@@ -63,6 +60,11 @@ def main(argv):
     args = parser.parse_args(argv)
     models = [m for m in args.models.split(",") if m]
     cases = [c for c in args.cases.split(",") if c]
+    levels = [v for v in args.levels.split(",") if v]
+    for v in levels:
+        if v not in ("200mV", "400mV"):
+            print(f"validate_olson2003.py: error: --levels {v}: not 200mV or 400mV", file=sys.stderr)
+            return 2
     for c in cases:
         if c not in CASES:
             print(f"validate_olson2003.py: error: --cases {c}: not one of {', '.join(CASES)}", file=sys.stderr)
@@ -72,17 +74,16 @@ def main(argv):
     rows, commands, total = [], [], time.time()
     for model in models:
         os.makedirs(os.path.join(args.out, model), exist_ok=True)
-        for level in ("200mV", "400mV"):
+        for level in levels:
             for case in cases:
                 name = f"{case}_{level}"
-                extra = []
-                if args.reduced and case in REDUCED:
-                    grid, tmin, tmax = REDUCED[case]
-                    extra = ["--set", f"sweep/frequencies={grid}", "--set", f"time/min={tmin}",
-                             "--set", f"time/max={tmax}"]
+                settings = [f"structure/model={model}"]
+                if case in PROFILES[args.profile]:
+                    grid, tmin, tmax = PROFILES[args.profile][case]
+                    settings += [f"sweep/frequencies={grid}", f"time/min={tmin}", f"time/max={tmax}"]
                 output = os.path.join(args.out, model, name + ".h5")
-                wall, cmd = sweep(args.pdamp, os.path.join(ROOT, "apps", "cases", "olson2003", name + ".prm"),
-                                  model, output, extra, args.ranks)
+                wall, cmd = run_sweep(args.pdamp, os.path.join(ROOT, "apps", "cases", "olson2003", name + ".prm"),
+                                      output, settings, args.ranks)
                 commands.append(cmd)
                 print(f"{model:9s} {name:18s} {wall:8.1f} s", flush=True)
                 data = plot_sweep.read_sweep(output)
@@ -93,7 +94,7 @@ def main(argv):
                                      wall=wall))
         for fig, (level, members) in FIGURES.items():
             entries = [(os.path.join(args.out, model, f"{c}_{level}.h5"), LABELS[c]) for c in members if c in cases]
-            if entries:
+            if entries and level in levels:
                 plot_sweep.plot(entries, os.path.join(args.out, f"{fig}_{model}.png"),
                                 f"Olson (2003) {fig.replace('fig', 'Fig. ')} ({level}), pdamp {model}")
 
@@ -105,7 +106,8 @@ def main(argv):
             att = f"{ref[0]['a'] / r['a']:.2f} x ({20 * __import__('math').log10(ref[0]['a'] / r['a']):.1f} dB)" if ref else "-"
             t.write(f"| {r['model']} | {r['level']} | {r['curve']} | {r['f']:.2f} | {1e3 * r['a']:.4f} | {att} | "
                     f"{r['n']} ({r['conv']}) | {r['sim']:.2f} | {r['wall']:.0f} |\n")
-        t.write(f"\nTotal wall time {time.time() - total:.0f} s on {os.cpu_count()} cores.\n\nCommands:\n\n")
+        t.write(f"\nProfile `{args.profile}`, {args.ranks} rank(s). Total wall time {time.time() - total:.0f} s on "
+                f"{os.cpu_count()} cores.\n\nCommands:\n\n")
         for c in commands:
             t.write(f"    {c}\n")
     print(open(os.path.join(args.out, "table.md")).read())

@@ -1,0 +1,67 @@
+// `pdamp validate olson2003` and `pdamp compare CASE.prm`: the study scripts of scripts/ run with
+// this program as their pdamp. The studies are sequences of sweeps plus figures and tables,
+// which matplotlib draws; so they are Python (scripts/validate_olson2003.py,
+// scripts/compare_models.py) and these subcommands hand over to them with every further
+// argument (`pdamp validate olson2003 --help` lists them).
+#include "apps/commands.h"
+#include "apps/parameter_file.h"
+
+#include <CLI/CLI.hpp>
+
+#include <limits.h>
+#include <unistd.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pdamp
+{
+  namespace
+  {
+    std::string own_path()
+    {
+      char       buffer[PATH_MAX];
+      const auto n = readlink("/proc/self/exe", buffer, sizeof buffer - 1);
+      if (n <= 0)
+        return "pdamp";
+      buffer[n] = '\0';
+      return buffer;
+    }
+
+    [[noreturn]] void hand_over(const std::string& script, std::vector<std::string> args)
+    {
+      const std::string path = std::string(PDAMP_SOURCE_DIR) + "/scripts/" + script;
+      if (access(path.c_str(), R_OK) != 0)
+        throw UsageError(script + ": not found beside the sources this pdamp was built from (" + path + ")");
+      args.insert(args.begin(), {"/usr/bin/python3", path, "--pdamp", own_path()});
+      std::vector<char*> argv;
+      for (auto& a : args)
+        argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(argv[0], argv.data());
+      throw UsageError("cannot start /usr/bin/python3 for " + script);
+    }
+  } // namespace
+
+  void register_study_commands(CLI::App& app, const std::string& /*command_line*/)
+  {
+    auto* validate = app.add_subcommand(
+      "validate", "Run a validation set: `olson2003` sweeps the paper's cases and writes Figs. 4-7 and a table");
+    auto suite = std::make_shared<std::string>();
+    validate->add_option("SUITE", *suite, "Validation set (olson2003)")->required();
+    validate->allow_extras();
+    validate->prefix_command(); // everything after SUITE goes to the script untouched
+    validate->callback([validate, suite] {
+      if (*suite != "olson2003")
+        throw UsageError("SUITE = " + *suite + ": the validation sets are: olson2003");
+      hand_over("validate_olson2003.py", validate->remaining());
+    });
+
+    auto* compare = app.add_subcommand(
+      "compare", "The same case on several structure models (lumped, eb, solid-modal), overlaid, with a table");
+    compare->allow_extras();
+    compare->prefix_command();
+    compare->callback([compare] { hand_over("compare_models.py", compare->remaining()); });
+  }
+} // namespace pdamp
