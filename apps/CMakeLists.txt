@@ -1,5 +1,6 @@
 # apps: the pdamp program. deal.II is compiled in few translation units (parameter_file.cc,
 # results_file.cc, mpi_session.cc; ~13 s each): everything else includes only our plain headers.
+# The solid models come from pd::fem_solid (fem/solid/), whose headers are deal.II-free too.
 
 # build_info.cc is rewritten on every build with the current git commit and dirty flag.
 set(PDAMP_BUILD_INFO ${CMAKE_CURRENT_BINARY_DIR}/build_info.cc)
@@ -12,6 +13,7 @@ add_custom_target(pdamp_build_info
 
 add_library(pdamp_app STATIC
   case_parameters.cc
+  case_structure.cc
   command_bench.cc
   command_impact.cc
   command_modes.cc
@@ -33,7 +35,7 @@ add_library(pdamp_app STATIC
 )
 add_dependencies(pdamp_app pdamp_build_info)
 target_include_directories(pdamp_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pdamp_app PUBLIC pd::coupling PRIVATE pdamp_dealii pdamp_warnings)
+target_link_libraries(pdamp_app PUBLIC pd::coupling pd::fem_solid PRIVATE pdamp_dealii pdamp_warnings)
 # The shipped start files and LAMMPS deck of `pdamp bench`, found beside the sources it was built from.
 target_compile_definitions(pdamp_app PRIVATE PDAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -1,13 +1,18 @@
-// `pdamp modes`: modal analysis of the structure model (fem/structure_factory.h).
+// `pdamp modes`: modal analysis of the structure model (apps/case_structure.h): the Eigen models
+// with their shapes at the beam nodes, the solid with each mode's class and its shapes on the mesh.
+#include "apps/case_structure.h"
 #include "apps/commands.h"
 #include "apps/run_context.h"
 #include "apps/structure_case.h"
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace pdamp
 {
@@ -25,6 +30,95 @@ namespace pdamp
           out.push_back(m(i, j));
       return out;
     }
+
+    /// FILE.h5 -> FILE_shapes (the stem of the mode-shape files of a solid).
+    std::string shapes_stem(const std::string& results_path)
+    {
+      const std::string ext = ".h5";
+      const bool        h5  = results_path.size() > ext.size() &&
+                      results_path.compare(results_path.size() - ext.size(), ext.size(), ext) == 0;
+      return (h5 ? results_path.substr(0, results_path.size() - ext.size()) : results_path) + "_shapes";
+    }
+
+    std::string file_name(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
+
+    std::vector<std::string> class_labels(const fem::SolidModesReport& s)
+    {
+      std::vector<std::string> labels;
+      for (const auto& c : s.classes)
+        labels.push_back(c.label());
+      return labels;
+    }
+
+    std::vector<double> numbers(const std::vector<unsigned int>& v) { return {v.begin(), v.end()}; }
+
+    void print_solid(const fem::SolidModesReport& s)
+    {
+      const Eigen::VectorXd f  = s.modes.frequencies_hz();
+      const Eigen::VectorXd mm = s.modes.modal_masses();
+      const Eigen::VectorXd me = s.modes.effective_masses();
+      std::cout << "modes of " << s.model << ": Q" << s.mesh.degree << " " << s.mesh.source << " mesh, refinement "
+                << s.mesh.refinement << ", " << s.mesh.n_cells << " cells, " << s.mesh.n_unknowns
+                << " unknowns; SLEPc " << s.solve_seconds << " s (" << s.mass << " mass)\n"
+                << "  stable explicit step " << s.stable_step << " s";
+      if (s.model == "solid-modal")
+        std::cout << " (2/omega_K; the full mesh's: " << s.explicit_stable_step << " s)";
+      std::cout << "\n  mode   frequency [Hz]   class                 modal mass [kg]   effective mass z [kg]\n";
+      // Lateral and torsion modes leave the cavity centre's z at rest (symmetry): their modal
+      // mass 1/phi_z^2 is then 1/rounding^2, shown as "-".
+      const double phi_max = s.modes.attachment.row(2).cwiseAbs().maxCoeff();
+      bool         any_without_z = false;
+      for (Eigen::Index i = 0; i < f.size(); ++i)
+      {
+        const bool without_z = std::abs(s.modes.attachment(2, i)) < 1e-8 * phi_max;
+        any_without_z        = any_without_z || without_z;
+        char mass[32];
+        if (without_z)
+          std::snprintf(mass, sizeof mass, "%15s", "-");
+        else
+          std::snprintf(mass, sizeof mass, "%15.6e", mm[i]);
+        std::printf("  %4u   %14.6f   %-20s  %s   %21.6e\n", s.mode_numbers[static_cast<std::size_t>(i)], f[i],
+                    s.classes[static_cast<std::size_t>(i)].label().c_str(), mass, me[i]);
+      }
+      if (any_without_z)
+        std::cout << "  -: no z motion at the cavity centre (modal mass 1/phi_z^2 unbounded)\n";
+    }
+
+    void write_beam_shapes(ResultsFile& results, const fem::ModesReport& report)
+    {
+      results.write("nodes/x", to_std(report.node_coordinates), "m");
+      const auto n_nodes = static_cast<std::size_t>(report.node_translation.rows());
+      const auto n_modes = static_cast<std::size_t>(report.node_translation.cols());
+      // Mass-normalised shapes: phi^T M phi = 1, so deflection per sqrt(kg).
+      results.write("modes/shape_translation_z", rows_of(report.node_translation), n_nodes, n_modes,
+                    "m/(kg^0.5 m)");
+      results.write("modes/shape_rotation_y", rows_of(report.node_rotation), n_nodes, n_modes, "rad/(kg^0.5 m)");
+    }
+
+    void write_solid(ResultsFile& results, const fem::SolidModesReport& s, const std::string& shapes)
+    {
+      std::vector<int> order, position;
+      std::string      labels;
+      for (std::size_t i = 0; i < s.classes.size(); ++i)
+      {
+        order.push_back(static_cast<int>(s.classes[i].order));
+        position.push_back(static_cast<int>(s.mode_numbers[i]));
+        labels += (i > 0 ? ";" : "") + s.classes[i].label();
+      }
+      results.write_integers("modes/mode_numbers", position, "1");
+      results.write_integers("modes/class_order", order, "1");
+      results.set_attribute("modes", "classes", labels);
+      results.set_attribute("modes", "mass", s.mass);
+      results.set_attribute("modes", "shapes_xdmf", file_name(shapes) + ".xdmf");
+      results.write_scalar("modes/explicit_stable_step", s.explicit_stable_step, "s");
+      results.write_scalar("modes/solve_time", s.solve_seconds, "s");
+      results.write_scalar("modes/drive_scale", s.drive_scale, "1");
+      results.write_integers("mesh/cells", {static_cast<int>(s.mesh.n_cells)}, "1");
+      results.write_integers("mesh/unknowns", {static_cast<int>(s.mesh.n_unknowns)}, "1");
+      results.write_integers("mesh/degree", {static_cast<int>(s.mesh.degree)}, "1");
+      results.write_integers("mesh/refinement", {static_cast<int>(s.mesh.refinement)}, "1");
+      results.set_attribute("mesh", "source", s.mesh.source);
+    }
   } // namespace
 
   void register_modes_command(CLI::App& app, const std::string& command_line)
@@ -33,49 +127,68 @@ namespace pdamp
     auto  options = std::make_shared<CommonOptions>();
     add_common_options(*command, *options);
     command->callback([options, command_line] {
-      RunContext        run(*options, "modes", command_line);
-      fem::ModesReport  report;
+      RunContext run(*options, "modes", command_line);
+      // -o FILE.h5 of a solid also writes the mode shapes on the mesh beside it (FILE_shapes.h5
+      // + FILE_shapes.xdmf): deal.II's DataOut writes its own file.
+      ResultsFile* results = run.results();
+      const bool   solid   = is_solid_model(run.parameters().structure.model);
+      const std::string shapes = results != nullptr && solid ? shapes_stem(results->path()) : std::string();
+      CaseModes report;
       try
       {
-        report = fem::describe_modes(structure_case(run.parameters()));
+        report = describe_case_modes(run.parameters(), structure_case(run.parameters()), shapes);
       }
       catch (const std::invalid_argument& e)
       {
         throw UsageError(e.what());
       }
-      const auto f  = to_std(report.modes.frequencies_hz());
-      const auto mm = to_std(report.modes.modal_masses());
-      const auto me = to_std(report.modes.effective_masses());
+      const auto f  = to_std(report.modes().frequencies_hz());
+      const auto mm = to_std(report.modes().modal_masses());
+      const auto me = to_std(report.modes().effective_masses());
 
       JsonObject summary;
-      summary.add("model", report.model)
+      summary.add("model", report.model())
         .add("frequencies_hz", f)
         .add("modal_masses_kg", mm)
         .add("effective_masses_kg", me)
-        .add("stable_step_s", report.stable_step);
+        .add("stable_step_s", report.stable_step());
+      if (report.solid)
+      {
+        const fem::SolidModesReport& s = *report.solid;
+        summary.add("classes", class_labels(s))
+          .add("mode_numbers", numbers(s.mode_numbers))
+          .add("mass", s.mass)
+          .add("cells", static_cast<unsigned long long>(s.mesh.n_cells))
+          .add("unknowns", static_cast<unsigned long long>(s.mesh.n_unknowns))
+          .add("assembly_time_s", s.mesh.assembly_seconds)
+          .add("solve_time_s", s.solve_seconds)
+          .add("explicit_stable_step_s", s.explicit_stable_step);
+      }
       run.print_summary(summary);
       if (!run.json() && !run.quiet())
       {
-        std::cout << "modes of " << report.model << " (stable explicit step " << report.stable_step << " s)\n"
-                  << "  mode   frequency [Hz]   modal mass [kg]   effective mass z [kg]\n";
-        for (std::size_t i = 0; i < f.size(); ++i)
-          std::printf("  %4zu   %14.6f   %15.6e   %21.6e\n", i + 1, f[i], mm[i], me[i]);
+        if (report.solid)
+          print_solid(*report.solid);
+        else
+        {
+          std::cout << "modes of " << report.model() << " (stable explicit step " << report.stable_step()
+                    << " s)\n"
+                    << "  mode   frequency [Hz]   modal mass [kg]   effective mass z [kg]\n";
+          for (std::size_t i = 0; i < f.size(); ++i)
+            std::printf("  %4zu   %14.6f   %15.6e   %21.6e\n", i + 1, f[i], mm[i], me[i]);
+        }
       }
-      if (ResultsFile* results = run.results())
+      if (results != nullptr)
       {
         results->write("modes/frequencies", f, "Hz");
         results->write("modes/modal_masses", mm, "kg");
         results->write("modes/effective_masses", me, "kg");
-        results->write_scalar("modes/stable_step", report.stable_step, "s");
-        results->write("nodes/x", to_std(report.node_coordinates), "m");
-        const auto n_nodes = static_cast<std::size_t>(report.node_translation.rows());
-        const auto n_modes = static_cast<std::size_t>(report.node_translation.cols());
-        // Mass-normalised shapes: phi^T M phi = 1, so deflection per sqrt(kg).
-        results->write("modes/shape_translation_z", rows_of(report.node_translation), n_nodes, n_modes,
-                       "m/(kg^0.5 m)");
-        results->write("modes/shape_rotation_y", rows_of(report.node_rotation), n_nodes, n_modes,
-                       "rad/(kg^0.5 m)");
-        results->set_attribute("modes", "model", report.model);
+        results->write_scalar("modes/stable_step", report.stable_step(), "s");
+        results->set_attribute("modes", "model", report.model());
+        if (report.solid)
+          write_solid(*results, *report.solid, shapes);
+        else
+          write_beam_shapes(*results, *report.beam);
       }
     });
   }

@@ -1,5 +1,6 @@
 #include "apps/coupled_case.h"
 
+#include "apps/case_structure.h"
 #include "apps/fill.h"
 #include "apps/run_context.h"
 #include "apps/structure_case.h"
@@ -18,7 +19,7 @@ namespace pdamp
       fem::StructureCase c = structure_case(p);
       if (p.particles.rigid)
         c.added_mass = fill_mass(p);
-      structure_ = fem::make_structure(c);
+      structure_ = make_case_structure(p, c);
     }
     catch (const std::invalid_argument& e)
     {

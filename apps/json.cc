@@ -78,5 +78,13 @@ namespace pdamp
     return add_raw(key, list + "]");
   }
 
+  JsonObject& JsonObject::add(const std::string& key, const std::vector<std::string>& values)
+  {
+    std::string list = "[";
+    for (std::size_t i = 0; i < values.size(); ++i)
+      list += (i > 0 ? "," : "") + quote(values[i]);
+    return add_raw(key, list + "]");
+  }
+
   std::string JsonObject::str() const { return "{" + body_ + "}"; }
 } // namespace pdamp

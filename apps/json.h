@@ -22,6 +22,7 @@ namespace pdamp
     JsonObject& add(const std::string& key, const std::string& value);
     JsonObject& add(const std::string& key, const char* value);
     JsonObject& add(const std::string& key, const std::vector<double>& values);
+    JsonObject& add(const std::string& key, const std::vector<std::string>& values);
     JsonObject& add(const std::string& key, const JsonObject& value);
 
     /** @brief The object as compact JSON text. */

@@ -1,9 +1,11 @@
-# The program as a user runs it (cli_test) and its results files (read back through deal.II).
+# The program as a user runs it (cli_test) and its results files (read back through deal.II; the
+# solid's mode-shape files through /usr/bin/python3 with h5py, check_modes_files.py).
 set(PDAMP_TEST_SCRATCH ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 file(MAKE_DIRECTORY ${PDAMP_TEST_SCRATCH})
 
 pdamp_add_test(test_apps
-  SOURCES cli_test.cc dem_cli_test.cc progress_test.cc results_file_test.cc structure_cli_test.cc
+  SOURCES cli_test.cc dem_cli_test.cc progress_test.cc results_file_test.cc solid_cli_test.cc
+          structure_cli_test.cc
   LIBS pdamp_app pdamp_dealii)
 target_compile_definitions(test_apps PRIVATE
   PDAMP_BINARY="$<TARGET_FILE:pdamp>"
