@@ -112,6 +112,11 @@ namespace pdamp
                         "eb-modal, solid (deal.II 3D), solid-modal",
                         Patterns::Selection("lumped|eb|eb-modal|solid|solid-modal"));
       prm.add_parameter("modes", s.modes, "Modes K kept by the modal models [-]", Patterns::Integer(1, 1000));
+      prm.add_parameter("mode_selection", s.mode_selection,
+                        "Which K modes solid-modal keeps: first (the lowest K of any class: vertical, lateral, "
+                        "torsion, ...) or vertical-bending (the lowest K vertical-bending modes); the beam models "
+                        "have vertical bending only",
+                        Patterns::Selection("first|vertical-bending"));
       prm.leave_subsection();
 
       prm.enter_subsection("solid");

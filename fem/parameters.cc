@@ -45,6 +45,8 @@ namespace pdamp::fem
       reject_parameter("structure/model", model, "must be lumped, eb, eb-modal, solid or solid-modal");
     if (modes < 1)
       reject_parameter("structure/modes", modes, "must be at least 1");
+    if (mode_selection != "first" && mode_selection != "vertical-bending")
+      reject_parameter("structure/mode_selection", mode_selection, "must be first or vertical-bending");
   }
 
   void SolidParameters::validate() const

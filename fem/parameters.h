@@ -45,6 +45,10 @@ namespace pdamp::fem
   {
     std::string  model = "lumped"; ///< `lumped`, `eb`, `eb-modal`, `solid`, `solid-modal`
     unsigned int modes = 4;        ///< modes kept by the modal models, K [-]
+    /// which K modes `solid-modal` keeps: `first` (the lowest K of any class) or
+    /// `vertical-bending` (the lowest K vertical-bending modes); the beam models have only
+    /// vertical bending, where the two are the same (pdamp's addition)
+    std::string mode_selection = "first";
 
     void validate() const;
   };

@@ -125,3 +125,23 @@ TEST(SolidRunCommand, FullSolidStepAboveStableStepRefused)
   EXPECT_EQ(r.err.rfind("pdamp: error: time/dt = 1e-06", 0), 0u) << r.err;
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
 }
+
+// structure/mode_selection = vertical-bending keeps the lowest K vertical-bending modes,
+// skipping lateral bending 1 and torsion 1 (modes 3 and 4 of the spectrum, so the third kept
+// one is mode 5); a misspelt selection is refused naming the entry.
+TEST(SolidModesCommand, VerticalBendingSelection)
+{
+  const auto r = run_pdamp("modes --json --set structure/model=solid-modal --set structure/modes=3"
+                           " --set structure/mode_selection=vertical-bending" + coarse);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"classes\":[\"vertical bending 1\",\"vertical bending 2\",\"vertical bending 3\"]"),
+            std::string::npos)
+    << r.out;
+  EXPECT_NE(r.out.find("\"mode_numbers\":[1,2,5]"), std::string::npos) << r.out;
+
+  const auto bad = run_pdamp("modes --set structure/model=solid-modal --set structure/mode_selection=vertical" + coarse);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("pdamp: error:"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("mode_selection"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("vertical"), std::string::npos) << bad.err;
+}
