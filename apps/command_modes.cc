@@ -162,7 +162,8 @@ namespace pdamp
           .add("unknowns", static_cast<unsigned long long>(s.mesh.n_unknowns))
           .add("assembly_time_s", s.mesh.assembly_seconds)
           .add("solve_time_s", s.solve_seconds)
-          .add("explicit_stable_step_s", s.explicit_stable_step);
+          .add("explicit_stable_step_s", s.explicit_stable_step)
+          .add("power_iterations", static_cast<unsigned long long>(s.power_iterations));
       }
       run.print_summary(summary);
       if (!run.json() && !run.quiet())
