@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -52,11 +53,24 @@ namespace pdamp
 
     std::vector<double> numbers(const std::vector<unsigned int>& v) { return {v.begin(), v.end()}; }
 
+    /// Modal masses at the cavity, 1/phi_z^2. Lateral and torsion modes of the solid leave the
+    /// cavity centre's z at rest (symmetry): phi_z is rounding there and the mass unbounded, so
+    /// it is reported as infinite (JSON null, "-" in the table), never as 1/rounding^2.
+    std::vector<double> cavity_modal_masses(const fem::ModalData& modes)
+    {
+      std::vector<double> mm      = to_std(modes.modal_masses());
+      const double        phi_max = modes.attachment.row(2).cwiseAbs().maxCoeff();
+      for (std::size_t i = 0; i < mm.size(); ++i)
+        if (std::abs(modes.attachment(2, static_cast<Eigen::Index>(i))) < 1e-8 * phi_max)
+          mm[i] = std::numeric_limits<double>::infinity();
+      return mm;
+    }
+
     void print_solid(const fem::SolidModesReport& s)
     {
-      const Eigen::VectorXd f  = s.modes.frequencies_hz();
-      const Eigen::VectorXd mm = s.modes.modal_masses();
-      const Eigen::VectorXd me = s.modes.effective_masses();
+      const Eigen::VectorXd     f  = s.modes.frequencies_hz();
+      const std::vector<double> mm = cavity_modal_masses(s.modes);
+      const Eigen::VectorXd     me = s.modes.effective_masses();
       std::cout << "modes of " << s.model << ": Q" << s.mesh.degree << " " << s.mesh.source << " mesh, refinement "
                 << s.mesh.refinement << ", " << s.mesh.n_cells << " cells, " << s.mesh.n_unknowns
                 << " unknowns; SLEPc " << s.solve_seconds << " s (" << s.mass << " mass)\n"
@@ -64,24 +78,21 @@ namespace pdamp
       if (s.model == "solid-modal")
         std::cout << " (2/omega_K; the full mesh's: " << s.explicit_stable_step << " s)";
       std::cout << "\n  mode   frequency [Hz]   class                 modal mass [kg]   effective mass z [kg]\n";
-      // Lateral and torsion modes leave the cavity centre's z at rest (symmetry): their modal
-      // mass 1/phi_z^2 is then 1/rounding^2, shown as "-".
-      const double phi_max = s.modes.attachment.row(2).cwiseAbs().maxCoeff();
-      bool         any_without_z = false;
-      for (Eigen::Index i = 0; i < f.size(); ++i)
+      bool any_without_z = false;
+      for (std::size_t i = 0; i < mm.size(); ++i)
       {
-        const bool without_z = std::abs(s.modes.attachment(2, i)) < 1e-8 * phi_max;
-        any_without_z        = any_without_z || without_z;
-        char mass[32];
-        if (without_z)
+        const auto j = static_cast<Eigen::Index>(i);
+        char       mass[32];
+        if (std::isinf(mm[i]))
           std::snprintf(mass, sizeof mass, "%15s", "-");
         else
           std::snprintf(mass, sizeof mass, "%15.6e", mm[i]);
-        std::printf("  %4u   %14.6f   %-20s  %s   %21.6e\n", s.mode_numbers[static_cast<std::size_t>(i)], f[i],
-                    s.classes[static_cast<std::size_t>(i)].label().c_str(), mass, me[i]);
+        any_without_z = any_without_z || std::isinf(mm[i]);
+        std::printf("  %4u   %14.6f   %-20s  %s   %21.6e\n", s.mode_numbers[i], f[j], s.classes[i].label().c_str(),
+                    mass, me[j]);
       }
       if (any_without_z)
-        std::cout << "  -: no z motion at the cavity centre (modal mass 1/phi_z^2 unbounded)\n";
+        std::cout << "  -: no z motion at the cavity centre (modal mass unbounded)\n";
     }
 
     void write_beam_shapes(ResultsFile& results, const fem::ModesReport& report)
@@ -143,7 +154,7 @@ namespace pdamp
         throw UsageError(e.what());
       }
       const auto f  = to_std(report.modes().frequencies_hz());
-      const auto mm = to_std(report.modes().modal_masses());
+      const auto mm = cavity_modal_masses(report.modes());
       const auto me = to_std(report.modes().effective_masses());
 
       JsonObject summary;

@@ -4,10 +4,11 @@
 Usage: check_modes_files.py FILE.h5 N_MODES
 
 FILE.h5 (the results file) and FILE_shapes.h5 open with h5py; the results file has the modes with
-units and names the XDMF file; FILE_shapes.xdmf is well-formed XML whose every HDF DataItem names a
+units (modal masses infinite for the modes without cavity z motion) and names the XDMF file; FILE_shapes.xdmf is well-formed XML whose every HDF DataItem names a
 dataset that exists in the file it points at with the dimensions it states; the mesh has its nodes
 and hexahedra and one vector field per mode. Prints `ok` and exits 0, or prints why and exits 1.
 """
+import math
 import os
 import sys
 import xml.etree.ElementTree as ElementTree
@@ -36,6 +37,11 @@ def main():
         labels = modes.attrs["classes"].split(";")
         if len(labels) != n_modes or labels[0] != "vertical bending 1":
             fail("classes attribute " + modes.attrs["classes"])
+        # Modal mass at the cavity: finite for vertical bending, infinite where the mode leaves
+        # the cavity centre's z at rest (lateral bending and torsion, by symmetry).
+        for label, mass in zip(labels, modes["modal_masses"][()]):
+            if label.startswith("vertical bending") != math.isfinite(mass):
+                fail("modal mass %g of %s" % (mass, label))
         xdmf_name = modes.attrs["shapes_xdmf"]
         frequencies = list(modes["frequencies"][()])
 

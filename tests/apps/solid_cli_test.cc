@@ -50,6 +50,10 @@ TEST(SolidModesCommand, FirstVerticalBendingWithinOnePercentOfEulerBernoulli)
   ASSERT_EQ(solid.exit_code, 0) << solid.err;
   EXPECT_NE(solid.out.find("\"model\":\"solid-modal\""), std::string::npos) << solid.out;
   EXPECT_EQ(json_first_string(solid.out, "classes"), "vertical bending 1") << solid.out;
+  // K = 4: vertical bending 1, 2, lateral bending 1, torsion 1; the last two leave the cavity
+  // centre's z at rest, so their modal mass there is unbounded (null, never 1/rounding^2).
+  EXPECT_TRUE(std::regex_search(solid.out, std::regex("\"modal_masses_kg\":\\[[-+0-9.e]+,[-+0-9.e]+,null,null\\]")))
+    << solid.out;
   for (const char* key : {"frequencies_hz", "modal_masses_kg", "effective_masses_kg", "stable_step_s"})
     EXPECT_NE(solid.out.find(std::string("\"") + key + "\":"), std::string::npos) << key;
   const double f_eb = json_number(eb.out, "frequencies_hz");
@@ -62,7 +66,8 @@ TEST(SolidModesCommand, FirstVerticalBendingWithinOnePercentOfEulerBernoulli)
 // -o FILE.h5 writes the results file and the mode shapes on the mesh beside it
 // (FILE_shapes.h5 + FILE_shapes.xdmf); h5py opens both and the XDMF is well-formed and points at
 // datasets that exist with the stated sizes (check_modes_files.py). The text output names the
-// classes; lateral and torsion modes show no modal mass at the cavity (no z motion there).
+// classes; lateral and torsion modes show no modal mass at the cavity (no z motion there: "-"
+// in the table, infinite in the file).
 TEST(SolidModesCommand, WritesModesAndShapesForParaView)
 {
   const std::string dir = scratch_dir("solid_modes_h5");
@@ -72,6 +77,7 @@ TEST(SolidModesCommand, WritesModesAndShapesForParaView)
   EXPECT_NE(r.out.find("lateral bending 1"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("torsion 1"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("51 cells, 2121 unknowns"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("-: no z motion at the cavity centre"), std::string::npos) << r.out;
 
   const std::string check = "/usr/bin/python3 '" PDAMP_SOURCE_DIR "/tests/apps/check_modes_files.py' '" + dir +
                             "/modes.h5' 4 > '" + dir + "/check.txt' 2>&1";
