@@ -59,7 +59,7 @@ namespace pdamp
     });
 
     auto* compare = app.add_subcommand(
-      "compare", "The same case on several structure models (lumped, eb, solid-modal), overlaid, with a table");
+      "compare", "The same case on several structure models (lumped, eb-modal, solid-modal), overlaid, with a table");
     compare->allow_extras();
     compare->prefix_command();
     compare->callback([compare] { hand_over("compare_models.py", compare->remaining()); });

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The same case on several structure models, overlaid: lumped against continuum answers.
 
-    scripts/compare_models.py CASE.prm [--models lumped,eb,solid-modal] [--set S/K=V ...]
+    scripts/compare_models.py CASE.prm [--models lumped,eb-modal,solid-modal] [--set S/K=V ...]
                               [--second-mode] [--ranks N] [--out DIR]
 
 Each model sweeps the case's sweep/frequencies; DIR/compare_<case>.png overlays the curves and
@@ -50,7 +50,7 @@ def compare(args, case, models, settings, tag, title):
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("case", help="case file (.prm)")
-    parser.add_argument("--models", default="lumped,eb,solid-modal", help="comma-separated structure models")
+    parser.add_argument("--models", default="lumped,eb-modal,solid-modal", help="comma-separated structure models")
     parser.add_argument("--set", action="append", default=[], help="override passed to every sweep")
     parser.add_argument("--second-mode", action="store_true", help="also sweep the second bending mode")
     parser.add_argument("--mode2-frequencies", default="234:238.5:0.5, 238.8:239.8:0.1, 240:245:0.5")
