@@ -202,6 +202,15 @@ namespace pdamp::fem
     return e;
   }
 
+  void LinearStructure::node_deflections(Eigen::VectorXd& x, Eigen::VectorXd& w) const
+  {
+    x = system_.node_x;
+    if (system_.node_deflection.size() == 0)
+      w.resize(0);
+    else
+      w = system_.node_deflection * u_;
+  }
+
   std::complex<double> LinearStructure::tip_receptance(const double frequency) const
   {
     // Steady state of M u'' + C u' + K u = b Im(e^{i Omega t}): u = Im(U e^{i Omega t}) with

@@ -45,6 +45,7 @@ namespace pdamp::fem
     double               tip_acceleration() const override;
     StructureEnergies    energies() const override;
     std::complex<double> tip_receptance(double frequency) const override;
+    void                 node_deflections(Eigen::VectorXd& x, Eigen::VectorXd& w) const override;
 
     /**
      * @brief Restart from a given state at t = 0 with the energy ledger zeroed; the initial

@@ -12,9 +12,13 @@ namespace pdamp::fem
         attachment.cols() != n || base_influence.size() != n)
       throw std::invalid_argument("structure system of model '" + model +
                                   "': matrix and vector sizes disagree");
+    if (node_deflection.size() != 0 && (node_deflection.rows() != node_x.size() || node_deflection.cols() != n))
+      throw std::invalid_argument("structure system of model '" + model +
+                                  "': node deflection map has the wrong size");
     if (!mass.allFinite() || !damping.allFinite() || !stiffness.allFinite() ||
         !drive.allFinite() || !attachment.allFinite() || !base_influence.allFinite() ||
-        !attachment_rest_world.allFinite())
+        !attachment_rest_world.allFinite() ||
+        !node_x.allFinite() || !node_deflection.allFinite())
       throw std::invalid_argument("structure system of model '" + model +
                                   "': non-finite entries");
   }

@@ -34,6 +34,13 @@ namespace pdamp::fem
     /** @brief r: the q that a unit rigid z translation of the support gives (effective masses). */
     Eigen::VectorXd base_influence;
     Eigen::Vector3d attachment_rest_world = Eigen::Vector3d::Zero(); ///< inside centre at rest [m]
+    /**
+     * @brief Optional, for pictures of the deformed beam (apps' XDMF): x of the beam's nodes,
+     * root included [m], and the map D (nodes x n) from q to their z deflections, w = D q [m].
+     * Empty for a model without beam nodes.
+     */
+    Eigen::VectorXd node_x;
+    Eigen::MatrixXd node_deflection; ///< D, node_x.size() x n, or empty
 
     /** @brief Number of unknowns n [-]. */
     unsigned int n_unknowns() const { return static_cast<unsigned int>(mass.rows()); }

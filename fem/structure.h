@@ -18,6 +18,8 @@
  */
 #include "dem/rigid_motion.h"
 
+#include <Eigen/Core>
+
 #include <complex>
 #include <string>
 
@@ -123,5 +125,19 @@ namespace pdamp::fem
      * @return H [m/N]
      */
     virtual std::complex<double> tip_receptance(double frequency) const = 0;
+
+    /**
+     * @brief For pictures only (the run's XDMF): the beam's nodes at time(), x along the beam
+     * at rest [m] and z deflection [m] (axial motion neglected, as in the EB model). The lumped
+     * model gives its first-mode shape times its coordinate; the default, for a model without
+     * beam nodes, leaves both empty.
+     * @param[out] x node positions along the beam, root included [m]
+     * @param[out] w their z deflections [m]
+     */
+    virtual void node_deflections(Eigen::VectorXd& x, Eigen::VectorXd& w) const
+    {
+      x.resize(0);
+      w.resize(0);
+    }
   };
 } // namespace pdamp::fem

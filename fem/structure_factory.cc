@@ -37,18 +37,47 @@ namespace pdamp::fem
                          "must not exceed the beam's 2 x beam/elements unknowns");
       return c.structure.modes;
     }
+
+    /// The z deflections of the beam's nodes (root included) per unit of each column of q_map.
+    Eigen::MatrixXd nodal_deflection_map(const BeamModel& m, const Eigen::MatrixXd& q_map)
+    {
+      Eigen::MatrixXd d(m.beam.n_elements() + 1, q_map.cols());
+      for (Eigen::Index j = 0; j < q_map.cols(); ++j)
+      {
+        Eigen::VectorXd w, theta;
+        m.beam.nodal_values(q_map.col(j), w, theta);
+        d.col(j) = w;
+      }
+      return d;
+    }
   } // namespace
 
   LinearSystem build_system(const StructureCase& c)
   {
     refuse_solid(c.structure.model);
     const BeamModel m = case_beam_model(c);
+    LinearSystem    s;
+    Eigen::MatrixXd q_map; // beam unknowns per unit of the system's unknowns
     if (c.structure.model == "eb")
-      return m.system;
-    if (c.structure.model == "eb-modal")
-      return modal_system(m.modal_data(kept_modes(c, m)));
-    // lumped (validate() admits nothing else)
-    return lumped_system(lumped_equivalent(m.modal_data(1)), m.system.attachment_rest_world);
+    {
+      s     = m.system;
+      q_map = Eigen::MatrixXd::Identity(m.beam.n_unknowns(), m.beam.n_unknowns());
+    }
+    else if (c.structure.model == "eb-modal")
+    {
+      const unsigned int k = kept_modes(c, m);
+      s     = modal_system(m.modal_data(k));
+      q_map = m.modes.shapes.leftCols(k);
+    }
+    else // lumped (validate() admits nothing else): the coordinate is the cavity z of mode 1
+    {
+      const ModalData mode1 = m.modal_data(1);
+      s     = lumped_system(lumped_equivalent(mode1), m.system.attachment_rest_world);
+      q_map = m.modes.shapes.col(0) / mode1.attachment(2, 0);
+    }
+    s.node_x          = m.beam.node_coordinates();
+    s.node_deflection = nodal_deflection_map(m, q_map);
+    return s;
   }
 
   std::unique_ptr<Structure> make_structure(const StructureCase& c)
