@@ -29,8 +29,11 @@ add_library(pdamp_app STATIC
   point_summary.cc
   progress.cc
   results_file.cc
+  run_series.cc
   sweep_results.cc
   run_context.cc
+  uff.cc
+  uff_export.cc
   ${PDAMP_BUILD_INFO}
 )
 add_dependencies(pdamp_app pdamp_build_info)

@@ -2,6 +2,7 @@
 #include "apps/commands.h"
 #include "apps/run_context.h"
 #include "apps/structure_case.h"
+#include "apps/uff_export.h"
 
 #include <CLI/CLI.hpp>
 
@@ -32,7 +33,9 @@ namespace pdamp
     auto* command = app.add_subcommand("modes", "Modal analysis of the structure with the cavity (structure/model)");
     auto  options = std::make_shared<CommonOptions>();
     add_common_options(*command, *options);
-    command->callback([options, command_line] {
+    auto uff = std::make_shared<std::string>();
+    add_uff_option(*command, *uff);
+    command->callback([options, command_line, uff] {
       RunContext        run(*options, "modes", command_line);
       fem::ModesReport  report;
       try
@@ -77,6 +80,8 @@ namespace pdamp
                        "rad/(kg^0.5 m)");
         results->set_attribute("modes", "model", report.model);
       }
+      if (!uff->empty())
+        write_modes_uff(*uff, report);
     });
   }
 } // namespace pdamp

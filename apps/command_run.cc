@@ -6,11 +6,14 @@
 #include "apps/point_summary.h"
 #include "apps/progress.h"
 #include "apps/run_context.h"
+#include "apps/run_series.h"
+#include "apps/uff_export.h"
 
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace pdamp
 {
@@ -19,7 +22,20 @@ namespace pdamp
     auto* command = app.add_subcommand("run", "Drive the structure and damper at drive/frequency until steady state");
     auto  options = std::make_shared<CommonOptions>();
     add_common_options(*command, *options);
-    command->callback([options, command_line] {
+    auto uff    = std::make_shared<std::string>();
+    auto export_options = std::make_shared<RunSeriesOptions>();
+    add_uff_option(*command, *uff);
+    command
+      ->add_option("--samples-per-cycle", export_options->samples_per_cycle,
+                   "Time series of -o and --uff: samples per drive cycle (about; every m-th structure step)")
+      ->check(CLI::Range(4u, 100000u))
+      ->capture_default_str();
+    command
+      ->add_option("--snapshot-cycles", export_options->snapshot_cycles,
+                   "Snapshots of -o (beam, particles; XDMF): the last this many drive cycles, 20 per cycle; 0: none")
+      ->check(CLI::Range(0u, 1000u))
+      ->capture_default_str();
+    command->callback([options, command_line, uff, export_options] {
       RunContext            run(*options, "run", command_line);
       const CaseParameters& p = run.parameters();
       ResultsFile*          results = run.results();
@@ -27,8 +43,35 @@ namespace pdamp
       Progress              progress("run " + p.structure.model + " at " + JsonObject::number(p.drive.frequency) +
                                        " Hz",
                                      run.quiet() || run.json());
-      const auto r = coupled.run(p.drive.frequency, [&](const double f) { progress.update(f); });
+      const Eigen::Vector3d    tip_rest = coupled.structure().attachment_motion().position_world;
+      std::optional<RunSeries> series;
+      if (results != nullptr || !uff->empty())
+        series.emplace(p.drive.frequency, coupled.tip_force(), *export_options, coupled.structure());
+      const auto on_step = [&](const double t, const fem::Structure& s) {
+        series->on_step(t, s, coupled.particles());
+      };
+      const auto write_series = [&] {
+        if (results != nullptr)
+          series->write(*results);
+        if (!uff->empty())
+          write_run_uff(*uff, *series, tip_rest, p.structure.model, p.drive.frequency);
+      };
+      coupling::PointResult r;
+      try
+      {
+        r = coupled.run(p.drive.frequency, [&](const double f) { progress.update(f); },
+                        series ? std::function<void(double, const fem::Structure&)>(on_step)
+                               : std::function<void(double, const fem::Structure&)>());
+      }
+      catch (const RunFailure&)
+      {
+        if (series) // the series so far are kept
+          write_series();
+        throw;
+      }
       progress.finish();
+      if (series)
+        write_series();
 
       JsonObject summary = point_summary(r);
       summary.add("model", p.structure.model).add("tip_force_n", coupled.tip_force());

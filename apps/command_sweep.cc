@@ -9,6 +9,7 @@
 #include "apps/progress.h"
 #include "apps/run_context.h"
 #include "apps/sweep_results.h"
+#include "apps/uff_export.h"
 
 #include <CLI/CLI.hpp>
 
@@ -56,7 +57,9 @@ namespace pdamp
     auto* command = app.add_subcommand("sweep", "Stepped-sine sweep of the structure and damper over sweep/frequencies");
     auto  options = std::make_shared<CommonOptions>();
     add_common_options(*command, *options);
-    command->callback([options, command_line] {
+    auto uff = std::make_shared<std::string>();
+    add_uff_option(*command, *uff);
+    command->callback([options, command_line, uff] {
       if (launched_as_several_ranks())
         require_mpi();
       const unsigned int rank = mpi_rank(), n_ranks = mpi_size();
@@ -112,6 +115,8 @@ namespace pdamp
           failure = "another rank's point went unstable";
       }
       progress.finish();
+      if (rank == 0)
+        write_sweep_uff(*uff, results, probe, p.structure.model);
       if (!failure.empty())
         throw RunFailure(failure + " (the results file keeps the " + std::to_string(results.n_done()) +
                          " points finished)");

@@ -40,7 +40,8 @@ namespace pdamp
     dem_              = dem::make_stepper(std::move(particles), setup);
   }
 
-  coupling::PointResult CoupledCase::run(const double frequency, const std::function<void(double)>& progress)
+  coupling::PointResult CoupledCase::run(const double frequency, const std::function<void(double)>& progress,
+                                         const std::function<void(double, const fem::Structure&)>& on_step)
   {
     coupling::PointSetup setup;
     setup.drive                = fem::HarmonicDrive{force_, frequency};
@@ -52,6 +53,7 @@ namespace pdamp
     setup.steady.min_time      = p_.time.min;
     setup.steady.max_time      = p_.time.max;
     setup.on_progress          = progress;
+    setup.on_step              = on_step;
     settled_                   = true;
     try
     {

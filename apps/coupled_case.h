@@ -28,7 +28,8 @@ namespace pdamp
      * @param[in] progress  fraction of time/max done (may be empty)
      * @throws RunFailure when the run goes unstable
      */
-    coupling::PointResult run(double frequency, const std::function<void(double)>& progress = {});
+    coupling::PointResult run(double frequency, const std::function<void(double)>& progress = {},
+                              const std::function<void(double, const fem::Structure&)>& on_step = {});
 
     /** @brief The drive's tip-equivalent force amplitude for drive/level [N]. */
     double tip_force() const { return force_; }
@@ -36,6 +37,8 @@ namespace pdamp
     bool has_particles() const { return dem_ != nullptr; }
     /** @brief The structure (for its time series). */
     const fem::Structure& structure() const { return *structure_; }
+    /** @brief The particles now (valid until the next step), nullptr without a simulated fill. */
+    const dem::Particles* particles() const { return dem_ ? &dem_->particles() : nullptr; }
 
   private:
     CaseParameters                   p_;

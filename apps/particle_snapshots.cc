@@ -4,8 +4,9 @@
 
 namespace pdamp
 {
-  ParticleSnapshots::ParticleSnapshots(const double interval)
+  ParticleSnapshots::ParticleSnapshots(const double interval, const std::size_t max_kept)
     : interval_(interval)
+    , max_kept_(max_kept)
   {
   }
 
@@ -14,6 +15,17 @@ namespace pdamp
     // The 1e-6 relative slack keeps a regular sampling grid from skipping a snapshot to rounding.
     if (!(interval_ > 0.0) || (!time_.empty() && time - time_.back() < interval_ * (1.0 - 1e-6)))
       return;
+    take(time, particles);
+  }
+
+  void ParticleSnapshots::take(const double time, const dem::Particles& particles)
+  {
+    if (max_kept_ > 0 && time_.size() == max_kept_)
+    {
+      time_.erase(time_.begin());
+      position_.erase(position_.begin());
+      velocity_.erase(velocity_.begin());
+    }
     const std::uint32_t n = particles.size();
     std::vector<double> x(3 * std::size_t{n}), v(3 * std::size_t{n});
     if (radius_.empty())
@@ -33,7 +45,7 @@ namespace pdamp
     velocity_.push_back(std::move(v));
   }
 
-  void ParticleSnapshots::write(ResultsFile& results) const
+  void ParticleSnapshots::write_datasets(ResultsFile& results) const
   {
     if (time_.empty())
       return;
@@ -45,6 +57,32 @@ namespace pdamp
       results.write("snapshots/position_" + std::to_string(k), position_[k], n, 3, "m");
       results.write("snapshots/velocity_" + std::to_string(k), velocity_[k], n, 3, "m/s");
     }
+  }
+
+  void ParticleSnapshots::write_xdmf_grid(std::ostream& xdmf, const std::size_t k, const std::string& base,
+                                          const std::string& grid_name, const std::string& in,
+                                          const bool with_time) const
+  {
+    const std::size_t n    = radius_.size();
+    const std::string item = "<DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"8\" Dimensions=\"";
+    xdmf << in << "<Grid Name=\"" << grid_name << "\" GridType=\"Uniform\">\n";
+    if (with_time)
+      xdmf << in << " <Time Value=\"" << time_[k] << "\"/>\n";
+    xdmf << in << " <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
+         << in << " <Geometry GeometryType=\"XYZ\">" << item << n << " 3\">" << base << ":/snapshots/position_" << k
+         << "</DataItem></Geometry>\n"
+         << in << " <Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">" << item << n << "\">"
+         << base << ":/snapshots/radius</DataItem></Attribute>\n"
+         << in << " <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">" << item << n << " 3\">"
+         << base << ":/snapshots/velocity_" << k << "</DataItem></Attribute>\n"
+         << in << "</Grid>\n";
+  }
+
+  void ParticleSnapshots::write(ResultsFile& results) const
+  {
+    if (time_.empty())
+      return;
+    write_datasets(results);
 
     // XDMF 3 text: one Polyvertex grid per snapshot, data read from the HDF5 file beside it.
     const std::string& h5   = results.path();
@@ -54,19 +92,7 @@ namespace pdamp
     xdmf << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
          << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (std::size_t k = 0; k < time_.size(); ++k)
-    {
-      const std::string item = "<DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"8\" Dimensions=\"";
-      xdmf << "   <Grid Name=\"t" << k << "\" GridType=\"Uniform\">\n"
-           << "    <Time Value=\"" << time_[k] << "\"/>\n"
-           << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
-           << "    <Geometry GeometryType=\"XYZ\">" << item << n << " 3\">" << base << ":/snapshots/position_" << k
-           << "</DataItem></Geometry>\n"
-           << "    <Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">" << item << n << "\">"
-           << base << ":/snapshots/radius</DataItem></Attribute>\n"
-           << "    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">" << item << n << " 3\">"
-           << base << ":/snapshots/velocity_" << k << "</DataItem></Attribute>\n"
-           << "   </Grid>\n";
-    }
+      write_xdmf_grid(xdmf, k, base, "t" + std::to_string(k), "   ", true);
     xdmf << "  </Grid>\n </Domain>\n</Xdmf>\n";
   }
 } // namespace pdamp

@@ -10,6 +10,8 @@
 #include "apps/results_file.h"
 #include "dem/particles.h"
 
+#include <ostream>
+#include <string>
 #include <vector>
 
 namespace pdamp
@@ -18,20 +20,40 @@ namespace pdamp
   class ParticleSnapshots
   {
   public:
-    /** @param[in] interval least time between snapshots [s]; 0 takes none */
-    explicit ParticleSnapshots(double interval);
+    /**
+     * @param[in] interval least time between snapshots [s]; 0 takes none
+     * @param[in] max_kept keep only the latest this many (the oldest is dropped); 0: all
+     */
+    explicit ParticleSnapshots(double interval, std::size_t max_kept = 0);
 
     /** @brief Keep a snapshot at time t if `interval` has passed since the last one. */
     void offer(double time, const dem::Particles& particles);
 
+    /** @brief Keep a snapshot at time t, whatever the interval (a caller with its own clock). */
+    void take(double time, const dem::Particles& particles);
+
     /** @brief Write `snapshots/` into the results file and the XDMF file beside it. */
     void write(ResultsFile& results) const;
 
+    /** @brief Only the datasets `snapshots/time`, `radius`, `position_k`, `velocity_k` (k from 0, oldest first). */
+    void write_datasets(ResultsFile& results) const;
+
+    /**
+     * @brief The XDMF 3 `Uniform` grid of snapshot k (a Polyvertex with `radius` and `velocity`)
+     * reading from the HDF5 file `h5_name` (the name as seen from the XDMF file's folder).
+     * @param[in] with_time add the snapshot's `<Time>` (not inside a spatial collection that has it)
+     */
+    void write_xdmf_grid(std::ostream& xdmf, std::size_t k, const std::string& h5_name, const std::string& grid_name,
+                         const std::string& indent, bool with_time) const;
+
     /** @brief Number of snapshots kept. */
     std::size_t size() const { return time_.size(); }
+    /** @brief Time of snapshot k [s]. */
+    double time(const std::size_t k) const { return time_[k]; }
 
   private:
     double                           interval_;
+    std::size_t                      max_kept_;
     std::vector<double>              time_;
     std::vector<double>              radius_;   // by id
     std::vector<std::vector<double>> position_; // per snapshot: n x 3, by id

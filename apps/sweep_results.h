@@ -25,6 +25,8 @@ namespace pdamp
 
     const std::vector<coupling::SweepPoint>& plan() const { return plan_; }
     std::size_t n_done() const;
+    /** @brief Point k's result, empty while it has not finished. */
+    const std::optional<coupling::PointResult>& result(const std::size_t k) const { return done_[k]; }
 
     /** @brief Record point k (by this rank). */
     void set(std::size_t k, const coupling::PointResult& r);
