@@ -3,7 +3,7 @@ set(PDAMP_TEST_SCRATCH ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 file(MAKE_DIRECTORY ${PDAMP_TEST_SCRATCH})
 
 pdamp_add_test(test_apps
-  SOURCES cli_test.cc dem_cli_test.cc progress_test.cc results_file_test.cc structure_cli_test.cc sweep_cli_test.cc
+  SOURCES cli_test.cc dem_cli_test.cc export_cli_test.cc progress_test.cc results_file_test.cc structure_cli_test.cc sweep_cli_test.cc
   LIBS pdamp_app pdamp_dealii)
 target_compile_definitions(test_apps PRIVATE
   PDAMP_BINARY="$<TARGET_FILE:pdamp>"
