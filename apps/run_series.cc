@@ -80,8 +80,11 @@ namespace pdamp
       return;
 
     const std::size_t n_nodes = beam_x_.size();
-    f.write("beam/time", snapshot_time_, "s");
-    f.write("beam/x", beam_x_, "m");
+    if (n_nodes > 0) // a model without beam nodes (fem::Structure::node_deflections) has no beam/
+    {
+      f.write("beam/time", snapshot_time_, "s");
+      f.write("beam/x", beam_x_, "m");
+    }
     for (std::size_t k = 0; k < snapshot_time_.size() && n_nodes > 0; ++k)
     {
       std::vector<double> xyz(3 * n_nodes);
