@@ -4,6 +4,7 @@
 #include "apps/commands.h"
 #include "apps/run_context.h"
 #include "apps/structure_case.h"
+#include "apps/uff_export.h"
 
 #include <CLI/CLI.hpp>
 
@@ -137,7 +138,9 @@ namespace pdamp
     auto* command = app.add_subcommand("modes", "Modal analysis of the structure with the cavity (structure/model)");
     auto  options = std::make_shared<CommonOptions>();
     add_common_options(*command, *options);
-    command->callback([options, command_line] {
+    auto uff = std::make_shared<std::string>();
+    add_uff_option(*command, *uff);
+    command->callback([options, command_line, uff] {
       RunContext run(*options, "modes", command_line);
       // -o FILE.h5 of a solid also writes the mode shapes on the mesh beside it (FILE_shapes.h5
       // + FILE_shapes.xdmf): deal.II's DataOut writes its own file.
@@ -145,6 +148,10 @@ namespace pdamp
       const bool   solid   = is_solid_model(run.parameters().structure.model);
       const std::string shapes = results != nullptr && solid ? shapes_stem(results->path()) : std::string();
       CaseModes report;
+      // UFF mode shapes are written at the beam's nodes; the solid's shapes go to XDMF (-o).
+      if (!uff->empty() && solid)
+        throw UsageError("--uff = " + *uff + ": mode shapes in UFF are written for the beam models (lumped, eb, "
+                         "eb-modal); for " + run.parameters().structure.model + " use -o (HDF5 + XDMF)");
       try
       {
         report = describe_case_modes(run.parameters(), structure_case(run.parameters()), shapes);
@@ -202,6 +209,8 @@ namespace pdamp
         else
           write_beam_shapes(*results, *report.beam);
       }
+      if (!uff->empty())
+        write_modes_uff(*uff, *report.beam);
     });
   }
 } // namespace pdamp
