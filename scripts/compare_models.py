@@ -2,7 +2,7 @@
 """The same case on several structure models, overlaid: lumped against continuum answers.
 
     scripts/compare_models.py CASE.prm [--models lumped,eb-modal,solid-modal] [--set S/K=V ...]
-                              [--second-mode] [--ranks N] [--out DIR]
+                              [--frequencies LIST] [--second-mode] [--ranks N] [--out DIR]
 
 Each model sweeps the case's sweep/frequencies; DIR/compare_<case>.png overlays the curves and
 DIR/compare_<case>.md tabulates each curve's resonance and peak (largest point refined by a
@@ -52,6 +52,8 @@ def main(argv):
     parser.add_argument("case", help="case file (.prm)")
     parser.add_argument("--models", default="lumped,eb-modal,solid-modal", help="comma-separated structure models")
     parser.add_argument("--set", action="append", default=[], help="override passed to every sweep")
+    parser.add_argument("--frequencies", default=None,
+                        help="sweep/frequencies of the first-mode sweep (default: the case's); cover every model's peak")
     parser.add_argument("--second-mode", action="store_true", help="also sweep the second bending mode")
     parser.add_argument("--mode2-frequencies", default="234:238.5:0.5, 238.8:239.8:0.1, 240:245:0.5")
     parser.add_argument("--ranks", type=int, default=1, help="MPI ranks per sweep")
@@ -64,7 +66,8 @@ def main(argv):
     models = [m for m in args.models.split(",") if m]
     os.makedirs(args.out, exist_ok=True)
     case = os.path.splitext(os.path.basename(args.case))[0]
-    compare(args, case, models, list(args.set), "", f"{case}: first bending mode on {', '.join(models)}")
+    first = list(args.set) + ([f"sweep/frequencies={args.frequencies}"] if args.frequencies else [])
+    compare(args, case, models, first, "", f"{case}: first bending mode on {', '.join(models)}")
     if args.second_mode:
         continuum = [m for m in models if m != "lumped"]
         if not continuum:

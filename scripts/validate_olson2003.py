@@ -39,13 +39,15 @@ FIGURES = {"fig4": ("200mV", ["undamped", "added_mass", "one_sphere"]),
            "fig7": ("400mV", ["one_sphere", "spheres64", "spheres512"])}
 # Frequency grid and time/min, time/max [s] per particle case and profile (the structure-only
 # cases keep the case file's settings: they cost well under a second a point).
+# The damped curves peak where the fill stops riding along as added mass (~1 g at the cavity,
+# near the added-mass resonance 37.5 Hz, half-power width 0.15 Hz): grids are fine there.
 PROFILES = {"full": {},
-            "reduced": {"one_sphere": ("34:42:1", 2.0, 6.0),
-                        "spheres64": ("35:41:1", 2.0, 4.0),
-                        "spheres512": ("35:41:2", 1.5, 2.0)},
-            "quick": {"one_sphere": ("34:42:1", 2.0, 4.0),
-                      "spheres64": ("35:41:2", 1.5, 2.5),
-                      "spheres512": ("35:41:3", 1.0, 1.5)}}
+            "reduced": {"one_sphere": ("34:36:1, 36.5:37.3:0.2, 37.4:37.8:0.05, 38:38.6:0.2, 39:42:1", 3.0, 12.0),
+                        "spheres64": ("36, 37:38:0.2, 39", 3.0, 8.0),
+                        "spheres512": ("37.2:37.8:0.3", 2.0, 4.0)},
+            "quick": {"one_sphere": ("35, 36.5, 37:38:0.25, 39, 40", 2.0, 6.0),
+                      "spheres64": ("36.5, 37.25, 37.5, 37.75, 38.5", 2.0, 4.0),
+                      "spheres512": ("37.5", 1.0, 2.0)}}
 
 
 def main(argv):
@@ -53,6 +55,8 @@ def main(argv):
     parser.add_argument("--models", default="lumped,eb-modal", help="comma-separated structure models")
     parser.add_argument("--profile", default="reduced", choices=sorted(PROFILES), help="points and run lengths")
     parser.add_argument("--levels", default="200mV,400mV", help="comma-separated drive levels")
+    parser.add_argument("--no-run", action="store_true",
+                        help="only redraw the figures and table from the sweeps already in --out")
     parser.add_argument("--ranks", type=int, default=1, help="MPI ranks per sweep")
     parser.add_argument("--cases", default=",".join(CASES), help="comma-separated subset of the cases")
     parser.add_argument("--out", default=os.path.join(ROOT, "docs", "olson2003"))
@@ -82,8 +86,13 @@ def main(argv):
                     grid, tmin, tmax = PROFILES[args.profile][case]
                     settings += [f"sweep/frequencies={grid}", f"time/min={tmin}", f"time/max={tmax}"]
                 output = os.path.join(args.out, model, name + ".h5")
-                wall, cmd = run_sweep(args.pdamp, os.path.join(ROOT, "apps", "cases", "olson2003", name + ".prm"),
-                                      output, settings, args.ranks)
+                case_file = os.path.join(ROOT, "apps", "cases", "olson2003", name + ".prm")
+                if args.no_run:
+                    if not os.path.isfile(output):
+                        continue
+                    wall, cmd = float("nan"), "(not rerun) " + output
+                else:
+                    wall, cmd = run_sweep(args.pdamp, case_file, output, settings, args.ranks)
                 commands.append(cmd)
                 print(f"{model:9s} {name:18s} {wall:8.1f} s", flush=True)
                 data = plot_sweep.read_sweep(output)
@@ -93,7 +102,8 @@ def main(argv):
                                      n=len(f), conv=int(conv.sum()), sim=float(data["simulated_time"].mean()),
                                      wall=wall))
         for fig, (level, members) in FIGURES.items():
-            entries = [(os.path.join(args.out, model, f"{c}_{level}.h5"), LABELS[c]) for c in members if c in cases]
+            entries = [(os.path.join(args.out, model, f"{c}_{level}.h5"), LABELS[c]) for c in members
+                       if c in cases and os.path.isfile(os.path.join(args.out, model, f"{c}_{level}.h5"))]
             if entries and level in levels:
                 plot_sweep.plot(entries, os.path.join(args.out, f"{fig}_{model}.png"),
                                 f"Olson (2003) {fig.replace('fig', 'Fig. ')} ({level}), pdamp {model}")
