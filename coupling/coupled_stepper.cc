@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <sstream>
 
 namespace pdamp::coupling
 {
@@ -69,8 +70,12 @@ namespace pdamp::coupling
           std::fmin(1e6, std::fmax(1.0, std::floor(std::fmin(0.15 * stable, accuracy_step) / dt))));
     }
     if (dt * n_sub_ > stable)
+    {
+      std::ostringstream why;
+      why << "the structure step " << dt * n_sub_ << " s exceeds the structure's stable step " << stable << " s";
       reject_parameter(n_sub_ == 1 ? "time/dt" : "time/substeps", n_sub_ == 1 ? dt : double(n_sub_),
-                       "the structure step exceeds the structure's stable step");
+                       why.str().c_str());
+    }
     structure_start_ = structure.energies();
     if (dem_ != nullptr)
       dem_start_ = dem_->ledger();
