@@ -17,6 +17,7 @@ for the particle cases (PROFILES below) so that the whole set fits in about an h
 full runs the case files as they are. --ranks N runs each sweep under mpirun -np N.
 """
 import argparse
+import math
 import os
 import sys
 import time
@@ -44,10 +45,26 @@ FIGURES = {"fig4": ("200mV", ["undamped", "added_mass", "one_sphere"]),
 PROFILES = {"full": {},
             "reduced": {"one_sphere": ("34:36:1, 36.5:37.3:0.2, 37.4:37.8:0.05, 38:38.6:0.2, 39:42:1", 3.0, 12.0),
                         "spheres64": ("36, 37:38:0.2, 39", 3.0, 8.0),
-                        "spheres512": ("37.2:37.8:0.3", 2.0, 4.0)},
+                        "spheres512": ("37.4, 37.6", 2.0, 3.0)},
             "quick": {"one_sphere": ("35, 36.5, 37:38:0.25, 39, 40", 2.0, 6.0),
                       "spheres64": ("36.5, 37.25, 37.5, 37.75, 38.5", 2.0, 4.0),
                       "spheres512": ("37.5", 1.0, 2.0)}}
+
+
+# The bouncing fill is chaotic: one frequency point can move tens of per cent, so the curves are
+# also compared by their mean amplitude over the band around the resonances (trapezoid rule over
+# the sampled points, linear interpolation at the band's ends).
+BAND = (37.0, 38.0)
+
+
+def band_mean(f, a):
+    import numpy as np
+    lo, hi = BAND
+    if f[0] > lo or f[-1] < hi:
+        return float("nan")
+    x = np.concatenate(([lo], f[(f > lo) & (f < hi)], [hi]))
+    y = np.interp(x, f, a)
+    return float(np.trapz(y, x) / (hi - lo))
 
 
 def main(argv):
@@ -99,8 +116,9 @@ def main(argv):
                 for suffix, f, a, conv, _ in plot_sweep.curves(data):
                     fp, ap = plot_sweep.peak(f, a)
                     rows.append(dict(model=model, level=level, case=case, curve=LABELS[case] + suffix, f=fp, a=ap,
+                                     band=band_mean(f, a),
                                      n=len(f), conv=int(conv.sum()), sim=float(data["simulated_time"].mean()),
-                                     wall=wall))
+                                     wall=float(data["wall_time"].sum())))
         for fig, (level, members) in FIGURES.items():
             entries = [(os.path.join(args.out, model, f"{c}_{level}.h5"), LABELS[c]) for c in members
                        if c in cases and os.path.isfile(os.path.join(args.out, model, f"{c}_{level}.h5"))]
@@ -109,12 +127,16 @@ def main(argv):
                                 f"Olson (2003) {fig.replace('fig', 'Fig. ')} ({level}), pdamp {model}")
 
     with open(os.path.join(args.out, "table.md"), "w") as t:
-        t.write("| model | level | curve | resonance [Hz] | peak [mm] | attenuation vs undamped | points (steady) "
-                "| simulated s/point | wall s (sweep) |\n|---|---|---|---|---|---|---|---|---|\n")
+        t.write(f"| model | level | curve | resonance [Hz] | peak [mm] | peak attenuation vs undamped | mean "
+                f"{BAND[0]:g}-{BAND[1]:g} Hz [mm] | band-mean attenuation vs added mass | points (steady) "
+                "| simulated s/point | wall s (sum of points) |\n|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             ref = [u for u in rows if u["model"] == r["model"] and u["level"] == r["level"] and u["case"] == "undamped"]
-            att = f"{ref[0]['a'] / r['a']:.2f} x ({20 * __import__('math').log10(ref[0]['a'] / r['a']):.1f} dB)" if ref else "-"
+            att = f"{ref[0]['a'] / r['a']:.2f} x ({20 * math.log10(ref[0]['a'] / r['a']):.1f} dB)" if ref else "-"
+            mass = [u for u in rows if u["model"] == r["model"] and u["level"] == r["level"] and u["case"] == "added_mass"]
+            batt = f"{mass[0]['band'] / r['band']:.2f} x" if mass and r["band"] == r["band"] else "-"
             t.write(f"| {r['model']} | {r['level']} | {r['curve']} | {r['f']:.2f} | {1e3 * r['a']:.4f} | {att} | "
+                    f"{1e3 * r['band']:.4f} | {batt} | "
                     f"{r['n']} ({r['conv']}) | {r['sim']:.2f} | {r['wall']:.0f} |\n")
         t.write(f"\nProfile `{args.profile}`, {args.ranks} rank(s). Total wall time {time.time() - total:.0f} s on "
                 f"{os.cpu_count()} cores.\n\nCommands:\n\n")
