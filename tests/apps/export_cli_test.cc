@@ -82,14 +82,6 @@ namespace
     return v;
   }
 
-  double json_number(const std::string& json, const std::string& key)
-  {
-    std::smatch m;
-    if (!std::regex_search(json, m, std::regex("\"" + key + "\":\\[?([-+0-9.eE]+)")))
-      return NAN;
-    return std::stod(m[1]);
-  }
-
   std::vector<Dataset> of_number(const std::vector<Dataset>& sets, const int number)
   {
     std::vector<Dataset> out;

@@ -1,6 +1,8 @@
 #pragma once
 // Runs the pdamp program as a user would and captures exit code, stdout and stderr.
 #include <array>
+#include <cmath>
+#include <regex>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -66,6 +68,15 @@ namespace pdamp::testing
   {
     return run_shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
                      "mpirun -np " + std::to_string(n) + " " + std::string(PDAMP_BINARY) + " " + args);
+  }
+
+  /// The first number after `"key":` in a JSON line (the summaries are flat where we look).
+  inline double json_number(const std::string& json, const std::string& key)
+  {
+    std::smatch m;
+    if (!std::regex_search(json, m, std::regex("\"" + key + "\":\\[?([-+0-9.eE]+)")))
+      return NAN;
+    return std::stod(m[1]);
   }
 
   /// The text of the JSON array under `key` (between the brackets), "" when absent.

@@ -16,14 +16,6 @@ using namespace pdamp::testing;
 
 namespace
 {
-  /// The first number after `"key":` in a JSON line (the summaries are flat where we look).
-  double json_number(const std::string& json, const std::string& key)
-  {
-    std::smatch m;
-    if (!std::regex_search(json, m, std::regex("\"" + key + "\":\\[?([-+0-9.eE]+)")))
-      return NAN;
-    return std::stod(m[1]);
-  }
 
   /// The first string of the JSON list under `key`.
   std::string json_first_string(const std::string& json, const std::string& key)
