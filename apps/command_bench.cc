@@ -11,6 +11,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -54,6 +56,7 @@ namespace pdamp
       std::string deck      = PDAMP_SOURCE_DIR "/bench/in.lammps";
       std::vector<unsigned int> fills{1, 64, 512};
       double      duration  = 0.1;
+      unsigned int repeat   = 3;
       bool        no_lammps = false;
     };
   } // namespace
@@ -69,6 +72,8 @@ namespace pdamp
     command->add_option("--fills", bench->fills, "Fills to run")->check(CLI::IsMember({1u, 64u, 512u}));
     command->add_option("--duration", bench->duration, "Shaking time after the 0.02 s settling [s]")
       ->check(CLI::PositiveNumber);
+    command->add_option("--repeat", bench->repeat, "Timing runs of each code per fill; the fastest counts")
+      ->check(CLI::Range(1u, 100u));
     command->add_flag("--no-lammps", bench->no_lammps, "Do not run the LAMMPS peer");
     command->callback([options, bench, command_line] {
       RunContext   run(*options, "bench", command_line);
@@ -82,32 +87,40 @@ namespace pdamp
         const std::string     start  = bench->start_dir + "/data.fill" + std::to_string(n);
         const dem::LammpsData data   = read_fill(start);
         const auto            hm     = peers_scene("hertz-mindlin", dt, bench->duration);
+        const auto            ol     = peers_scene("olson", dt, bench->duration);
         const auto            centre = 0.5 * hm.stepper.inside_size;
-        const auto r_hm = dem::run_shake(hm, dem::particles_from_lammps(data, centre, false));
-        const auto ol   = peers_scene("olson", dt, bench->duration);
-        const auto r_ol = dem::run_shake(ol, dem::particles_from_lammps(data, centre, false));
+        const LammpsScene     scene{bench->deck, start, data.atoms.front().diameter, dt, 0.02, bench->duration};
+        // Timing runs alternate between pdamp and LAMMPS and each keeps its fastest: on a shared
+        // machine a run is only ever slowed by other load, so the minimum is the least disturbed
+        // figure of each, taken under the same conditions. The runs are deterministic: the power
+        // is the same in every repeat.
+        dem::ShakeResult r_hm{}, r_ol{};
+        double           us_hm = INFINITY, us_ol = INFINITY, us_lmp = INFINITY;
+        for (unsigned int k = 0; k < bench->repeat; ++k)
+        {
+          r_hm  = dem::run_shake(hm, dem::particles_from_lammps(data, centre, false));
+          us_hm = std::min(us_hm, r_hm.us_per_step);
+          if (lmp)
+            us_lmp = std::min(us_lmp, lammps_us_per_step(scene));
+          r_ol  = dem::run_shake(ol, dem::particles_from_lammps(data, centre, false));
+          us_ol = std::min(us_ol, r_ol.us_per_step);
+        }
+        const double p_lmp = lmp ? lammps_input_power(scene) : NAN;
 
         JsonObject fill;
-        fill.add("us_per_step", r_hm.us_per_step).add("power_w", r_hm.input_power_w);
-        LammpsRun peer;
+        fill.add("us_per_step", us_hm).add("power_w", r_hm.input_power_w);
         if (lmp)
-        {
-          peer = run_lammps(bench->deck, start, data.atoms.front().diameter, dt, 0.02, bench->duration);
-          fill.add("lammps_us_per_step", peer.us_per_step)
-            .add("ratio_vs_lammps", peer.us_per_step / r_hm.us_per_step)
-            .add("lammps_power_w", peer.power_w);
-        }
-        fill.add("olson_us_per_step", r_ol.us_per_step).add("olson_power_w", r_ol.input_power_w);
+          fill.add("lammps_us_per_step", us_lmp).add("ratio_vs_lammps", us_lmp / us_hm).add("lammps_power_w", p_lmp);
+        fill.add("olson_us_per_step", us_ol).add("olson_power_w", r_ol.input_power_w);
         fills.add(std::to_string(n), fill);
         if (!run.json())
         {
           if (lmp)
-            std::printf("%4u  %13.3f  %14.3f  %5.2f  %12.5e  %12.5e  %+5.2f%%  %13.3f\n", n, r_hm.us_per_step,
-                        peer.us_per_step, peer.us_per_step / r_hm.us_per_step, r_hm.input_power_w, peer.power_w,
-                        100.0 * (r_hm.input_power_w / peer.power_w - 1.0), r_ol.us_per_step);
+            std::printf("%4u  %13.3f  %14.3f  %5.2f  %12.5e  %12.5e  %+5.2f%%  %13.3f\n", n, us_hm, us_lmp,
+                        us_lmp / us_hm, r_hm.input_power_w, p_lmp, 100.0 * (r_hm.input_power_w / p_lmp - 1.0), us_ol);
           else
-            std::printf("%4u  %13.3f  %14s  %5s  %12.5e  %12s  %6s  %13.3f\n", n, r_hm.us_per_step, "-", "-",
-                        r_hm.input_power_w, "-", "-", r_ol.us_per_step);
+            std::printf("%4u  %13.3f  %14s  %5s  %12.5e  %12s  %6s  %13.3f\n", n, us_hm, "-", "-",
+                        r_hm.input_power_w, "-", "-", us_ol);
           std::fflush(stdout);
         }
       }
@@ -115,7 +128,7 @@ namespace pdamp
         std::cout << "(LAMMPS not run: " << (bench->no_lammps ? "--no-lammps" : "`lmp` not found; apt-get install lammps")
                   << ")\n";
       JsonObject summary;
-      summary.add("fills", fills).add("dt_s", dt).add("lammps", lmp);
+      summary.add("fills", fills).add("dt_s", dt).add("lammps", lmp).add("repeats", static_cast<unsigned long long>(bench->repeat));
       run.print_summary(summary);
     });
   }

@@ -117,6 +117,7 @@ namespace pdamp
         .add("energy_residual_j", r.energy_residual_j)
         .add("n_particles", static_cast<unsigned long long>(r.n_particles))
         .add("steps", static_cast<unsigned long long>(r.steps))
+        .add("neighbour_rebuilds", static_cast<unsigned long long>(r.n_rebuilds))
         .add("us_per_step", r.us_per_step);
       run.print_summary(summary);
       if (!run.json() && !run.quiet())

@@ -8,26 +8,32 @@
 
 namespace pdamp
 {
-  /** @brief What the LAMMPS peer reports (a timing run without diagnostics, then a power run). */
-  struct LammpsRun
+  /** @brief The scene handed to LAMMPS. */
+  struct LammpsScene
   {
-    double us_per_step = 0.0; ///< LAMMPS' own "Loop time" of the shaking run per step [us]
-    double power_w     = 0.0; ///< mean power the walls put into the bed over the shaking run [W]
+    std::string deck;      ///< bench/in.lammps
+    std::string data_file; ///< start positions (LAMMPS data file)
+    double diameter = 0.0; ///< the fill's sphere diameter (sets the neighbour skin, 0.025 d) [m]
+    double dt       = 0.0; ///< time step [s]
+    double settle   = 0.0; ///< settling time at rest [s]
+    double duration = 0.0; ///< shaking time [s]
   };
 
   /** @brief True when `lmp` is on the PATH. */
   bool lammps_available();
 
   /**
-   * @brief Run the deck on one rank in a scratch directory.
-   * @param[in] deck       bench/in.lammps
-   * @param[in] data_file  start positions (LAMMPS data file)
-   * @param[in] diameter   the fill's sphere diameter (sets the neighbour skin, 0.025 d) [m]
-   * @param[in] dt         time step [s]
-   * @param[in] settle     settling time at rest [s]
-   * @param[in] duration   shaking time [s]
+   * @brief One timing run on one rank without diagnostics (LAMMPS as used in production).
+   * @return LAMMPS' own "Loop time" of the shaking run per step [us]
    * @throws RunFailure when LAMMPS fails or its output cannot be read
    */
-  LammpsRun run_lammps(const std::string& deck, const std::string& data_file, double diameter, double dt,
-                       double settle, double duration);
+  double lammps_us_per_step(const LammpsScene& scene);
+
+  /**
+   * @brief One run with the diagnostics on (their per-step variables cost more than the physics
+   * for small fills, hence a run of its own).
+   * @return mean power the walls put into the bed over the shaking run [W]
+   * @throws RunFailure when LAMMPS fails or its output cannot be read
+   */
+  double lammps_input_power(const LammpsScene& scene);
 } // namespace pdamp

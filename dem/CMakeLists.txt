@@ -12,6 +12,7 @@ add_library(pdamp_dem
   contact_kinematics.cc
   box_cavity.cc
   neighbour_grid.cc
+  step_kernels.cc
   granular_stepper.cc
   contact_law_registry.cc
   initial_fill.cc

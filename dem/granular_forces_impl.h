@@ -143,9 +143,36 @@ namespace pdamp::dem
     const Eigen::Vector3d        h_c = cavity_.half_size();
     double cw_n = 0.0, cw_t = 0.0, w_in = 0.0;
     Eigen::Vector3d force_on_cavity = Eigen::Vector3d::Zero(), moment_on_cavity = Eigen::Vector3d::Zero();
-    const std::size_t n_rows = walls_.size();
-    for (std::size_t r = 0; r < n_rows; ++r)
+    // Pass 1, lean: the rows that overlap now or touched at the last step. While the cavity has
+    // not rotated since the rebuild its axes are the world's, and a face's distance is one
+    // coordinate.
+    const std::size_t          n_rows = walls_.size();
+    std::uint32_t* const       busy   = busy_rows_.data();
+    std::size_t                n_busy = 0;
+    if (!rotated_)
+      for (std::size_t r = 0; r < n_rows; ++r)
+      {
+        const std::uint32_t w    = Wl[r];
+        const int           axis = static_cast<int>(w / 2);
+        const double        sign = (w % 2 == 0) ? 1.0 : -1.0;
+        const double        alpha = S[r] - (h_c[axis] + sign * (X[I[r]][axis] - c[axis]));
+        busy[n_busy]         = static_cast<std::uint32_t>(r);
+        n_busy += (alpha > 0.0) | on[r];
+      }
+    else
+      for (std::size_t r = 0; r < n_rows; ++r)
+      {
+        const std::uint32_t w    = Wl[r];
+        const int           axis = static_cast<int>(w / 2);
+        const double        sign = (w % 2 == 0) ? 1.0 : -1.0;
+        const double        alpha = S[r] - (h_c[axis] + sign * Q.col(axis).dot(X[I[r]] - c));
+        busy[n_busy]         = static_cast<std::uint32_t>(r);
+        n_busy += (alpha > 0.0) | on[r];
+      }
+    // Pass 2: forces of the closed contacts, state dropped for those that opened.
+    for (std::size_t b = 0; b < n_busy; ++b)
     {
+      const std::size_t   r = busy[b];
       const std::uint32_t i = I[r], w = Wl[r];
       const int           axis = static_cast<int>(w / 2);
       const double        sign = (w % 2 == 0) ? 1.0 : -1.0; // inward normal = sign * cavity axis
@@ -154,24 +181,21 @@ namespace pdamp::dem
       const double alpha = Ri - (h_c[axis] + sign * Q.col(axis).dot(X[i] - c));
       if (alpha <= 0.0)
       {
-        if (on[r])
+        if (count_work)
         {
-          if (count_work)
-          {
-            const Eigen::Vector3d arm = X[i] - Ri * tr[r].normal_prev - c;
-            const Eigen::Vector3d dw  = dc + dt_ * cross3(cm.angular_velocity_world, arm);
-            const Eigen::Vector3d dx  = dt_ * V[i] - dw;
-            const Eigen::Vector3d dth = dt_ * Ri * W[i];
-            const double s_old  = tr[r].force_prev.dot(dx) - triple(tr[r].normal_prev, tr[r].force_prev, dth);
-            const double wn_old = tr[r].f_n_prev * tr[r].normal_prev.dot(dx);
-            cw_n -= 0.5 * wn_old;
-            cw_t -= 0.5 * (s_old - wn_old);
-            w_in += 0.5 * tr[r].force_prev.dot(dw);
-          }
-          tr[r] = ContactTrace{};
-          hi[r] = History{};
-          on[r] = 0;
+          const Eigen::Vector3d arm = X[i] - Ri * tr[r].normal_prev - c;
+          const Eigen::Vector3d dw  = dc + dt_ * cross3(cm.angular_velocity_world, arm);
+          const Eigen::Vector3d dx  = dt_ * V[i] - dw;
+          const Eigen::Vector3d dth = dt_ * Ri * W[i];
+          const double s_old  = tr[r].force_prev.dot(dx) - triple(tr[r].normal_prev, tr[r].force_prev, dth);
+          const double wn_old = tr[r].f_n_prev * tr[r].normal_prev.dot(dx);
+          cw_n -= 0.5 * wn_old;
+          cw_t -= 0.5 * (s_old - wn_old);
+          w_in += 0.5 * tr[r].force_prev.dot(dw);
         }
+        tr[r] = ContactTrace{};
+        hi[r] = History{};
+        on[r] = 0;
         continue;
       }
       const Eigen::Vector3d n_c  = BoxCavity::inward_normal(w);

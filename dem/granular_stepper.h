@@ -59,6 +59,7 @@ namespace pdamp::dem
 
   private:
     void rebuild();
+    void refresh_kick_tables(double kick);
     void full_step_velocity(std::uint32_t i, Eigen::Vector3d& v, Eigen::Vector3d& w) const noexcept;
     void pair_forces(bool count_work);
     void wall_forces(bool count_work);
@@ -79,6 +80,9 @@ namespace pdamp::dem
     std::vector<std::uint32_t>   rows_by_gap_;
     std::vector<std::uint8_t>    gap_bin_of_row_;
     std::size_t                  gap_bin_end_[n_gap_bins] = {};
+    // kick/m_i, kick/I_i and kick g per component (3n, particle-major), for the flat step loop.
+    std::vector<double>          kick_per_component_, spin_kick_per_component_, gravity_kick_per_component_;
+    double                       kick_of_table_ = 0.0; // the kick they hold; 0 = stale
     pdamp::CavityWrench          wrench_;
     ContactWork                  work_;
     double                       time_ = 0.0, initial_mechanical_ = 0.0, disp_bound_ = 0.0;

@@ -5,15 +5,17 @@
  */
 #include "dem/granular_stepper.h"
 #include "dem/invalid_parameter.h"
+#include "dem/step_kernels.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 
 namespace pdamp::dem
 {
+  static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double), "the step loop walks Vector3d arrays as doubles");
+
   namespace detail
   {
     template <typename T>
@@ -71,6 +73,7 @@ namespace pdamp::dem
       const std::vector<std::uint32_t> order = grid_.cell_order();
       p_.permute(order);
       detail::permute_vector(p_cavity_, order);
+      kick_of_table_ = 0.0; // masses moved: the kick tables are rebuilt at the next step
     }
     grid_.bin(p_cavity_, p_.radius, p_.id, cavity_, skin_);
     // New candidate rows, then history and ledger trace merged over from the old rows by key.
@@ -116,9 +119,27 @@ namespace pdamp::dem
   }
 
   template <class Law>
+  void GranularStepper<Law>::refresh_kick_tables(const double kick)
+  {
+    const std::size_t n = p_.size();
+    kick_per_component_.resize(3 * n);
+    spin_kick_per_component_.resize(3 * n);
+    gravity_kick_per_component_.resize(3 * n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int a = 0; a < 3; ++a)
+      {
+        kick_per_component_[3 * i + a]         = kick * p_.inv_mass[i];
+        spin_kick_per_component_[3 * i + a]    = kick * p_.inv_inertia[i];
+        gravity_kick_per_component_[3 * i + a] = kick * options_.gravity_world[a];
+      }
+    kick_of_table_ = kick;
+  }
+
+  template <class Law>
   void GranularStepper<Law>::reorder(const std::vector<std::uint32_t>& new_to_old)
   {
     p_.permute(new_to_old);
+    kick_of_table_ = 0.0; // masses moved: the kick tables are rebuilt at the next step
     rebuild();
   }
 
@@ -136,32 +157,24 @@ namespace pdamp::dem
     Eigen::Vector3d* const W  = p_.omega_world.data();
     Eigen::Vector3d* const F  = p_.force_world.data();
     Eigen::Vector3d* const T  = p_.torque_world.data();
-    const double* const    IM = p_.inv_mass.data();
-    const double* const    II = p_.inv_inertia.data();
     // Velocity-Verlet in one pass per step: the second half kick of the previous step and the first
     // of this one are applied together (V holds the half-step velocity between steps; full-step
-    // velocities are formed on demand, see particles()). Then drift, the largest displacement
-    // relative to the cavity, and forces reset.
-    const double          kick = lagging_ ? dt_ : h;
-    const Eigen::Vector3d g_k  = kick * options_.gravity_world;
-    double                s2   = 0.0;
-    double                sum2 = 0.0; // std::max drops NaN; a sum keeps it, to stop a blow-up
-    for (std::uint32_t i = 0; i < n; ++i)
-    {
-      V[i] += (kick * IM[i]) * F[i] + g_k;
-      W[i] += (kick * II[i]) * T[i];
-      const Eigen::Vector3d dx = dt_ * V[i];
-      X[i] += dx;
-      const double d2 = (dx - dc).squaredNorm();
-      s2 = std::max(s2, d2);
-      sum2 += d2;
-    }
+    // velocities are formed on demand, see particles()). Then drift and forces reset.
+    // The arrays of Vector3d are walked as 3n contiguous doubles with per-component copies of
+    // kick/m, kick/I and the gravity kick, so the loop vectorises (dem/step_kernels.h: in a shaken
+    // bed it was half the cost of a step).
+    const double kick = lagging_ ? dt_ : h;
+    if (kick_per_component_.size() != 3 * std::size_t{n} || kick_of_table_ != kick)
+      refresh_kick_tables(kick);
+    kernels::kick_drift_reset(3 * std::size_t{n}, dt_, kick_per_component_.data(), spin_kick_per_component_.data(),
+                              gravity_kick_per_component_.data(), X->data(), V->data(), W->data(), F->data(), T->data());
+    // Largest displacement relative to the cavity this step, for the list check below. A sum keeps
+    // a NaN that std::max drops, to stop a blow-up.
+    double       sum2 = 0.0;
+    const double s2   = kernels::max_relative_displacement_squared(n, dt_, V->data(), dc.data(), sum2);
     if (!std::isfinite(sum2))
       throw std::runtime_error("DEM went unstable (non-finite particle motion) at t = " + std::to_string(time_) +
                                " s: reduce time/dt");
-    // Vector3d is three contiguous doubles and 0.0 is all-zero bits: one memset per array.
-    std::memset(static_cast<void*>(F), 0, sizeof(Eigen::Vector3d) * n);
-    std::memset(static_cast<void*>(T), 0, sizeof(Eigen::Vector3d) * n);
     lagging_ = true;
     time_ += dt_;
     ++n_steps_;
