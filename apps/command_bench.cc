@@ -1,4 +1,4 @@
-// `pdamp bench`: the shaken-cavity benchmark (bench/README.md). For the 1, 64 and 512 fills from
+// `pdamp bench`: the shaken-cavity benchmark (README.md, "Shaken-cavity benchmark"). For the 1, 64 and 512 fills from
 // the start files apps/cases/peers/data.fill*: pdamp with hertz-mindlin (the peers' law) and with
 // olson, and, when `lmp` is installed, LAMMPS on the same scene (bench/in.lammps) in the same
 // invocation: us/step of both, their ratio, and the power the walls put into the bed over the
