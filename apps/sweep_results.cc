@@ -71,6 +71,44 @@ namespace pdamp
       r.total                 = unpack_energies(in + 11 + n_energy_fields);
       return r;
     }
+
+    /// The finished points as columns, in plan order: what write() and summary() report.
+    struct Columns
+    {
+      std::vector<double> freq, amp, phase, accel, sim, wall, steps, dis_s, dis_n, dis_pp, dis_pw, residual, work;
+      std::vector<int>    converged, direction, branch;
+    };
+
+    Columns gather(const std::vector<coupling::SweepPoint>& plan,
+                   const std::vector<std::optional<coupling::PointResult>>& done)
+    {
+      Columns c;
+      for (std::size_t k = 0; k < plan.size(); ++k)
+      {
+        if (!done[k])
+          continue;
+        const auto& r = *done[k];
+        c.freq.push_back(r.frequency_hz);
+        c.amp.push_back(r.tip_amplitude_m);
+        c.phase.push_back(r.tip_phase_rad);
+        c.accel.push_back(r.tip_amplitude_accel_m);
+        c.sim.push_back(r.simulated_time_s);
+        c.wall.push_back(r.wall_time_s);
+        c.steps.push_back(static_cast<double>(r.steps));
+        c.dis_s.push_back(r.per_cycle.structural_damping);
+        c.dis_n.push_back(r.per_cycle.dissipated_normal);
+        c.dis_pp.push_back(r.per_cycle.dissipated_friction_pp);
+        c.dis_pw.push_back(r.per_cycle.dissipated_friction_pw);
+        c.residual.push_back(r.total.residual());
+        c.work.push_back(r.total.drive_work);
+        c.converged.push_back(r.converged ? 1 : 0);
+        c.direction.push_back(plan[k].direction);
+        c.branch.push_back(static_cast<int>(plan[k].branch));
+      }
+      return c;
+    }
+
+    std::vector<double> as_doubles(const std::vector<int>& v) { return {v.begin(), v.end()}; }
   } // namespace
 
   SweepResults::SweepResults(std::vector<coupling::SweepPoint> plan)
@@ -118,51 +156,28 @@ namespace pdamp
   {
     const std::string part = path + ".part";
     {
-      ResultsFile         f(part, record);
-      std::vector<double> freq, amp, phase, accel, sim, wall, steps, dis_s, dis_n, dis_pp, dis_pw, residual, work;
-      std::vector<int>    converged, direction, branch;
-      for (std::size_t k = 0; k < plan_.size(); ++k)
-      {
-        if (!done_[k])
-          continue;
-        const auto& r = *done_[k];
-        freq.push_back(r.frequency_hz);
-        amp.push_back(r.tip_amplitude_m);
-        phase.push_back(r.tip_phase_rad);
-        accel.push_back(r.tip_amplitude_accel_m);
-        sim.push_back(r.simulated_time_s);
-        wall.push_back(r.wall_time_s);
-        steps.push_back(static_cast<double>(r.steps));
-        dis_s.push_back(r.per_cycle.structural_damping);
-        dis_n.push_back(r.per_cycle.dissipated_normal);
-        dis_pp.push_back(r.per_cycle.dissipated_friction_pp);
-        dis_pw.push_back(r.per_cycle.dissipated_friction_pw);
-        residual.push_back(r.total.residual());
-        work.push_back(r.total.drive_work);
-        converged.push_back(r.converged ? 1 : 0);
-        direction.push_back(plan_[k].direction);
-        branch.push_back(static_cast<int>(plan_[k].branch));
-      }
+      ResultsFile   f(part, record);
+      const Columns c = gather(plan_, done_);
       f.set_attribute("sweep", "model", model);
       f.set_attribute("sweep", "points_planned", std::to_string(plan_.size()));
-      f.set_attribute("sweep", "points_done", std::to_string(freq.size()));
+      f.set_attribute("sweep", "points_done", std::to_string(c.freq.size()));
       f.write_scalar("sweep/tip_force", tip_force, "N");
-      f.write("sweep/frequency", freq, "Hz");
-      f.write("sweep/tip_amplitude", amp, "m");
-      f.write("sweep/tip_phase", phase, "rad");
-      f.write("sweep/tip_amplitude_accel", accel, "m");
-      f.write_integers("sweep/converged", converged, "1");
-      f.write_integers("sweep/direction", direction, "1");
-      f.write_integers("sweep/branch", branch, "1");
-      f.write("sweep/simulated_time", sim, "s");
-      f.write("sweep/wall_time", wall, "s");
-      f.write("sweep/steps", steps, "1");
-      f.write("sweep/dissipated_per_cycle_structural", dis_s, "J");
-      f.write("sweep/dissipated_per_cycle_normal", dis_n, "J");
-      f.write("sweep/dissipated_per_cycle_friction_pp", dis_pp, "J");
-      f.write("sweep/dissipated_per_cycle_friction_pw", dis_pw, "J");
-      f.write("sweep/energy_residual", residual, "J");
-      f.write("sweep/drive_work", work, "J");
+      f.write("sweep/frequency", c.freq, "Hz");
+      f.write("sweep/tip_amplitude", c.amp, "m");
+      f.write("sweep/tip_phase", c.phase, "rad");
+      f.write("sweep/tip_amplitude_accel", c.accel, "m");
+      f.write_integers("sweep/converged", c.converged, "1");
+      f.write_integers("sweep/direction", c.direction, "1");
+      f.write_integers("sweep/branch", c.branch, "1");
+      f.write("sweep/simulated_time", c.sim, "s");
+      f.write("sweep/wall_time", c.wall, "s");
+      f.write("sweep/steps", c.steps, "1");
+      f.write("sweep/dissipated_per_cycle_structural", c.dis_s, "J");
+      f.write("sweep/dissipated_per_cycle_normal", c.dis_n, "J");
+      f.write("sweep/dissipated_per_cycle_friction_pp", c.dis_pp, "J");
+      f.write("sweep/dissipated_per_cycle_friction_pw", c.dis_pw, "J");
+      f.write("sweep/energy_residual", c.residual, "J");
+      f.write("sweep/drive_work", c.work, "J");
     }
     if (std::rename(part.c_str(), path.c_str()) != 0)
       throw std::runtime_error("cannot rename " + part + " to " + path);
@@ -187,38 +202,27 @@ namespace pdamp
 
   JsonObject SweepResults::summary() const
   {
-    std::vector<double> freq, amp, phase, accel, converged, direction, sim, wall;
-    double              peak_f[3] = {0, 0, 0}, peak_a[3] = {-1, -1, -1}; // by direction -1, 0, +1
-    for (std::size_t k = 0; k < plan_.size(); ++k)
+    const Columns c         = gather(plan_, done_);
+    double        peak_f[3] = {0, 0, 0}, peak_a[3] = {-1, -1, -1}; // by direction -1, 0, +1
+    for (std::size_t q = 0; q < c.freq.size(); ++q)
     {
-      if (!done_[k])
-        continue;
-      const auto& r = *done_[k];
-      freq.push_back(r.frequency_hz);
-      amp.push_back(r.tip_amplitude_m);
-      phase.push_back(r.tip_phase_rad);
-      accel.push_back(r.tip_amplitude_accel_m);
-      converged.push_back(r.converged ? 1.0 : 0.0);
-      direction.push_back(plan_[k].direction);
-      sim.push_back(r.simulated_time_s);
-      wall.push_back(r.wall_time_s);
-      const int d = plan_[k].direction + 1;
-      if (r.tip_amplitude_m > peak_a[d])
+      const int d = c.direction[q] + 1;
+      if (c.amp[q] > peak_a[d])
       {
-        peak_a[d] = r.tip_amplitude_m;
-        peak_f[d] = r.frequency_hz;
+        peak_a[d] = c.amp[q];
+        peak_f[d] = c.freq[q];
       }
     }
     JsonObject j;
-    j.add("points", static_cast<unsigned long long>(freq.size()))
-      .add("frequency_hz", freq)
-      .add("tip_amplitude_m", amp)
-      .add("tip_phase_rad", phase)
-      .add("tip_amplitude_accel_m", accel)
-      .add("converged", converged)
-      .add("direction", direction)
-      .add("simulated_time_s", sim)
-      .add("wall_time_s", wall);
+    j.add("points", static_cast<unsigned long long>(c.freq.size()))
+      .add("frequency_hz", c.freq)
+      .add("tip_amplitude_m", c.amp)
+      .add("tip_phase_rad", c.phase)
+      .add("tip_amplitude_accel_m", c.accel)
+      .add("converged", as_doubles(c.converged))
+      .add("direction", as_doubles(c.direction))
+      .add("simulated_time_s", c.sim)
+      .add("wall_time_s", c.wall);
     // The largest sampled amplitude per direction (the fresh or the increasing branch first).
     for (const int d : {0, 1, -1})
       if (peak_a[d + 1] >= 0.0)

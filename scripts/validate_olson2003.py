@@ -78,6 +78,8 @@ def main(argv):
     parser.add_argument("--cases", default=",".join(CASES), help="comma-separated subset of the cases")
     parser.add_argument("--out", default=os.path.join(ROOT, "docs", "olson2003"))
     parser.add_argument("--pdamp", default=os.path.join(ROOT, "build", "apps", "pdamp"))
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="extra pdamp setting for every sweep, after the profile's (e.g. time/max=4)")
     args = parser.parse_args(argv)
     models = [m for m in args.models.split(",") if m]
     cases = [c for c in args.cases.split(",") if c]
@@ -85,6 +87,10 @@ def main(argv):
     for v in levels:
         if v not in ("200mV", "400mV"):
             print(f"validate_olson2003.py: error: --levels {v}: not 200mV or 400mV", file=sys.stderr)
+            return 2
+    for kv in args.set:
+        if "=" not in kv:
+            print(f"validate_olson2003.py: error: --set {kv}: not KEY=VALUE", file=sys.stderr)
             return 2
     for c in cases:
         if c not in CASES:
@@ -102,6 +108,7 @@ def main(argv):
                 if case in PROFILES[args.profile]:
                     grid, tmin, tmax = PROFILES[args.profile][case]
                     settings += [f"sweep/frequencies={grid}", f"time/min={tmin}", f"time/max={tmax}"]
+                settings += args.set
                 output = os.path.join(args.out, model, name + ".h5")
                 case_file = os.path.join(ROOT, "apps", "cases", "olson2003", name + ".prm")
                 if args.no_run:
