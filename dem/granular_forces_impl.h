@@ -149,26 +149,22 @@ namespace pdamp::dem
     const std::size_t          n_rows = walls_.size();
     std::uint32_t* const       busy   = busy_rows_.data();
     std::size_t                n_busy = 0;
+    // distance(i, axis): particle i's cavity coordinate along axis, relative to the centre.
+    auto collect = [&](auto distance) {
+      for (std::size_t r = 0; r < n_rows; ++r)
+      {
+        const std::uint32_t w     = Wl[r];
+        const int           axis  = static_cast<int>(w / 2);
+        const double        sign  = (w % 2 == 0) ? 1.0 : -1.0;
+        const double        alpha = S[r] - (h_c[axis] + sign * distance(I[r], axis));
+        busy[n_busy]              = static_cast<std::uint32_t>(r);
+        n_busy += (alpha > 0.0) | on[r];
+      }
+    };
     if (!rotated_)
-      for (std::size_t r = 0; r < n_rows; ++r)
-      {
-        const std::uint32_t w    = Wl[r];
-        const int           axis = static_cast<int>(w / 2);
-        const double        sign = (w % 2 == 0) ? 1.0 : -1.0;
-        const double        alpha = S[r] - (h_c[axis] + sign * (X[I[r]][axis] - c[axis]));
-        busy[n_busy]         = static_cast<std::uint32_t>(r);
-        n_busy += (alpha > 0.0) | on[r];
-      }
+      collect([&](std::uint32_t i, int axis) { return X[i][axis] - c[axis]; });
     else
-      for (std::size_t r = 0; r < n_rows; ++r)
-      {
-        const std::uint32_t w    = Wl[r];
-        const int           axis = static_cast<int>(w / 2);
-        const double        sign = (w % 2 == 0) ? 1.0 : -1.0;
-        const double        alpha = S[r] - (h_c[axis] + sign * Q.col(axis).dot(X[I[r]] - c));
-        busy[n_busy]         = static_cast<std::uint32_t>(r);
-        n_busy += (alpha > 0.0) | on[r];
-      }
+      collect([&](std::uint32_t i, int axis) { return Q.col(axis).dot(X[i] - c); });
     // Pass 2: forces of the closed contacts, state dropped for those that opened.
     for (std::size_t b = 0; b < n_busy; ++b)
     {

@@ -73,7 +73,6 @@ namespace pdamp::dem
       const std::vector<std::uint32_t> order = grid_.cell_order();
       p_.permute(order);
       detail::permute_vector(p_cavity_, order);
-      kick_of_table_ = 0.0; // masses moved: the kick tables are rebuilt at the next step
     }
     grid_.bin(p_cavity_, p_.radius, p_.id, cavity_, skin_);
     // New candidate rows, then history and ledger trace merged over from the old rows by key.
@@ -113,6 +112,7 @@ namespace pdamp::dem
     for (std::size_t r = 0; r < pairs_.size(); ++r)
       rows_by_gap_[fill[gap_bin_of_row_[r]]++] = static_cast<std::uint32_t>(r);
     view_step_  = ~std::uint64_t{0};
+    kick_of_table_ = 0.0; // every permutation is followed by a rebuild: refill the kick tables then
     disp_bound_ = 0.0;
     rotated_    = false;
     ++n_rebuilds_;
@@ -139,7 +139,6 @@ namespace pdamp::dem
   void GranularStepper<Law>::reorder(const std::vector<std::uint32_t>& new_to_old)
   {
     p_.permute(new_to_old);
-    kick_of_table_ = 0.0; // masses moved: the kick tables are rebuilt at the next step
     rebuild();
   }
 
