@@ -10,7 +10,8 @@
 
 namespace pdamp
 {
-  /** @brief The full parameter set of one run; defaults are the paper's scene (DESIGN.md section 1). */
+  /** @brief The full parameter set of one run; defaults are the paper's scene (docs/design.md
+   * section 1). */
   struct CaseParameters
   {
     fem::BeamParameters          beam;

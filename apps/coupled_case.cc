@@ -14,7 +14,7 @@ namespace pdamp
   {
     try
     {
-      // The drive levels are calibrated on the empty-cavity beam (DESIGN.md section 1).
+      // The drive levels are calibrated on the empty-cavity beam (docs/design.md section 1).
       force_ = fem::level_tip_force(p.drive.level, p.drive.force, fem::calibrated_tip_force(p.beam, p.cavity));
       fem::StructureCase c = structure_case(p);
       if (p.particles.rigid)

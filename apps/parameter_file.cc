@@ -94,7 +94,7 @@ namespace pdamp
       prm.add_parameter("restitution", p.restitution, "Restitution coefficient of hertz-mindlin (Tsuji) [-]",
                         Patterns::Double(0.0, 1.0));
       prm.add_parameter("wall_stiffness", p.wall_stiffness,
-                        "Particle-wall contact stiffness: rigid (E* = E/(1-nu^2), R* = R; DESIGN.md section 2) "
+                        "Particle-wall contact stiffness: rigid (E* = E/(1-nu^2), R* = R; docs/design.md section 2) "
                         "or pair (the particle-particle E* and G*, as the peers' decks give their walls)",
                         Patterns::Selection("rigid|pair"));
       prm.add_parameter("olson_increment", p.olson_increment,
@@ -135,7 +135,7 @@ namespace pdamp
       prm.add_parameter("frequency", c.drive.frequency, "Drive frequency [Hz]", Patterns::Double(0.0, 1e6));
       prm.add_parameter("level", c.drive.level,
                         "200mV / 400mV: force calibrated to 0.2 / 0.4 mm undamped resonant tip amplitude of the "
-                        "empty-cavity beam (DESIGN.md section 1); force: drive/force",
+                        "empty-cavity beam (docs/design.md section 1); force: drive/force",
                         Patterns::Selection("200mV|400mV|force"));
       prm.add_parameter("force", c.drive.force, "Force amplitude when drive/level = force [N]",
                         Patterns::Double(0.0, 1e6));

@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file parameter_file.h
- * @brief The case file: deal.II ParameterHandler declarations of every section (DESIGN.md
+ * @brief The case file: deal.II ParameterHandler declarations of every section (docs/design.md
  * section 6), parsing of `CASE.prm`, `--set section/key=value` overrides and output as `.prm`
  * or JSON. deal.II stays behind a pointer so that only parameter_file.cc compiles its headers.
  */

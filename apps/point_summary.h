@@ -14,7 +14,7 @@ namespace pdamp
   /** @brief The dissipation of the last window per drive cycle, by mechanism [J]. */
   JsonObject dissipation_json(const coupling::CoupledEnergies& per_cycle);
 
-  /** @brief The summary keys of issue 6: frequency_hz ... energy_residual_j. */
+  /** @brief The summary keys of one point (`run --json`): frequency_hz ... energy_residual_j. */
   JsonObject point_summary(const coupling::PointResult& r);
 
   /** @brief The point's figures as scalar datasets in `group`. */

@@ -6,7 +6,7 @@
  * - `series/`: time, tip displacement, tip acceleration and the drive force, every m-th
  *   structure step with m chosen for about `samples_per_cycle` samples per drive cycle (50 by
  *   default), so the samples are evenly spaced (the exact interval is `series/sample_interval`).
- *   The drive force is the tip-equivalent force F sin(2 pi f t) (DESIGN.md section 1; the
+ *   The drive force is the tip-equivalent force F sin(2 pi f t) (docs/design.md section 1; the
  *   continuum models apply it, scaled, at the stinger);
  * - `beam/` and `snapshots/`: pictures for ParaView of the last `snapshot_cycles` drive cycles
  *   (5 by default) at `snapshots_per_cycle` (20) per cycle, so 100 snapshots at most whatever

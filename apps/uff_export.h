@@ -15,7 +15,7 @@
  * - `sweep`: node 1001 and, per sweep direction (fresh, up, down), one dataset 58 of function
  *   type 4 (FRF): the tip receptance H = (tip amplitude / F) exp(i tip phase) [m/N] over the
  *   finished points (ascending frequency, uneven abscissa), response 1001 +Z, reference 1001
- *   +Z (F is the tip-equivalent drive amplitude, DESIGN.md section 1).
+ *   +Z (F is the tip-equivalent drive amplitude, docs/design.md section 1).
  * - `run`: node 1001 and three datasets 58 of function type 1 (time response), even abscissa
  *   (the samples of apps/run_series.h): tip displacement [m], tip acceleration [m/s^2], drive
  *   force [N].

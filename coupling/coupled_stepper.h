@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file coupled_stepper.h
- * @brief One explicit step of the structure with the damper at its tip (DESIGN.md section 4).
+ * @brief One explicit step of the structure with the damper at its tip (docs/design.md section 4).
  *
  * Order within a step of the structure (velocity Verlet for both sides, one force evaluation):
  *   1. the structure drifts to t + Dt (fem::Structure::drift); its cavity motion there is known;

@@ -30,7 +30,7 @@ namespace pdamp::coupling
     r.frequency_hz = setup.drive.frequency;
 
     // Settling: the structure is held at rest (its weight and the fill's static load are left
-    // out, DESIGN.md section 1); the bed comes to rest on the cavity floor.
+    // out, docs/design.md section 1); the bed comes to rest on the cavity floor.
     if (particles != nullptr)
     {
       const CavityMotion rest = structure.attachment_motion();

@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file frequency_point.h
- * @brief One point of a frequency response (DESIGN.md section 5): the fill settles with the
+ * @brief One point of a frequency response (docs/design.md section 5): the fill settles with the
  * structure at rest, then the harmonic drive runs until the tip's first-harmonic amplitude is
  * steady over windows of whole cycles, within the minimum and maximum times.
  */

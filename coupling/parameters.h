@@ -2,7 +2,8 @@
 /**
  * @file parameters.h
  * @brief Plain parameter structs of the coupled runs (sections `drive`, `time`, `steady`, `sweep`;
- * names as in DESIGN.md section 6). Defaults: the paper's scene (DESIGN.md sections 1 and 5).
+ * names as in docs/design.md section 6). Defaults: the paper's scene (docs/design.md sections 1
+ * and 5).
  */
 #include <string>
 #include <vector>
@@ -13,7 +14,7 @@ namespace pdamp::coupling
   struct DriveParameters
   {
     double      frequency = 38.0;    ///< drive frequency [Hz]
-    std::string level     = "200mV"; ///< `200mV`, `400mV` (calibrated, DESIGN.md section 1) or `force`
+    std::string level     = "200mV"; ///< `200mV`, `400mV` (calibrated, docs/design.md section 1) or `force`
     double      force     = 0.0;     ///< force amplitude when level = force [N]
     double      location  = 0.0254;  ///< stinger position from the root, continuum models [m]
 
@@ -38,7 +39,8 @@ namespace pdamp::coupling
     void validate() const;
   };
 
-  /** @brief Section `steady`: when a frequency point has reached steady state (DESIGN.md section 5). */
+  /** @brief Section `steady`: when a frequency point has reached steady state (docs/design.md
+   * section 5). */
   struct SteadyParameters
   {
     unsigned int window_cycles = 20;   ///< whole drive cycles per amplitude window [-]

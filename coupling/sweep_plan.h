@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file sweep_plan.h
- * @brief The stepped-sine sweep of DESIGN.md section 5 as a list of points and branches, and
+ * @brief The stepped-sine sweep of docs/design.md section 5 as a list of points and branches, and
  * how they are shared among MPI ranks.
  *
  * A branch is a run of points that must be computed in order on one structure + fill, each

@@ -1,7 +1,8 @@
 #pragma once
 /**
  * @file box_cavity.h
- * @brief The six flat rigid faces of the box cavity (DESIGN sections 1-2), moving as one rigid body.
+ * @brief The six flat rigid faces of the box cavity (docs/design.md sections 1-2), moving as one
+ * rigid body.
  *
  * Cavity frame: origin at the inside centre, faces at +-half_size along its axes. Wall ids:
  * 0 = -x, 1 = +x, 2 = -y, 3 = +y, 4 = -z (floor), 5 = +z (lid).

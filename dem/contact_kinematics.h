@@ -1,8 +1,8 @@
 #pragma once
 /**
  * @file contact_kinematics.h
- * @brief What a contact law sees of one contact (STYLE.md section 2), what it returns, and the
- * effective moduli of the two contact kinds (DESIGN.md section 2).
+ * @brief What a contact law sees of one contact (docs/code-structure.md section 2), what it
+ * returns, and the effective moduli of the two contact kinds (docs/design.md section 2).
  */
 #include "dem/parameters.h"
 
@@ -45,7 +45,7 @@ namespace pdamp::dem
    * t + dt, velocities at t + dt/2, as velocity-Verlet evaluates forces).
    *
    * Vectors are in one frame: world for particle-particle contacts, cavity for particle-wall
-   * contacts (so that wall springs are kept in the cavity frame, STYLE.md section 3).
+   * contacts (so wall springs are kept in the cavity frame, docs/code-structure.md section 3).
    */
   struct PairKinematics
   {
@@ -79,7 +79,7 @@ namespace pdamp::dem
   };
 
   /**
-   * @brief E* / E and G* (DESIGN section 2): 1/E* = sum (1-nu^2)/E, 1/G* = sum (2-nu)/G with
+   * @brief E* / E and G* (docs/design.md section 2): 1/E* = sum (1-nu^2)/E, 1/G* = sum (2-nu)/G,
    * G = E/(2(1+nu)); a rigid wall contributes nothing. MaterialParameters::wall_stiffness = `pair`
    * gives walls the particle-particle values (the peers' decks).
    * @param[in] m    material

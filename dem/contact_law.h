@@ -2,7 +2,7 @@
 /**
  * @file contact_law.h
  * @brief A contact law as a value type composed of a normal and a tangential part
- * (STYLE.md section 2), with the composed per-contact history.
+ * (docs/code-structure.md section 2), with the composed per-contact history.
  */
 #include "dem/contact_kinematics.h"
 #include "dem/parameters.h"

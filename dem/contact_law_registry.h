@@ -2,8 +2,9 @@
 /**
  * @file contact_law_registry.h
  * @brief Run-time choice of the contact law: one table, keyword -> factory of the stepper
- * templated on that law (STYLE.md section 2, like LAMMPS gran_sub_mod_register.cpp). A new law =
- * one header + one row here + one instantiation in granular_stepper.cc + one test.
+ * templated on that law (docs/code-structure.md section 2, like LAMMPS
+ * gran_sub_mod_register.cpp). A new law = one header + one row here + one instantiation in
+ * granular_stepper.cc + one test.
  */
 #include "dem/particles.h"
 #include "dem/stepper.h"

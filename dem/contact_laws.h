@@ -1,7 +1,8 @@
 #pragma once
 /**
  * @file contact_laws.h
- * @brief The compositions pdamp uses (the only place they are spelled out, STYLE.md section 2).
+ * @brief The compositions pdamp uses (the only place they are spelled out,
+ * docs/code-structure.md section 2).
  */
 #include "dem/contact_law.h"
 #include "dem/coulomb_sliding.h"

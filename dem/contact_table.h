@@ -1,9 +1,9 @@
 #pragma once
 /**
  * @file contact_table.h
- * @brief Contact candidates with their per-contact history (STYLE.md section 3): sorted uint64
- * keys on stable ids, parallel arrays of current indices, law history and ledger trace. History
- * is carried across neighbour rebuilds by merging old and new sorted keys.
+ * @brief Contact candidates with their per-contact history (docs/code-structure.md section 3):
+ * sorted uint64 keys on stable ids, parallel arrays of current indices, law history and ledger
+ * trace. History is carried across neighbour rebuilds by merging old and new sorted keys.
  */
 #include <Eigen/Core>
 

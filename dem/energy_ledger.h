@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file energy_ledger.h
- * @brief Energy account of a DEM run (DESIGN sections 2 and 4), all in [J].
+ * @brief Energy account of a DEM run (docs/design.md sections 2 and 4), all in [J].
  *
  * Contact work is the trapezoidal work of each contact force over each step's displacement of
  * the contact points, the same quadrature velocity-Verlet's kinetic-energy change obeys, so that

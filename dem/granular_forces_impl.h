@@ -89,7 +89,8 @@ namespace pdamp::dem
       k.R_star  = R[i] * R[j] / sum; // eq. 4
       k.m_star  = 1.0 / (IM[i] + IM[j]);
       k.normal  = n;
-      // Relative velocity of the contact points, spin included (omega x r, DESIGN section 2).
+      // Relative velocity of the contact points, spin included (omega x r,
+      // docs/design.md section 2).
       k.v_t = vr - k.v_n * n + cross3(n, wsum);
       const ContactForce    cf = pair_law_.force(k, hi[r]);
       const Eigen::Vector3d f  = cf.normal * n + cf.tangential; // eq. 2, on i
@@ -204,7 +205,7 @@ namespace pdamp::dem
       PairKinematics        k;
       k.overlap = alpha;
       k.v_n     = sign * vrel_c[axis];
-      k.R_star  = Ri; // flat wall: R* = R_i (DESIGN section 2)
+      k.R_star  = Ri; // flat wall: R* = R_i (docs/design.md section 2)
       k.m_star  = 1.0 / IM[i];
       k.normal  = n_c;
       k.v_t     = vrel_c - k.v_n * n_c;

@@ -2,8 +2,8 @@
 /**
  * @file granular_stepper.h
  * @brief DemStepper for one contact law, the law a template parameter so the pair loops hold
- * no virtual call (STYLE.md section 2). Definitions in granular_stepper_impl.h, instantiated for
- * the laws of contact_laws.h in granular_stepper.cc.
+ * no virtual call (docs/code-structure.md section 2). Definitions in granular_stepper_impl.h,
+ * instantiated for the laws of contact_laws.h in granular_stepper.cc.
  */
 #include "dem/contact_laws.h"
 #include "dem/contact_table.h"

@@ -58,7 +58,8 @@ namespace pdamp::dem
    * @param[in] data          parsed file
    * @param[in] inside_centre the cavity's inside centre in file coordinates [m] (peers: box
    *                          9.45 x 6.68 x 9.45 mm with its corner at the origin)
-   * @param[in] swap_xy       exchange x and y (the peers' box is DESIGN's cavity with x and y swapped)
+   * @param[in] swap_xy       exchange x and y (the peers' box is the paper's cavity with x and y
+   *                          swapped)
    */
   Particles particles_from_lammps(const LammpsData& data, const Eigen::Vector3d& inside_centre,
                                   bool swap_xy);

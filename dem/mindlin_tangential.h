@@ -13,7 +13,8 @@ namespace pdamp::dem
 {
   /**
    * @brief Tangential displacement of one contact. Frame: that of the kinematics it is updated
-   * with, world for particle-particle and cavity for particle-wall contacts (STYLE.md sec. 3).
+   * with, world for particle-particle and cavity for particle-wall contacts
+   * (docs/code-structure.md section 3).
    */
   struct MindlinHistory
   {

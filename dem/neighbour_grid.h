@@ -2,7 +2,8 @@
 /**
  * @file neighbour_grid.h
  * @brief Candidate contacts from a uniform cell grid in the cavity frame with a skin
- * (STYLE.md section 4; LAMMPS `neighbor skin bin`). Rows come out sorted by their stable-id keys.
+ * (docs/code-structure.md section 4; LAMMPS `neighbor skin bin`). Rows come out sorted by
+ * their stable-id keys.
  */
 #include "dem/box_cavity.h"
 

@@ -49,7 +49,7 @@ namespace pdamp::dem
     {
       const double scale = effective_moduli(m, kind).E_scale;
       // eqs. 11-12 for identical spheres carry R^(1/2) E_i/(1-nu^2) = 2 E_i* sqrt(R*); the same
-      // 2 E_i* sqrt(R*) holds for a wall with its own E_i* (DESIGN section 2).
+      // 2 E_i* sqrt(R*) holds for a wall with its own E_i* (docs/design.md section 2).
       two_E0_star_ = 2.0 * m.E0 * scale;
       two_E1_star_ = 2.0 * m.E1 * scale;
       decay_       = std::exp(-dt / m.tau1);
@@ -101,7 +101,7 @@ namespace pdamp::dem
     return (m.E1 * wt / d) / (m.E0 + m.E1 * wt * wt / d);
   }
 
-  /** @brief Maximum loss factor E1 / (2 sqrt(E0 (E0 + E1))) (DESIGN section 2) [-]. */
+  /** @brief Maximum loss factor E1 / (2 sqrt(E0 (E0 + E1))) (docs/design.md section 2) [-]. */
   inline double olson_max_loss_factor(const MaterialParameters& m)
   {
     return m.E1 / (2.0 * std::sqrt(m.E0 * (m.E0 + m.E1)));

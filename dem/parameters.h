@@ -2,7 +2,7 @@
 /**
  * @file parameters.h
  * @brief Plain parameter structs of the DEM module (sections `particles`, `material`, `impact`,
- * `shake` of the case file; names as in DESIGN.md section 6).
+ * `shake` of the case file; names as in docs/design.md section 6).
  *
  * `dem` cannot see deal.II, so the parameter-file glue lives in apps/parameter_file.cc. Every
  * struct has a `validate()` that throws std::invalid_argument naming the entry and the value; the
@@ -37,9 +37,10 @@ namespace pdamp::dem
     std::string contact_law     = "olson";  ///< `olson` (eqs. 11-13) or `hertz-mindlin` (peers' law)
     double      youngs_modulus  = 206.8e9;  ///< elastic modulus of `hertz-mindlin` [Pa] (the peers' value)
     double      restitution     = 0.8;      ///< Tsuji restitution coefficient of `hertz-mindlin` [-]
-    /** Stiffness of the particle-wall contact: `rigid` (DESIGN section 2: E* = E/(1-nu^2), G* =
-     *  G/(2-nu), R* = R) or `pair` (the walls use the particle-particle E* and G*, as the peers'
-     *  LAMMPS/LIGGGHTS decks do by passing the pair coefficients to their walls). */
+    /** Stiffness of the particle-wall contact: `rigid` (docs/design.md section 2:
+     *  E* = E/(1-nu^2), G* = G/(2-nu), R* = R) or `pair` (the walls use the particle-particle E*
+     *  and G*, as the peers' LAMMPS/LIGGGHTS decks do by passing the pair coefficients to their
+     *  walls). */
     std::string wall_stiffness  = "rigid";
     /** Load increment of `olson` (olson_normal.h): `midpoint` (the paper's eqs. 11-12 as
      *  printed) or `exact` (the step's integral of alpha^(1/2) d(alpha): Hertz-exact at E1 = 0). */

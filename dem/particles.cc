@@ -21,7 +21,7 @@ namespace pdamp::dem
     torque_world.push_back(Eigen::Vector3d::Zero());
     radius.push_back(r);
     inv_mass.push_back(1.0 / m);
-    // Solid sphere, I = 2/5 m R^2 (DESIGN section 2).
+    // Solid sphere, I = 2/5 m R^2 (docs/design.md section 2).
     inv_inertia.push_back(1.0 / (0.4 * m * r * r));
   }
 

@@ -1,8 +1,8 @@
 #pragma once
 /**
  * @file particles.h
- * @brief The spheres as structure-of-arrays (STYLE.md section 4): one contiguous array per
- * quantity, indexed by std::uint32_t, plus a stable `id` that survives reordering.
+ * @brief The spheres as structure-of-arrays (docs/code-structure.md section 4): one contiguous
+ * array per quantity, indexed by std::uint32_t, plus a stable `id` that survives reordering.
  */
 #include <Eigen/Core>
 

@@ -1,9 +1,10 @@
 #pragma once
 /**
  * @file rigid_motion.h
- * @brief The coupling boundary (STYLE.md section 1): two plain structs. `CavityMotion` goes from
- * the structure (or a prescribed motion) to the DEM walls; `CavityWrench` goes back. DEM never
- * sees beam unknowns, the structure models never see particles.
+ * @brief The coupling boundary (docs/code-structure.md section 1): two plain structs.
+ * `CavityMotion` goes from the structure (or a prescribed motion) to the DEM walls;
+ * `CavityWrench` goes back. DEM never sees beam unknowns, the structure models never see
+ * particles.
  *
  * Reference point: the cavity's inside centre. Cavity frame: x along the beam, y across it,
  * z up (the vibration direction) when the structure is at rest; world frame likewise.

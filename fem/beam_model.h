@@ -4,7 +4,7 @@
  * @brief The Euler-Bernoulli beam with cavity as a complete model: assembly, modes, damping
  * and drive, and the lumped model derived from its first mode (the paper's Fig. 3).
  *
- * Damping (DESIGN.md section 1 gives only mode 1's ratio): every mode gets the same ratio
+ * Damping (docs/design.md section 1 gives only mode 1's ratio): every mode gets the same ratio
  * zeta = beam/damping_ratio, through the modal damping matrix C = M Phi diag(2 zeta omega)
  * Phi^T M. A constant ratio is what a constant material loss factor (eta = 2 zeta) gives, it
  * leaves the modes uncoupled so that the full and the modal models agree mode by mode, and it
@@ -13,7 +13,7 @@
  * highest mesh modes, nothing physical.
  *
  * Drive: a stinger force P = F phi_c1 / phi_s1 at x_s, with F the tip-equivalent amplitude,
- * so that the first-mode modal force is F phi_c1 as for F at the lumped mass (DESIGN.md
+ * so that the first-mode modal force is F phi_c1 as for F at the lumped mass (docs/design.md
  * section 1).
  */
 #include "fem/euler_bernoulli_beam.h"

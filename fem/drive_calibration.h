@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file drive_calibration.h
- * @brief The drive levels of DESIGN.md section 1: "200mV" is the tip-equivalent force that gives
+ * @brief Drive levels (docs/design.md section 1): "200mV" is the tip-equivalent force that gives
  * the empty-cavity structure a resonant tip amplitude of 0.2 mm with its structural damping
  * (the "undamped" case of the paper: no particle damping), "400mV" twice that force.
  *
@@ -18,7 +18,8 @@
 
 namespace pdamp::fem
 {
-  /** @brief Resonant tip amplitude that defines the 200 mV level, 0.2 mm (DESIGN.md sec. 1) [m]. */
+  /** @brief Resonant tip amplitude that defines the 200 mV level, 0.2 mm (docs/design.md
+   * section 1) [m]. */
   inline constexpr double level_200mv_amplitude = 0.2e-3;
 
   /**

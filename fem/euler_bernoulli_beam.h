@@ -2,7 +2,7 @@
 /**
  * @file euler_bernoulli_beam.h
  * @brief Euler-Bernoulli cantilever of Hermite cubic elements, clamped at x = 0, with a rigid tip
- * body (DESIGN.md section 3). Unknowns: (w_i, theta_i) of nodes 1..N (node 0 is clamped), so
+ * body (docs/design.md section 3). Unknowns: (w_i, theta_i) of nodes 1..N (node 0 is clamped), so
  * 2N unknowns; w [m] is the z deflection, theta = dw/dx [rad].
  *
  * Element matrices (the standard cubic Hermite element, e.g. Przemieniecki, Theory of Matrix

@@ -2,7 +2,7 @@
 /**
  * @file harmonic_fit.h
  * @brief Least-squares first-harmonic fit x(t) ~ c + a cos(Omega t) + b sin(Omega t) of a sampled
- * signal (DESIGN.md section 5), accumulated sample by sample through the 3 x 3 normal
+ * signal (docs/design.md section 5), accumulated sample by sample through the 3 x 3 normal
  * equations, so nothing is stored. A pure helper (no structure, no parameters): the coupling may
  * move it.
  *

@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file linear_system.h
- * @brief The matrices of a linear structure M q'' + C q' + K q = b F(t) + A^T w (DESIGN.md
+ * @brief The matrices of a linear structure M q'' + C q' + K q = b F(t) + A^T w (docs/design.md
  * section 3), the form all Eigen-based models reduce to: the lumped model (one unknown), the
  * Euler-Bernoulli beam (nodal deflections and slopes) and modal reductions (modal coordinates).
  */

@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file modal_reduction.h
- * @brief Modal reduction of any model (DESIGN.md section 3): K mass-normalised modal
+ * @brief Modal reduction of any model (docs/design.md section 3): K mass-normalised modal
  * coordinates eta_i with
  *   eta_i'' + 2 zeta_i omega_i eta_i' + omega_i^2 eta_i = d_i F(t) + a_i^T w,
  * d_i = phi_i^T b the drive and a_i the cavity-centre motion of mode i (ModalData), stepped by

@@ -2,7 +2,8 @@
 /**
  * @file parameters.h
  * @brief Plain parameter structs of the structure models (sections `beam`, `cavity`, `structure`,
- * `solid`; names as in DESIGN.md section 6). Defaults: the paper's scene (DESIGN.md section 1).
+ * `solid`; names as in docs/design.md section 6). Defaults: the paper's scene (docs/design.md
+ * section 1).
  *
  * The cavity section lives here because the cavity is, for the structure, a rigid body bolted to
  * the beam's top face at the tip; the DEM side only receives its inside dimensions.
@@ -11,7 +12,8 @@
 
 namespace pdamp::fem
 {
-  /** @brief Section `beam`: the aluminium cantilever (6061-T6 values assumed, DESIGN.md section 1). */
+  /** @brief Section `beam`: the aluminium cantilever (6061-T6 values assumed, docs/design.md
+   * section 1). */
   struct BeamParameters
   {
     double       length         = 0.3048;  ///< L [m]
@@ -27,7 +29,8 @@ namespace pdamp::fem
     void validate() const;
   };
 
-  /** @brief Section `cavity`: the rigid box at the free end (inside dimensions; DESIGN.md section 1). */
+  /** @brief Section `cavity`: the rigid box at the free end (inside dimensions; docs/design.md
+   * section 1). */
   struct CavityParameters
   {
     double length  = 6.68e-3;  ///< inside length along the beam, x [m]

@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file steady_state.h
- * @brief Steady state of a driven run (DESIGN.md section 5): the signal is cut into windows of
+ * @brief Steady state of driven runs (docs/design.md section 5): the signal is cut into windows of
  * whole drive cycles, each window gets its own first-harmonic fit, and the run is steady when
  * the amplitude's estimated distance from its limit (the change between the last two windows
  * plus what its geometric decay still leaves) is below a relative tolerance, once a minimum
@@ -80,7 +80,7 @@ namespace pdamp::fem
     double        tip_amplitude            = 0.0; ///< first-harmonic tip amplitude [m]
     double        tip_phase                = 0.0; ///< its phase relative to the drive [rad]
     /** @brief The paper's test processing: tip acceleration RMS x sqrt(2) / Omega^2 over the
-     * last window (DESIGN.md section 5) [m]. */
+     * last window (docs/design.md section 5) [m]. */
     double        tip_amplitude_from_rms   = 0.0;
     double        simulated_time           = 0.0; ///< [s]
     unsigned long steps                    = 0;   ///< [-]

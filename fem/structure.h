@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file structure.h
- * @brief The one interface every structure model implements (DESIGN.md section 3): the lumped
+ * @brief The one interface every structure model implements (docs/design.md section 3): the lumped
  * mass-spring, the Euler-Bernoulli beam, modal reductions and, later, the deal.II solid. The
  * coupling talks to a structure only through this class and the two boundary structs of
  * dem/rigid_motion.h; one virtual call per step, nothing per unknown.
@@ -14,7 +14,7 @@
  * - the drive is a harmonic force F sin(2 pi f t) with t = 0 at the start of the run; F is the
  *   tip-equivalent amplitude: the lumped model applies it at the mass, continuum models apply
  *   F phi_c1 / phi_s1 at the stinger so that every model sees the same first-mode modal force
- *   (DESIGN.md section 1; phi_c1, phi_s1: mode-1 displacement at cavity and stinger).
+ *   (docs/design.md section 1; phi_c1, phi_s1: mode-1 displacement at cavity and stinger).
  */
 #include "dem/rigid_motion.h"
 
@@ -82,7 +82,7 @@ namespace pdamp::fem
     virtual void step(double dt) = 0;
 
     /**
-     * @brief First part of step() for a coupled run (velocity-Verlet order, DESIGN.md section 4):
+     * @brief First part of step() in a coupled run (velocity Verlet, docs/design.md section 4):
      * half kick and drift to t + dt, so that attachment_motion() gives the cavity at t + dt
      * (velocity predicted as v_n + dt a_n) before the particles' load there is known. Then
      * apply_wrench() with that load and kick() finish the step: one force evaluation per step,
@@ -112,7 +112,7 @@ namespace pdamp::fem
     virtual double tip_displacement() const = 0;
 
     /** @brief z acceleration of the cavity's inside centre at time() [m/s^2] (the paper's
-     * accelerometer signal, DESIGN.md section 5). */
+     * accelerometer signal, docs/design.md section 5). */
     virtual double tip_acceleration() const = 0;
 
     /** @brief The energy ledger at time(). */

@@ -23,8 +23,8 @@ namespace pdamp::fem
     BeamParameters      beam;      ///< section `beam` (also `mass_matrix`)
     CavityParameters    cavity;    ///< section `cavity` (the empty cavity's mass)
     StructureParameters structure; ///< section `structure`: model and modes K
-    /** @brief Rigid mass carried at the cavity centre, e.g. the fill's mass for the DESIGN
-     * "added mass" case; 0 when particles are simulated [kg]. */
+    /** @brief Rigid mass carried at the cavity centre, e.g. the fill's mass for the paper's
+     * "added mass" case (docs/design.md section 1); 0 when particles are simulated [kg]. */
     double added_mass = 0.0;
     double drive_location = 0.0254; ///< stinger x_s from the root (`drive/location`) [m]
   };

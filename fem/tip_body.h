@@ -2,7 +2,7 @@
 /**
  * @file tip_body.h
  * @brief The cavity (and any rigid mass it carries) as a rigid body bolted to the beam's tip
- * node (DESIGN.md sections 1 and 3).
+ * node (docs/design.md sections 1 and 3).
  *
  * Kinematics (beam in the x-z plane, tip deflection w and slope theta = dw/dx): a point of the
  * rigid body at (-s, 0, e) from the tip node (setback s towards the root, height e above the

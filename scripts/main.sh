@@ -8,7 +8,7 @@ scripts/build.sh pdamp
 mkdir -p results
 pdamp=build/apps/pdamp
 
-# The case (the paper's scene, DESIGN section 1) as a re-readable parameter file.
+# The case (the paper's scene, docs/design.md section 1) as a re-readable parameter file.
 $pdamp params >results/case.prm
 
 # The structure: modes of the Euler-Bernoulli beam with the empty cavity.

@@ -6,7 +6,7 @@ repeated here; tests/fem/solid checks that both give the same modes).
 Physical tags: hexahedra 1 (material id, unused), quadrilaterals 1 on the clamped root face
 x = 0 and 2 on the cavity footprint of the top face (deal.II's GridIn turns them into
 boundary ids). Frame: x along the beam from the root, y across, z up, neutral axis at z = 0.
-Scene values: DESIGN.md section 1 (fem/parameters.h defaults).
+Scene values: docs/design.md section 1 (fem/parameters.h defaults).
 
 Usage: scripts/write_solid_mesh.py [output.msh]   (default meshes/solid_bar.msh)
 """

@@ -1,4 +1,4 @@
-# fem/solid: the deal.II solid cantilever (DESIGN.md section 3). deal.II, PETSc and SLEPc are
+# fem/solid: the deal.II solid cantilever (docs/design.md section 3). deal.II, PETSc and SLEPc are
 # confined to solid_discretization.cc and solid_eigensolver.cc; the rest is Eigen.
 add_library(pdamp_fem_solid
   solid_geometry.cc

@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file solid_discretization.h
- * @brief The deal.II solid cantilever (DESIGN.md section 3) assembled into plain sparse
+ * @brief The deal.II solid cantilever (docs/design.md section 3) assembled into plain sparse
  * matrices: hexahedral mesh (generated or read), FE_Q(degree)^3 isotropic linear elasticity,
  * clamped root, the cavity as a rigid body tied to its footprint. deal.II stays behind this
  * header (pimpl), so that the models built on it compile without deal.II.
@@ -17,7 +17,7 @@
  * dofs, and with the elimination done once the rest of the code sees ordinary SPD matrices.
  * Consequences: a wrench (F, M) on the body does the virtual work F . dU + M . dtheta, which
  * T distributes onto the footprint nodes with exactly the virtual work of the rigid motion
- * (the consistent distribution the issue asks for); the attachment map is the identity on the
+ * (a consistent load distribution); the attachment map is the identity on the
  * body unknowns.
  *
  * The cavity body: mass cavity/mass + added mass at the inside centre, rotary inertia of a

@@ -2,7 +2,7 @@
 /**
  * @file solid_eigensolver.h
  * @brief The lowest modes of a large sparse generalised eigenproblem K phi = omega^2 M phi with
- * SLEPc through deal.II's wrappers (DESIGN.md section 3): Krylov-Schur on the shift-and-invert
+ * SLEPc via deal.II's wrappers (docs/design.md section 3): Krylov-Schur on the shift-and-invert
  * operator (K - sigma M)^-1 M with sigma = 0, the inverse applied by a sparse Cholesky
  * factorisation of K. The factorisation is chosen through PETSc options (-st_ksp_type preonly,
  * -st_pc_type cholesky, -st_pc_factor_mat_solver_type mumps where PETSc has MUMPS, else PETSc's

@@ -1,14 +1,14 @@
 #pragma once
 /**
  * @file solid_geometry.h
- * @brief Geometry of the solid cantilever (DESIGN.md sections 1 and 3), free of deal.II so that
+ * @brief Geometry of the solid cantilever (docs/design.md sections 1, 3), free of deal.II so that
  * the mesh script, the tests and the model agree on one definition.
  *
  * Frame (as every structure model, structure.h): origin at the beam root on the neutral axis,
  * x along the beam (0..L), y across it (-b/2..b/2), z up (-h/2..h/2); the top face is z = h/2.
  *
  * Cavity footprint (an assumption: the paper gives no drawing). The cavity is a box of the
- * given inside dimensions whose walls are as thick as its floor, 1.6 mm (DESIGN.md section 1),
+ * given inside dimensions with walls as thick as its floor, 1.6 mm (docs/design.md section 1),
  * bonded to the top face over its whole outside base: x in [x_c - l/2 - t, x_c + l/2 + t],
  * y in [-w/2 - t, w/2 + t], x_c = L - setback. Where that leaves less than one wall thickness
  * between the box and the free end (the scene: 0.06 mm), the footprint is taken to the end
@@ -23,7 +23,7 @@
 
 namespace pdamp::fem
 {
-  /** @brief Assumed cavity wall thickness, that of its floor (DESIGN.md section 1) [m]. */
+  /** @brief Assumed cavity wall thickness, that of its floor (docs/design.md section 1) [m]. */
   inline constexpr double cavity_wall_thickness = 1.6e-3;
 
   /** @brief Growth factor of consecutive root-part element lengths, from the root [-]. */

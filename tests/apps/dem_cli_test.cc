@@ -71,7 +71,7 @@ TEST(ShakeCommand, StartFileIsUsedAndChecked)
   EXPECT_EQ(wrong_count.exit_code, 2);
   EXPECT_NE(wrong_count.err.find("particles/count = 64"), std::string::npos) << wrong_count.err;
   const auto outside = run_pdamp("shake --set particles/start_file='" + peers + "data.fill64'");
-  EXPECT_EQ(outside.exit_code, 2) << "the peers' spheres do not fit DESIGN's cavity turned by 90 degrees";
+  EXPECT_EQ(outside.exit_code, 2) << "the peers' spheres do not fit the paper's cavity turned by 90 degrees";
   EXPECT_NE(outside.err.find("is not inside the"), std::string::npos) << outside.err;
   const auto missing = run_pdamp("shake --set particles/start_file=/nonexistent/data.fill64");
   EXPECT_EQ(missing.exit_code, 2);

@@ -29,7 +29,7 @@ namespace
   const std::string coarse = " --set solid/refinement=0";
 } // namespace
 
-// f1 of the solid's vertical bending within 1 % of EB (the tolerance, relative) on the
+// f1 of the solid's vertical bending within 1 % of EB (the required tolerance, relative) on the
 // default mesh (refinement 1, Q2; ~5 s): measured +0.94 %, the solid being stiffer because the
 // clamp holds the Poisson contraction of the 8.6:1 wide section that beam theory leaves free
 // (tests/fem/solid: with nu = 0 the two agree to 1e-4). Refinement 0 adds 0.19 % of mesh

@@ -57,7 +57,7 @@ TEST(RunCommand, LumpedResonanceGivesCalibratedAmplitude)
   // (9.6 time constants) leaves e^-9.6 = 7e-5 of it, well inside the 1e-3 asked for.
   const auto r = run_pdamp("run --json --set particles/count=0 " + std::string(set) + " --set time/min=20 --set time/max=25");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NEAR(json_number(r.out, "tip_amplitude_m"), 0.2e-3, 1e-3 * 0.2e-3); // relative 1e-3 (issue 4)
+  EXPECT_NEAR(json_number(r.out, "tip_amplitude_m"), 0.2e-3, 1e-3 * 0.2e-3); // relative 1e-3
   EXPECT_NE(r.out.find("\"converged\":true"), std::string::npos);
 }
 

@@ -1,4 +1,4 @@
-// The coupled structure + damper against closed forms and conservation laws (issue 6): the
+// The coupled structure + damper against closed forms and conservation laws: the
 // linear response against the model's exact FRF, the added-mass resonance against the tip-mass
 // frequency equation, a sphere resting on the floor as added mass, and the momentum and energy
 // balances of a bouncing fill.
@@ -60,7 +60,7 @@ namespace
 // left: central differences shift the period by (w Dt)^2/24 = 1e-6 at w Dt = 0.005
 // (frequency_point.cc), 1/2000 of the half-power bandwidth zeta = 2e-3, and the detector stops
 // when two 20-cycle windows agree to 1e-3 after the transient has decayed below it: 1e-3
-// relative is the issue's figure, and it holds below, on and above the resonance. The detector
+// relative is the required accuracy, and it holds below, on and above the resonance. The detector
 // must stop early (before time/max) in each case.
 TEST(CoupledRun, LinearPointsMatchExactFrequencyResponse)
 {
@@ -153,7 +153,8 @@ TEST(CoupledRun, RestingSphereActsAsAddedMass)
 // the particles' force on the cavity equals minus their change of momentum plus the impulse of
 // their weight (velocity Verlet updates momentum exactly by the forces it applies, so only
 // rounding remains: 1e-9 of the weight's impulse); (2) the energy ledger closes: residual below
-// 1e-3 of the energy dissipated (issue 6), with one DEM step per structure step.
+// 1e-3 of the energy dissipated (the coupling's acceptance bound, README 'Coupled runs'), with
+// one DEM step per structure step.
 TEST(CoupledRun, BouncingFillConservesMomentumAndEnergy)
 {
   auto c     = scene("lumped", 10);

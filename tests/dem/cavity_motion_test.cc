@@ -1,4 +1,4 @@
-// Moving walls (issue 3): a particle resting on an accelerating floor follows it, the cavity
+// Moving walls: a particle resting on an accelerating floor follows it, the cavity
 // feels its weight plus inertia, a rotated cavity works alike, and no particle escapes when shaken.
 #include "dem/granular_stepper.h"
 #include "dem/initial_fill.h"

@@ -1,5 +1,5 @@
-// Unit checks of the contact laws against their closed forms (STYLE.md section 6), one contact
-// at a time, no integrator.
+// Unit checks of the contact laws against their closed forms (docs/code-structure.md section 6),
+// one contact at a time, no integrator.
 #include "dem/contact_law_registry.h"
 #include "dem/contact_laws.h"
 #include "dem/initial_fill.h"
@@ -94,7 +94,8 @@ TEST(DemContactLaw, HertzTsujiMatchesPeersConstants)
   EXPECT_NEAR(m.youngs_modulus * em.E_scale, 1.136263736e+11, 1e-9 * 1.136e11);
   EXPECT_NEAR(8.0 * em.G_star, 1.871493213e+11, 1e-9 * 1.871e11);
   EXPECT_NEAR(std::sqrt(4.0 * em.G_star / (m.youngs_modulus * em.E_scale)), 9.074852130e-01, 1e-9);
-  // Rigid wall (DESIGN section 2): E* = E/(1-nu^2), twice the pair value; `pair` keeps the pair value.
+  // Rigid wall (docs/design.md section 2): E* = E/(1-nu^2), twice the pair value; `pair` keeps
+  // the pair value.
   EXPECT_DOUBLE_EQ(effective_moduli(m, ContactKind::particle_wall).E_scale, 2.0 * em.E_scale);
   m.wall_stiffness = "pair";
   EXPECT_DOUBLE_EQ(effective_moduli(m, ContactKind::particle_wall).E_scale, em.E_scale);

@@ -58,7 +58,8 @@ Atoms # sphere
   EXPECT_DOUBLE_EQ(d.lo.y(), -5e-4);
   EXPECT_DOUBLE_EQ(d.hi.z(), 1.150306e-02);
   EXPECT_DOUBLE_EQ(d.atoms[1].position.z(), 9e-4);
-  // Peers' box: 9.45 x 6.68 x 9.45 mm with its corner at the origin; swap x and y for DESIGN's cavity.
+  // Peers' box: 9.45 x 6.68 x 9.45 mm with its corner at the origin; swap x and y for the paper's
+  // cavity.
   const Eigen::Vector3d centre(4.725e-3, 3.34e-3, 4.725e-3);
   const Particles       p = particles_from_lammps(d, centre, true);
   EXPECT_DOUBLE_EQ(p.radius[0], 0.795e-3);
@@ -72,9 +73,9 @@ Atoms # sphere
 
 TEST(DemFill, RandomFillSettlesUnderGravity)
 {
-  // 64 spheres dropped in DESIGN's cavity come to rest on the floor within 0.3 s: kinetic energy
-  // below 1e-6 of the potential energy they lost (measured 2.5e-8; eq. 13 has no static friction,
-  // so a residual sliding chatter stays), everything in the lower half.
+  // 64 spheres dropped in the paper's cavity come to rest on the floor within 0.3 s: kinetic
+  // energy below 1e-6 of the potential energy they lost (measured 2.5e-8; eq. 13 has no static
+  // friction, so a residual sliding chatter stays), everything in the lower half.
   ParticlesParameters pp;
   StepperSetup        s;
   auto st = make_stepper(random_fill(pp, s.material, s.inside_size), s);

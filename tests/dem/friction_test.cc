@@ -1,4 +1,4 @@
-// Friction and momentum (issue 3): rolling at 5/7 of the initial speed, the oblique-impact
+// Friction and momentum: rolling at 5/7 of the initial speed, the oblique-impact
 // sliding/rolling transition, equal and opposite pair forces, momentum conservation.
 #include "dem/granular_stepper.h"
 #include "dem/impact.h"

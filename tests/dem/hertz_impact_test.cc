@@ -1,5 +1,5 @@
 // Elastic limit (olson with E1 = 0, mu = 0) against Hertz closed forms, sphere-wall and
-// sphere-sphere, and second-order convergence in dt (issue 3).
+// sphere-sphere, and second-order convergence in dt.
 #include "dem/contact_kinematics.h"
 #include "dem/impact.h"
 
@@ -46,7 +46,8 @@ namespace
 TEST_P(DemHertzImpact, ClosedFormsAtFineStep)
 {
   // dt = 1e-8 s is t_c/600; the error is 2e-6 relative (measured), so 0.5 % (relative, the
-  // issue's bound) checks the law and the measurement without being tight on the integrator.
+  // DEM acceptance target) checks the law and the measurement without being tight on the
+  // integrator.
   const MaterialParameters m = elastic();
   ImpactParameters         ip;
   ip.target = GetParam();

@@ -1,4 +1,4 @@
-// Per-contact state survives a forced neighbour rebuild and a reordering of the particles (issue 3).
+// Per-contact state survives a forced neighbour rebuild and a reordering of the particles.
 #include "dem/granular_stepper.h"
 #include "dem/initial_fill.h"
 

@@ -1,5 +1,5 @@
 // Olson's viscoelastic law: loss factor from the parameters, restitution convergence in dt
-// and its dependence on impact speed (issue 3).
+// and its dependence on impact speed.
 #include "dem/impact.h"
 #include "dem/olson_normal.h"
 
@@ -13,8 +13,8 @@ using namespace pdamp::dem;
 TEST(DemOlson, MaximumLossFactorFromParameters)
 {
   const MaterialParameters m;
-  // DESIGN section 2: E1 / (2 sqrt(E0 (E0 + E1))) = 0.0837 (paper: 0.083); the formula's value
-  // is 0.083683, so 5e-5 absolute is the rounding of the quoted 0.0837.
+  // docs/design.md section 2: E1 / (2 sqrt(E0 (E0 + E1))) = 0.0837 (paper: 0.083); the
+  // formula's value is 0.083683, so 5e-5 absolute is the rounding of the quoted 0.0837.
   EXPECT_NEAR(olson_max_loss_factor(m), 0.0837, 5e-5);
   // The complex modulus of eq. 6 peaks there, at omega tau1 = sqrt(E0/(E0+E1)): scan omega tau1 over
   // [0.1, 10] in steps of 1e-4 relative; 1e-8 absolute covers the scan's discretisation.
@@ -30,8 +30,8 @@ TEST(DemOlson, MaximumLossFactorFromParameters)
   }
   EXPECT_NEAR(best, olson_max_loss_factor(m), 1e-8);
   EXPECT_NEAR(best_wt, std::sqrt(m.E0 / (m.E0 + m.E1)), 1e-3);
-  // Dynamic modulus |E(omega)| there: about 206 GPa (DESIGN; the paper prints 206.8). 0.5 %
-  // relative: the value from the parameters is 206.1 GPa.
+  // Dynamic modulus |E(omega)| there: about 206 GPa (docs/design.md section 2; the paper prints
+  // 206.8). 0.5 % relative: the value from the parameters is 206.1 GPa.
   const double wt = std::sqrt(m.E0 / (m.E0 + m.E1)), d = 1.0 + wt * wt;
   const double E_re = m.E0 + m.E1 * wt * wt / d, E_im = m.E1 * wt / d;
   EXPECT_NEAR(std::hypot(E_re, E_im), 206e9, 5e-3 * 206e9);
@@ -94,7 +94,8 @@ TEST(DemOlson, PaperMidpointIncrementConvergesToHertzAndToExact)
   // The paper's eqs. 11-12 as printed (`midpoint`) evaluate alpha^(1/2) at the mean overlap; at
   // contact onset alpha^(1/2) is singular, so with E1 = 0 the peak-force error against Hertz falls
   // only about as dt (order per halving measured 1.04 and 1.24; accepted > 0.9), not as dt^2 as
-  // with `exact`. It still meets the 0.5 % of issue 3 at a fine step (10 ns: measured 7.7e-6).
+  // with `exact`. It still meets the DEM acceptance target of 0.5 % at a fine step (10 ns:
+  // measured 7.7e-6).
   MaterialParameters m;
   m.E1       = 0.0;
   m.friction = 0.0;

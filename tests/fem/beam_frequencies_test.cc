@@ -39,7 +39,7 @@ namespace
 // Formulas for Natural Frequency and Mode Shape, table 8-1). Cubic elements' frequency error
 // falls as h^4, so the change from 40 to 80 elements (checked below: under 1e-5 on omega,
 // measured 3.7e-6 for mode 4) is 15/16 of the 40-element error; lambda = sqrt(omega) halves it,
-// about 2e-6, 50 x below the relative 1e-4, which the 6-digit references also need.
+// about 2e-6, 50 x below the required relative 1e-4, which the 6-digit references also need.
 TEST(FemBeamFrequencies, BareCantileverBetaL)
 {
   const double             reference[] = {1.87510, 4.69409, 7.85476, 10.99554};
@@ -69,7 +69,8 @@ TEST(FemBeamFrequencies, LumpedMassConverges)
     EXPECT_NEAR(beta_l(b, m.omega[i], p.length) / reference[i], 1.0, 1e-4) << "mode " << i + 1;
 }
 
-// DESIGN.md section 1: the bare beam's first mode is 39.09 Hz (4 digits, so absolute 0.005 Hz).
+// docs/design.md section 1: the bare beam's first mode is 39.09 Hz (4 digits, so absolute
+// 0.005 Hz).
 TEST(FemBeamFrequencies, SceneBareBeamIs3909Hz)
 {
   const EulerBernoulliBeam b(scene_beam(20), TipBody{}, MassMatrix::consistent);

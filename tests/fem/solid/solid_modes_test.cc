@@ -70,7 +70,7 @@ namespace
 } // namespace
 
 // f1 of the solid at the default mesh (refinement 1, Q2) within 1 % of Euler-Bernoulli (the
-// issue's tolerance, relative). The solid is stiffer, measured +0.9 %: the clamp holds the
+// required tolerance, relative). The solid is stiffer, measured +0.9 %: the clamp holds the
 // root section's Poisson contraction (and the anticlastic curvature of this 8.6:1 wide bar),
 // which beam theory leaves free; with nu = 0 the two agree to 1e-4 (second check, relative
 // 1e-3: the remaining difference is mesh error, shear (~2e-4) and the rigid footprint).
@@ -153,7 +153,7 @@ TEST(SolidModes, TorsionAndLateralClassified)
 
 // Static load P on the cavity body (z): its centre deflects by beam theory for a cantilever
 // that is rigid under the bonded footprint, flexible length a = x_min, load at d = x_c - a
-// beyond: w = P ((a + d)^3 - d^3) / (3 E I). Within 2 % (relative, the tolerance);
+// beyond: w = P ((a + d)^3 - d^3) / (3 E I). Within 2 % (relative, the required tolerance);
 // measured -1.5 %: the solid is stiffer by the clamp's restraint of the Poisson contraction
 // (as f1, twice the relative effect since f ~ sqrt(k)), slightly softer by shear (2e-4) and
 // by the footprint being bonded on the top face only.

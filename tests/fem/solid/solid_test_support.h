@@ -11,7 +11,7 @@
 
 namespace pdamp::fem::test
 {
-  /** @brief The DESIGN.md scene with a solid model. */
+  /** @brief The paper's scene (docs/design.md section 1) with a solid model. */
   inline StructureCase solid_scene(const std::string& model = "solid-modal", unsigned int modes = 4)
   {
     StructureCase c;
