@@ -46,6 +46,18 @@ if(PDAMP_WITH_DEALII)
     $<IF:$<CONFIG:Debug>,${DEAL_II_TARGET_DEBUG},${DEAL_II_TARGET_RELEASE}>)
 endif()
 
+# pdamp_module_include_root(TARGET MODULE SCOPE): give TARGET an include root that holds only
+# MODULE/ (a link to the module's source folder). Headers are included as "module/file.h"; since
+# a target sees only the roots of the modules it links, an include across the layering
+# (docs/code-structure.md section 1, checked by scripts/check_layering.cmake) does not compile.
+function(pdamp_module_include_root target module scope)
+  set(root ${PROJECT_BINARY_DIR}/include_roots/${module})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${module} ${root}/${module} SYMBOLIC)
+  target_include_directories(${target} ${scope} ${root})
+endfunction()
+
+add_subdirectory(core)
 add_subdirectory(dem)
 add_subdirectory(fem)
 add_subdirectory(coupling)

@@ -40,7 +40,7 @@ add_library(pdamp_app STATIC
   ${PDAMP_BUILD_INFO}
 )
 add_dependencies(pdamp_app pdamp_build_info)
-target_include_directories(pdamp_app PUBLIC ${PROJECT_SOURCE_DIR})
+pdamp_module_include_root(pdamp_app apps PUBLIC)
 target_link_libraries(pdamp_app PUBLIC pd::coupling pd::fem_solid PRIVATE pdamp_dealii pdamp_warnings)
 # The shipped start files and LAMMPS deck of `pdamp bench`, found beside the sources it was built from.
 target_compile_definitions(pdamp_app PRIVATE PDAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,5 +1,6 @@
 #include "apps/fill.h"
 
+#include "core/constants.h"
 #include "apps/parameter_file.h"
 #include "dem/initial_fill.h"
 
@@ -55,6 +56,6 @@ namespace pdamp
   double fill_mass(const CaseParameters& p)
   {
     const double d = p.particles.diameter;
-    return p.particles.count * p.material.density * M_PI / 6.0 * d * d * d;
+    return p.particles.count * p.material.density * pi / 6.0 * d * d * d;
   }
 } // namespace pdamp

@@ -1,5 +1,7 @@
 #include "apps/run_series.h"
 
+#include "core/constants.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -25,7 +27,7 @@ namespace pdamp
     time_.push_back(t);
     tip_z_.push_back(s.tip_displacement());
     tip_a_.push_back(s.tip_acceleration());
-    force_.push_back(force_amplitude_ * std::sin(2.0 * M_PI * frequency_ * t));
+    force_.push_back(force_amplitude_ * std::sin(two_pi * frequency_ * t));
   }
 
   void RunSeries::snapshot(const double t, const fem::Structure& s, const dem::Particles* particles)

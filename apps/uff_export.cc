@@ -1,5 +1,6 @@
 #include "apps/uff_export.h"
 
+#include "core/constants.h"
 #include "apps/coupled_case.h"
 #include "apps/run_context.h"
 #include "apps/uff.h"
@@ -99,7 +100,7 @@ namespace pdamp
                            date, model_line(r.model),
                            "nodes 1..: beam neutral axis from the root; 1001: cavity inside centre"};
       mode.mode_number  = static_cast<int>(m + 1);
-      mode.frequency_hz = r.modes.omega[m] / (2.0 * M_PI);
+      mode.frequency_hz = r.modes.omega[m] / two_pi;
       mode.modal_mass   = unit_tip ? 1.0 / (phi_c * phi_c) : 1.0;
       mode.viscous_damping_ratio = r.modes.damping_ratio[m];
       mode.values_per_node       = 6;

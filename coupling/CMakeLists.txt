@@ -6,5 +6,5 @@ add_library(pdamp_coupling
   sweep_plan.cc
 )
 add_library(pd::coupling ALIAS pdamp_coupling)
-target_include_directories(pdamp_coupling PUBLIC ${PROJECT_SOURCE_DIR})
+pdamp_module_include_root(pdamp_coupling coupling PUBLIC)
 target_link_libraries(pdamp_coupling PUBLIC pd::dem pd::fem PRIVATE pdamp_warnings)

@@ -1,6 +1,6 @@
 #include "coupling/coupled_stepper.h"
 
-#include "dem/invalid_parameter.h"
+#include "core/invalid_parameter.h"
 
 #include <Eigen/Geometry>
 

@@ -1,6 +1,8 @@
 #include "coupling/frequency_point.h"
 
 
+#include "core/constants.h"
+
 #include <chrono>
 #include <cmath>
 
@@ -43,7 +45,7 @@ namespace pdamp::coupling
     // Central differences lengthen the period by (w Dt)^2 / 24. With w Dt <= 0.005 at the drive
     // (1257 structure steps per cycle) that is 1e-6, 1/2000 of the half-power bandwidth zeta =
     // 2e-3, so the response is within 1e-3 of the model's exact FRF even on a resonance flank.
-    const double   accuracy_step = 0.005 / (2.0 * M_PI * setup.drive.frequency);
+    const double   accuracy_step = 0.005 / (two_pi * setup.drive.frequency);
     CoupledStepper coupled(structure, particles, setup.dt, setup.substeps, accuracy_step);
     r.substeps = coupled.substeps();
     structure.set_drive(setup.drive);
@@ -75,7 +77,7 @@ namespace pdamp::coupling
     }
 
     const fem::HarmonicEstimate e     = detector.estimate();
-    const double                omega = 2.0 * M_PI * setup.drive.frequency;
+    const double                omega = two_pi * setup.drive.frequency;
     r.tip_amplitude_m                 = e.amplitude;
     r.tip_phase_rad                   = e.phase;
     r.tip_amplitude_accel_m           = detector.rms() * std::sqrt(2.0) / (omega * omega);

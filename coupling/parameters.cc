@@ -1,6 +1,6 @@
 #include "coupling/parameters.h"
 
-#include "dem/invalid_parameter.h"
+#include "core/invalid_parameter.h"
 
 #include <cmath>
 #include <cstdlib>

@@ -1,6 +1,6 @@
 #include "coupling/sweep_plan.h"
 
-#include "dem/invalid_parameter.h"
+#include "core/invalid_parameter.h"
 
 #include <algorithm>
 

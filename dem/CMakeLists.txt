@@ -1,11 +1,5 @@
 # dem: particles, contact laws, walls, neighbour search, integration. Eigen + std only.
 
-# Header-only pieces every module may see: parameter rejection and the coupling boundary
-# structs (std + Eigen only; no DEM code).
-add_library(pdamp_interface INTERFACE)
-target_include_directories(pdamp_interface INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(pdamp_interface INTERFACE Eigen3::Eigen)
-
 add_library(pdamp_dem
   parameters.cc
   particles.cc
@@ -21,8 +15,8 @@ add_library(pdamp_dem
   settle.cc
 )
 add_library(pd::dem ALIAS pdamp_dem)
-target_include_directories(pdamp_dem PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pdamp_dem PUBLIC Eigen3::Eigen pdamp_interface PRIVATE pdamp_warnings)
+pdamp_module_include_root(pdamp_dem dem PUBLIC)
+target_link_libraries(pdamp_dem PUBLIC pd::core PRIVATE pdamp_warnings)
 # sqrt() need not set errno: without this GCC guards every sqrt in the contact loops with a branch.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(pdamp_dem PRIVATE -fno-math-errno)

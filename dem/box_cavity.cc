@@ -1,6 +1,6 @@
 #include "dem/box_cavity.h"
 
-#include "dem/invalid_parameter.h"
+#include "core/invalid_parameter.h"
 
 namespace pdamp::dem
 {

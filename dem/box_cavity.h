@@ -7,7 +7,7 @@
  * Cavity frame: origin at the inside centre, faces at +-half_size along its axes. Wall ids:
  * 0 = -x, 1 = +x, 2 = -y, 3 = +y, 4 = -z (floor), 5 = +z (lid).
  */
-#include "dem/rigid_motion.h"
+#include "core/cavity_boundary.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -4,6 +4,7 @@
  * @brief What a contact law sees of one contact (docs/code-structure.md section 2), what it
  * returns, and the effective moduli of the two contact kinds (docs/design.md section 2).
  */
+#include "core/constants.h"
 #include "dem/parameters.h"
 
 #include <Eigen/Core>
@@ -11,9 +12,6 @@
 
 namespace pdamp::dem
 {
-  /// pi to double precision.
-  inline constexpr double pi = 3.14159265358979323846;
-
   /**
    * @brief a x b written out in scalars. Eigen's cross() builds its result through memory here,
    * and reading it back as one 16-byte load stalls store forwarding in the contact loops.

@@ -1,7 +1,7 @@
 #include "dem/contact_law_registry.h"
 
 #include "dem/granular_stepper.h"
-#include "dem/invalid_parameter.h"
+#include "core/invalid_parameter.h"
 
 namespace pdamp::dem
 {

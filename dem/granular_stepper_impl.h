@@ -4,7 +4,7 @@
  * @brief Definitions of GranularStepper<Law> (include only where instantiated).
  */
 #include "dem/granular_stepper.h"
-#include "dem/invalid_parameter.h"
+#include "core/invalid_parameter.h"
 #include "dem/step_kernels.h"
 
 #include <algorithm>

@@ -2,7 +2,7 @@
 
 #include "dem/contact_law_registry.h"
 #include "dem/contact_kinematics.h"
-#include "dem/invalid_parameter.h"
+#include "core/invalid_parameter.h"
 
 #include <cmath>
 #include <limits>

@@ -1,6 +1,6 @@
 #include "dem/initial_fill.h"
 
-#include "dem/invalid_parameter.h"
+#include "core/invalid_parameter.h"
 
 #include <algorithm>
 #include <cmath>

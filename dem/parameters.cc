@@ -1,6 +1,6 @@
 #include "dem/parameters.h"
 
-#include "dem/invalid_parameter.h"
+#include "core/invalid_parameter.h"
 
 #include <cmath>
 

@@ -3,7 +3,7 @@
  * @file settle.h
  * @brief Settling of a fill under gravity in the cavity held at one pose.
  */
-#include "dem/rigid_motion.h"
+#include "core/cavity_boundary.h"
 #include "dem/stepper.h"
 
 namespace pdamp::dem

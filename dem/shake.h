@@ -7,7 +7,7 @@
 #include "dem/energy_ledger.h"
 #include "dem/parameters.h"
 #include "dem/particles.h"
-#include "dem/rigid_motion.h"
+#include "core/cavity_boundary.h"
 #include "dem/stepper.h"
 
 #include <Eigen/Core>

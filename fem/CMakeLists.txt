@@ -8,6 +8,7 @@ add_library(pdamp_fem
   modal_reduction.cc
   beam_model.cc
   linear_system.cc
+  central_difference_structure.cc
   linear_structure.cc
   structure_factory.cc
   drive_calibration.cc
@@ -15,8 +16,8 @@ add_library(pdamp_fem
   steady_state.cc
 )
 add_library(pd::fem ALIAS pdamp_fem)
-target_include_directories(pdamp_fem PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pdamp_fem PUBLIC Eigen3::Eigen pdamp_interface PRIVATE pdamp_warnings)
+pdamp_module_include_root(pdamp_fem fem PUBLIC)
+target_link_libraries(pdamp_fem PUBLIC pd::core PRIVATE pdamp_warnings)
 
 if(PDAMP_WITH_DEALII)
   add_subdirectory(solid)

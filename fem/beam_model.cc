@@ -1,6 +1,6 @@
 #include "fem/beam_model.h"
 
-#include "dem/invalid_parameter.h"
+#include "core/invalid_parameter.h"
 
 #include <cmath>
 #include <stdexcept>

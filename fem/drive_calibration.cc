@@ -1,6 +1,6 @@
 #include "fem/drive_calibration.h"
 
-#include "dem/invalid_parameter.h"
+#include "core/invalid_parameter.h"
 #include "fem/beam_model.h"
 #include "fem/tip_body.h"
 

@@ -1,6 +1,6 @@
 #include "fem/euler_bernoulli_beam.h"
 
-#include "dem/invalid_parameter.h"
+#include "core/invalid_parameter.h"
 
 #include <Eigen/Core>
 

@@ -1,6 +1,7 @@
 #include "fem/harmonic_fit.h"
 
-#include "dem/invalid_parameter.h"
+#include "core/constants.h"
+#include "core/invalid_parameter.h"
 
 #include <Eigen/Cholesky>
 
@@ -10,7 +11,7 @@
 namespace pdamp::fem
 {
   HarmonicFit::HarmonicFit(const double frequency)
-    : omega_(6.283185307179586476925286766559 * frequency)
+    : omega_(two_pi * frequency)
   {
     if (!(frequency > 0.0) || !std::isfinite(frequency))
       reject_parameter("drive/frequency", frequency, "must be positive for a harmonic fit");

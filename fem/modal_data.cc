@@ -1,6 +1,7 @@
 #include "fem/modal_data.h"
 
-#include "dem/invalid_parameter.h"
+#include "core/constants.h"
+#include "core/invalid_parameter.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -9,11 +10,6 @@
 
 namespace pdamp::fem
 {
-  namespace
-  {
-    constexpr double two_pi = 6.283185307179586476925286766559;
-  }
-
   Eigen::VectorXd ModalData::frequencies_hz() const { return omega / two_pi; }
 
   Eigen::VectorXd ModalData::modal_masses() const

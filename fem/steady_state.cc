@@ -1,6 +1,7 @@
 #include "fem/steady_state.h"
 
-#include "dem/invalid_parameter.h"
+#include "core/constants.h"
+#include "core/invalid_parameter.h"
 
 #include <algorithm>
 #include <cmath>
@@ -118,7 +119,7 @@ namespace pdamp::fem
     const StructureEnergies led = structure.energies();
     r.tip_amplitude             = e.amplitude;
     r.tip_phase                 = e.phase;
-    const double omega          = 6.283185307179586476925286766559 * drive.frequency;
+    const double omega          = two_pi * drive.frequency;
     r.tip_amplitude_from_rms    = detector.rms() * std::sqrt(2.0) / (omega * omega);
     r.simulated_time            = structure.time();
     r.energy_residual           = led.residual();

@@ -4,7 +4,7 @@
  * @brief The one interface every structure model implements (docs/design.md section 3): the lumped
  * mass-spring, the Euler-Bernoulli beam, modal reductions and, later, the deal.II solid. The
  * coupling talks to a structure only through this class and the two boundary structs of
- * dem/rigid_motion.h; one virtual call per step, nothing per unknown.
+ * core/cavity_boundary.h; one virtual call per step, nothing per unknown.
  *
  * Conventions shared by all models:
  * - world frame: origin at the beam root on the neutral axis, x along the beam, z up (the
@@ -16,7 +16,7 @@
  *   F phi_c1 / phi_s1 at the stinger so that every model sees the same first-mode modal force
  *   (docs/design.md section 1; phi_c1, phi_s1: mode-1 displacement at cavity and stinger).
  */
-#include "dem/rigid_motion.h"
+#include "core/cavity_boundary.h"
 
 #include <Eigen/Core>
 

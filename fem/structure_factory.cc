@@ -1,6 +1,6 @@
 #include "fem/structure_factory.h"
 
-#include "dem/invalid_parameter.h"
+#include "core/invalid_parameter.h"
 #include "fem/beam_model.h"
 #include "fem/linear_structure.h"
 #include "fem/modal_reduction.h"

@@ -1,6 +1,6 @@
 #include "fem/tip_body.h"
 
-#include "dem/invalid_parameter.h"
+#include "core/invalid_parameter.h"
 
 #include <cmath>
 

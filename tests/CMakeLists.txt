@@ -12,9 +12,27 @@ function(pdamp_add_test name)
     set(ARG_LABELS unit)
   endif()
   add_executable(${name} ${ARG_SOURCES})
+  pdamp_module_include_root(${name} tests PRIVATE)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main pdamp_warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
+
+# The module layering (scripts/check_layering.cmake): on the source tree, and on a planted tree
+# with one forbidden include of each kind and one allowed include, which it must name.
+add_test(NAME layering
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/scripts/check_layering.cmake)
+set(planted ${CMAKE_CURRENT_BINARY_DIR}/layering_planted)
+file(WRITE ${planted}/core/a.h "#include \"dem/particles.h\"\n")
+file(WRITE ${planted}/dem/b.cc "#include \"core/constants.h\"\n#include \"fem/structure.h\"\n")
+file(WRITE ${planted}/fem/c.h "#include <Eigen/Core>\n#  include \"dem/stepper.h\"\n")
+file(WRITE ${planted}/coupling/d.cc "#include \"dem/stepper.h\"\n#include \"apps/json.h\"\n")
+file(WRITE ${planted}/apps/e.cc "#include \"coupling/frequency_point.h\"\n")
+add_test(NAME layering_detects_planted_include
+         COMMAND ${CMAKE_COMMAND} -DROOT=${planted} -P ${PROJECT_SOURCE_DIR}/scripts/check_layering.cmake)
+set_tests_properties(layering PROPERTIES LABELS unit)
+# The exit code is not checked once a pass expression is set: the expression names all four.
+set_tests_properties(layering_detects_planted_include PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "core/a.h: core/ may not include dem/particles.h.*dem/b.cc: dem/ may not include fem/structure.h.*fem/c.h: fem/ may not include dem/stepper.h.*coupling/d.cc: coupling/ may not include apps/json.h.*4 forbidden include")
 
 add_subdirectory(dem)
 add_subdirectory(fem)

@@ -2,7 +2,7 @@
 // (solid_discretization.h), and the HDF5/XDMF output of fields on the mesh.
 #include "fem/solid/solid_discretization.h"
 
-#include "dem/invalid_parameter.h"
+#include "core/invalid_parameter.h"
 
 #include <deal.II/base/hdf5.h>
 #include <deal.II/base/index_set.h>

@@ -1,9 +1,9 @@
 #pragma once
 /**
  * @file solid_explicit_structure.h
- * @brief The full solid model (`structure/model = solid`) stepped by explicit central
- * difference with the lumped (Gauss-Lobatto) mass, the same scheme and energy ledger as
- * linear_structure.h, with sparse matrices: a step costs one sparse K product.
+ * @brief The full solid model (`structure/model = solid`) stepped by the central-difference
+ * integrator (central_difference_structure.h) with the lumped (Gauss-Lobatto) mass and sparse
+ * matrices: a step costs one sparse K product.
  *
  * Mass: diagonal on the nodal unknowns and a 6 x 6 block on the cavity body's (the tied
  * footprint nodes' lumped masses condense onto the body off its centre), inverted once.
@@ -23,7 +23,7 @@
  * over milliseconds). Being of low rank, C keeps the step explicit: by the Woodbury identity
  * (M + dt/2 C)^-1 = M^-1 - Phi_d diag(g) Phi_d^T, g_i = d_i / (1 + d_i), d_i = dt zeta omega_i.
  */
-#include "fem/structure.h"
+#include "fem/central_difference_structure.h"
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -69,55 +69,41 @@ namespace pdamp::fem
                                     unsigned int&                      iterations);
 
   /** @brief The explicit full solid as a Structure. */
-  class SolidExplicitStructure : public Structure
+  class SolidExplicitStructure : public CentralDifferenceStructure
   {
   public:
     /** @param[in] setup matrices and maps; checked here (std::invalid_argument) */
     explicit SolidExplicitStructure(SolidExplicitSetup setup);
 
     std::string          model() const override { return s_.model; }
-    unsigned int         n_unknowns() const override { return static_cast<unsigned int>(u_.size()); }
-    double               stable_step() const override { return stable_step_; }
-    double               time() const override { return time_; }
-    void                 step(double dt) override;
-    void                 drift(double dt) override;
-    void                 kick() override;
-    CavityMotion         attachment_motion() const override;
-    void                 apply_wrench(const CavityWrench& wrench) override;
-    void                 set_drive(const HarmonicDrive& drive) override;
-    double               tip_displacement() const override { return u_[s_.body_index + 2]; }
-    double               tip_acceleration() const override { return a_[s_.body_index + 2]; }
-    StructureEnergies    energies() const override;
     /** @brief Direct sparse solve of (K - Omega^2 M + i Omega C) U = b (Woodbury for C). */
     std::complex<double> tip_receptance(double frequency) const override;
 
-    /**
-     * @brief Restart from a state at t = 0 with the ledger zeroed.
-     * @param[in] displacement u(0) [m, rad]
-     * @param[in] velocity     u'(0) [m/s, rad/s]
-     */
-    void set_state(const Eigen::VectorXd& displacement, const Eigen::VectorXd& velocity);
-
-    /** @brief u at time(). */
-    const Eigen::VectorXd& displacement() const { return u_; }
-    /** @brief u' at time(). */
-    const Eigen::VectorXd& velocity() const { return v_; }
-    /** @brief omega_max [rad/s]. */
-    double omega_max() const { return omega_max_; }
     /** @brief Power iterations used for omega_max [-]. */
     unsigned int power_iterations() const { return power_iterations_; }
     /** @brief M^-1 r with the lumped mass. */
     Eigen::VectorXd apply_mass_inverse(const Eigen::VectorXd& r) const;
-    /** @brief Steps taken [-]. */
-    unsigned long n_steps() const { return n_steps_; }
     /** @brief The matrices stepped. */
     const SolidExplicitSetup& setup() const { return s_; }
 
   private:
-    void   check_step(double dt) const;
-    double drive_value(double t) const;
-    // rhs -> (M + dt/2 C)^-1 rhs, in place
-    void   solve_step_mass(double dt, Eigen::VectorXd& r) const;
+    void   subtract_internal_force(const Eigen::VectorXd& u, const Eigen::VectorXd& v,
+                                   Eigen::VectorXd& r) const override;
+    void   solve_mass(const Eigen::VectorXd& r, Eigen::VectorXd& a) const override;
+    void   solve_step_mass(double dt, const Eigen::VectorXd& r, Eigen::VectorXd& a) override;
+    double damping_power(const Eigen::VectorXd& v) const override;
+    double kinetic_energy(const Eigen::VectorXd& v) const override;
+    double strain_energy(const Eigen::VectorXd& u) const override;
+    const Eigen::VectorXd& drive_vector() const override { return s_.drive; }
+    void     wrench_load(const Vector6d& wrench, Eigen::VectorXd& load) const override;
+    // The six body unknowns are the attachment itself.
+    Vector6d attachment_of(const Eigen::VectorXd& q) const override { return q.tail<6>(); }
+    double   tip_component(const Eigen::VectorXd& q) const override { return q[s_.body_index + 2]; }
+    Eigen::Vector3d attachment_rest_world() const override { return s_.rest_world; }
+    double          wrench_load_power(const Eigen::VectorXd& load, const Eigen::VectorXd& v) const override
+    {
+      return Vector6d(load.tail<6>()).dot(v.tail<6>());
+    }
     // C v
     Eigen::VectorXd damping_times(const Eigen::VectorXd& v) const;
 
@@ -126,21 +112,7 @@ namespace pdamp::fem
     Eigen::Matrix<double, 6, 6> body_inverse_;      ///< inverse of the body block
     Eigen::MatrixXd             mass_shapes_;       ///< M Phi_d
     Eigen::VectorXd             modal_damping_;     ///< 2 zeta omega per damped mode [1/s]
-    double                      omega_max_   = 0.0;
-    double                      stable_step_ = 0.0;
     unsigned int                power_iterations_ = 0;
-
-    Eigen::VectorXd u_, v_, a_, v_old_, rhs_;
-    Eigen::Matrix<double, 6, 1> wrench_      = Eigen::Matrix<double, 6, 1>::Zero();
-    Eigen::Matrix<double, 6, 1> wrench_prev_ = Eigen::Matrix<double, 6, 1>::Zero();
-    double        drive_prev_ = 0.0;
-    HarmonicDrive drive_;
-    double        time_       = 0.0;
-    double        pending_dt_   = 0.0; ///< step begun by drift() and not yet kicked; 0: none
-    double        pending_time_ = 0.0; ///< its end time
-    double        time_carry_ = 0.0;
-    unsigned long n_steps_    = 0;
-    StructureEnergies ledger_;
   };
 
   template <typename MassInverse>

@@ -1,6 +1,6 @@
 #include "fem/solid/solid_factory.h"
 
-#include "dem/invalid_parameter.h"
+#include "core/invalid_parameter.h"
 #include "fem/linear_structure.h"
 #include "fem/modal_reduction.h"
 

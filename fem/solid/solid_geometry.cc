@@ -1,6 +1,6 @@
 #include "fem/solid/solid_geometry.h"
 
-#include "dem/invalid_parameter.h"
+#include "core/invalid_parameter.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "fem/solid/solid_model.h"
 
-#include "dem/invalid_parameter.h"
+#include "core/invalid_parameter.h"
 #include "fem/solid/solid_eigensolver.h"
 
 #include <algorithm>

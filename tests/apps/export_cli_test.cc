@@ -1,6 +1,7 @@
 // Export (README 'Export') as a user runs it: `--uff` of modes, sweep and run parsed back by a
 // minimal reader of the Universal File Format; `run -o` series with units and an XDMF file whose
 // every HDF5 reference exists in the results file with the shape it claims.
+#include "core/constants.h"
 #include "run_pdamp.h"
 
 #include <deal.II/base/hdf5.h>
@@ -14,6 +15,7 @@
 #include <sstream>
 
 using namespace pdamp::testing;
+using pdamp::two_pi;
 
 namespace
 {
@@ -281,7 +283,7 @@ TEST(ExportRun, SeriesSnapshotsXdmfAndUff)
     ASSERT_NEAR(t[k] - t[k - 1], dt_sample, 1e-12) << "evenly spaced (the step sum is compensated)";
   EXPECT_NEAR(t.back(), 0.3, dt_sample);
   for (std::size_t k = 0; k < t.size(); k += 97)
-    EXPECT_NEAR(F[k], force * std::sin(2.0 * M_PI * f * t[k]), 1e-15);
+    EXPECT_NEAR(F[k], force * std::sin(two_pi * f * t[k]), 1e-15);
   // The sphere bounces: the tip moves by more than its settling noise.
   EXPECT_GT(*std::max_element(z.begin(), z.end()), 1e-6);
 

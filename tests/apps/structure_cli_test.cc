@@ -1,5 +1,6 @@
 // `pdamp modes` and `pdamp run` on the shipped beam cases: the program's wiring of the structure
 // models (their physics is tested in tests/fem) checked against closed forms.
+#include "core/constants.h"
 #include "run_pdamp.h"
 
 #include <deal.II/base/hdf5.h>
@@ -10,6 +11,7 @@
 #include <regex>
 
 using namespace pdamp::testing;
+using pdamp::two_pi;
 
 namespace
 {
@@ -24,7 +26,7 @@ TEST(ModesCommand, BareBeamMatchesBeamTheory)
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const double E = 68.9e9, rho = 2700.0, L = 0.3048, b = 0.0381, h = 4.45e-3;
   const double EI = E * b * h * h * h / 12.0, rhoA = rho * b * h;
-  const double f1 = 1.87510 * 1.87510 / (2.0 * M_PI * L * L) * std::sqrt(EI / rhoA);
+  const double f1 = 1.87510 * 1.87510 / (two_pi * L * L) * std::sqrt(EI / rhoA);
   EXPECT_NEAR(json_number(r.out, "frequencies_hz"), f1, 1e-4 * f1); // relative 1e-4: beta_1 L has 6 digits
   EXPECT_NE(r.out.find("\"model\":\"eb\""), std::string::npos);
 }

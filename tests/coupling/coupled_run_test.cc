@@ -2,6 +2,7 @@
 // linear response against the model's exact FRF, the added-mass resonance against the tip-mass
 // frequency equation, a sphere resting on the floor as added mass, and the momentum and energy
 // balances of a bouncing fill.
+#include "core/constants.h"
 #include "coupling/frequency_point.h"
 #include "dem/contact_law_registry.h"
 #include "dem/initial_fill.h"
@@ -16,10 +17,10 @@
 #include <complex>
 
 using namespace pdamp;
+using pdamp::pi;
 
 namespace
 {
-  constexpr double pi = 3.14159265358979323846;
 
   fem::StructureCase scene(const std::string& model, const unsigned int elements)
   {

@@ -9,6 +9,7 @@
 #include <cmath>
 
 using namespace pdamp::dem;
+using pdamp::pi;
 
 namespace
 {

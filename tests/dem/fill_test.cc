@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 using namespace pdamp::dem;
+using pdamp::pi;
 
 TEST(DemFill, RandomFillIsNonOverlappingInsideAndSeeded)
 {

@@ -8,6 +8,7 @@
 #include <cmath>
 
 using namespace pdamp::dem;
+using pdamp::pi;
 
 TEST(DemLong, NoneOf512EscapesAtTenGForOneSecond)
 {

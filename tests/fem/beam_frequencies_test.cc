@@ -1,5 +1,6 @@
 // Euler-Bernoulli beam against closed forms: cantilever frequencies (bare and with a tip body)
 // and static tip deflection.
+#include "core/constants.h"
 #include "fem/beam_model.h"
 #include "fem/euler_bernoulli_beam.h"
 #include "fem/modal_data.h"
@@ -14,12 +15,12 @@
 #include <vector>
 
 using namespace pdamp::fem;
+using pdamp::pi;
 using pdamp::test::roots;
 using pdamp::test::tip_mass_determinant;
 
 namespace
 {
-  constexpr double pi = 3.14159265358979323846;
 
   // beta_n L from the test's own frequency equation; lambda = L (omega^2 rho A / EI)^(1/4).
   double beta_l(const EulerBernoulliBeam& b, const double omega, const double length)

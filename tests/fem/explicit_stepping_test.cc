@@ -1,5 +1,6 @@
 // Explicit central-difference stepping: stability at 0.95 of the stable step, refusal above it,
 // energy conservation to second order and the energy ledger.
+#include "core/constants.h"
 #include "fem/beam_model.h"
 #include "fem/linear_structure.h"
 #include "fem/structure_factory.h"
@@ -12,6 +13,7 @@
 #include <string>
 
 using namespace pdamp::fem;
+using pdamp::two_pi;
 
 namespace
 {
@@ -103,7 +105,7 @@ TEST(FemExplicitStepping, EnergyConservedToSecondOrder)
     s.set_state(1e-3 * m.modes.shapes.col(0), Eigen::VectorXd::Zero(4));
     const double e0    = s.energies().initial_stored;
     double       worst = 0.0;
-    const int    n     = static_cast<int>(2.0 * 3.14159265358979 / w1 / dt) + 1;
+    const int    n     = static_cast<int>(two_pi / w1 / dt) + 1;
     for (int i = 0; i < n; ++i)
     {
       s.step(dt);
@@ -136,7 +138,7 @@ TEST(FemExplicitStepping, EnergyLedgerClosesToSecondOrder)
     for (int i = 0; i < n; ++i)
     {
       pdamp::CavityWrench w;
-      w.force_world.z()  = 1e-3 * std::sin(2.0 * 3.14159265358979 * 50.0 * s.time());
+      w.force_world.z()  = 1e-3 * std::sin(two_pi * 50.0 * s.time());
       w.moment_world.y() = 1e-5;
       s.apply_wrench(w);
       s.step(dt);

@@ -1,5 +1,6 @@
 // Harmonic fit, steady harmonic runs against the analytic frequency response, and the drive
 // calibration.
+#include "core/constants.h"
 #include "fem/drive_calibration.h"
 #include "fem/harmonic_fit.h"
 #include "fem/steady_state.h"
@@ -13,10 +14,10 @@
 #include <string>
 
 using namespace pdamp::fem;
+using pdamp::pi;
 
 namespace
 {
-  constexpr double pi = 3.14159265358979323846;
 
   StructureCase scene(const std::string& model, unsigned int elements)
   {

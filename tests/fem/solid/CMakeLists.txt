@@ -8,6 +8,7 @@ add_executable(test_fem_solid
   solid_explicit_test.cc
   solid_output_test.cc
 )
+pdamp_module_include_root(test_fem_solid tests PRIVATE)
 target_link_libraries(test_fem_solid PRIVATE pd::fem_solid pdamp_dealii GTest::gtest pdamp_warnings)
 target_compile_definitions(test_fem_solid PRIVATE PDAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(CMAKE_VERSION VERSION_GREATER_EQUAL 3.22)

@@ -1,5 +1,6 @@
 // Modes of the solid against beam theory, their convergence and classes, the static tip
 // load, Q1 locking, and the modal reduction against the lumped model.
+#include "core/constants.h"
 #include "fem/beam_model.h"
 #include "fem/linear_structure.h"
 #include "fem/modal_reduction.h"
@@ -16,10 +17,10 @@
 #include <cstdlib>
 
 using namespace pdamp::fem;
+using pdamp::two_pi;
 
 namespace
 {
-  constexpr double two_pi = 6.283185307179586476925286766559;
 
   // Frequency of the n-th (1-based) mode of a class, 0 if not among the computed modes.
   double class_frequency(const SolidModes& m, ModeClass kind, unsigned int n)

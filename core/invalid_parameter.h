@@ -3,8 +3,8 @@
  * @file invalid_parameter.h
  * @brief The one way a module's `validate()` rejects an entry: std::invalid_argument with the
  * one-line message `section/key = value: why`, which the program prints as
- * `pdamp: error: ...` and answers with exit code 2. Header-only and std-only, so that fem/ and
- * coupling/ use it without depending on the DEM library.
+ * `pdamp: error: ...` and answers with exit code 2. Header-only and std-only, so that every
+ * module uses it without depending on any other.
  */
 #include <sstream>
 #include <stdexcept>

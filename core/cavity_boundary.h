@@ -1,6 +1,6 @@
 #pragma once
 /**
- * @file rigid_motion.h
+ * @file cavity_boundary.h
  * @brief The coupling boundary (docs/code-structure.md section 1): two plain structs.
  * `CavityMotion` goes from the structure (or a prescribed motion) to the DEM walls;
  * `CavityWrench` goes back. DEM never sees beam unknowns, the structure models never see

@@ -1,0 +1,13 @@
+#pragma once
+/**
+ * @file constants.h
+ * @brief Mathematical constants, defined once for every module (std C++17 has no std::numbers).
+ */
+
+namespace pdamp
+{
+  /// pi to double precision.
+  inline constexpr double pi = 3.14159265358979323846;
+  /// 2 pi to double precision (exactly 2 * pi in binary floating point).
+  inline constexpr double two_pi = 6.283185307179586476925286766559;
+} // namespace pdamp

@@ -1,0 +1,168 @@
+#include "fem/central_difference_structure.h"
+
+#include "core/constants.h"
+#include "core/invalid_parameter.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+namespace pdamp::fem
+{
+  void CentralDifferenceStructure::start(const Eigen::Index n_unknowns, const double omega_max,
+                                         std::string omega_max_basis)
+  {
+    omega_max_       = omega_max;
+    omega_max_basis_ = std::move(omega_max_basis);
+    wrench_load_      = Eigen::VectorXd::Zero(n_unknowns);
+    wrench_load_prev_ = Eigen::VectorXd::Zero(n_unknowns);
+    v_old_.resize(n_unknowns);
+    rhs_.resize(n_unknowns);
+    v_mid_.resize(n_unknowns);
+    load_sum_.resize(n_unknowns);
+    set_state(Eigen::VectorXd::Zero(n_unknowns), Eigen::VectorXd::Zero(n_unknowns));
+  }
+
+  double CentralDifferenceStructure::drive_value(const double t) const
+  {
+    return drive_.amplitude * std::sin(two_pi * drive_.frequency * t);
+  }
+
+  void CentralDifferenceStructure::set_state(const Eigen::VectorXd& displacement,
+                                             const Eigen::VectorXd& velocity)
+  {
+    const Eigen::Index n = wrench_load_.size();
+    if (displacement.size() != n || velocity.size() != n)
+      throw std::invalid_argument("structure state of model '" + model() +
+                                  "': wrong number of unknowns");
+    if (pending_dt_ != 0.0)
+      throw std::logic_error("structure set_state: a step was begun by drift() and not kicked");
+    u_          = displacement;
+    v_          = velocity;
+    time_       = 0.0;
+    time_carry_ = 0.0;
+    n_steps_    = 0;
+
+    // Equilibrium at t = 0 fixes a_0, so that the first step is already second order.
+    drive_prev_       = drive_value(0.0);
+    wrench_load_prev_ = wrench_load_;
+    rhs_              = drive_vector() * drive_prev_ + wrench_load_;
+    subtract_internal_force(u_, v_, rhs_);
+    solve_mass(rhs_, a_);
+
+    ledger_                = StructureEnergies{};
+    ledger_.initial_stored = kinetic_energy(v_) + strain_energy(u_);
+  }
+
+  void CentralDifferenceStructure::check_step(const double dt) const
+  {
+    if (!(dt > 0.0) || !std::isfinite(dt))
+      reject_parameter("time/dt", dt, "must be positive and finite");
+    if (dt > stable_step())
+    {
+      std::ostringstream why;
+      why.precision(6);
+      why << "above the stable step " << stable_step() << " s (2/omega_max, omega_max = "
+          << omega_max_ << " rad/s" << (omega_max_basis_.empty() ? "" : " ") << omega_max_basis_
+          << ") of the " << model() << " structure";
+      const std::string text = why.str();
+      reject_parameter("time/dt", dt, text.c_str());
+    }
+  }
+
+  void CentralDifferenceStructure::step(const double dt)
+  {
+    drift(dt);
+    kick();
+  }
+
+  void CentralDifferenceStructure::drift(const double dt)
+  {
+    check_step(dt);
+    if (pending_dt_ != 0.0)
+      throw std::logic_error("structure drift: the previous step was not kicked");
+
+    v_old_ = v_;
+    v_.noalias() += (0.5 * dt) * a_; // v*
+    u_.noalias() += dt * v_;
+    // Compensated (Kahan) sum: 10^7 steps of a plain sum would shift the drive phase.
+    const double dt_c = dt - time_carry_;
+    pending_time_     = time_ + dt_c;
+    time_carry_       = (pending_time_ - time_) - dt_c;
+    pending_dt_       = dt;
+  }
+
+  void CentralDifferenceStructure::kick()
+  {
+    if (pending_dt_ == 0.0)
+      throw std::logic_error("structure kick: no step begun by drift()");
+    const double dt        = pending_dt_;
+    const double t_new     = pending_time_;
+    const double drive_new = drive_value(t_new);
+
+    rhs_ = drive_new * drive_vector() + wrench_load_;
+    subtract_internal_force(u_, v_, rhs_);
+    solve_step_mass(dt, rhs_, a_);
+    v_.noalias() += (0.5 * dt) * a_;
+
+    // Ledger with the step-midpoint velocity (structure.h): the residual is then exactly the
+    // scheme's O(dt^2) term (dt^2/4) u_mid^T K (a_{n+1} - a_n).
+    v_mid_ = 0.5 * (v_old_ + v_);
+    ledger_.drive_work += dt * 0.5 * (drive_prev_ + drive_new) * drive_vector().dot(v_mid_);
+    load_sum_ = wrench_load_prev_ + wrench_load_;
+    ledger_.wrench_work += dt * 0.5 * wrench_load_power(load_sum_, v_mid_);
+    ledger_.dissipated += dt * damping_power(v_mid_);
+
+    drive_prev_       = drive_new;
+    wrench_load_prev_ = wrench_load_;
+    time_             = t_new;
+    pending_dt_       = 0.0;
+    ++n_steps_;
+  }
+
+  CavityMotion CentralDifferenceStructure::attachment_motion() const
+  {
+    const Vector6d x = attachment_of(u_);
+    // Between drift() and kick() v_ is the half-step velocity: predict v_{n+1} = v* + dt/2 a_n.
+    const Vector6d w = pending_dt_ == 0.0 ? attachment_of(v_)
+                                          : attachment_of(v_ + (0.5 * pending_dt_) * a_);
+    CavityMotion motion;
+    motion.position_world         = attachment_rest_world() + x.head<3>();
+    motion.velocity_world         = w.head<3>();
+    motion.angular_velocity_world = w.tail<3>();
+    // The models are linear (small rotations); the rotation vector is turned into a proper
+    // rotation so that the DEM walls stay orthonormal. The difference is O(theta^2).
+    const Eigen::Vector3d rotation = x.tail<3>();
+    const double          angle    = rotation.norm();
+    if (angle > 0.0)
+      motion.rotation_world = Eigen::AngleAxisd(angle, rotation / angle).toRotationMatrix();
+    return motion;
+  }
+
+  void CentralDifferenceStructure::apply_wrench(const CavityWrench& wrench)
+  {
+    Vector6d w;
+    w << wrench.force_world, wrench.moment_world;
+    wrench_load(w, wrench_load_);
+  }
+
+  void CentralDifferenceStructure::set_drive(const HarmonicDrive& drive)
+  {
+    if (!std::isfinite(drive.amplitude))
+      reject_parameter("drive/force", drive.amplitude, "must be finite");
+    if (!(drive.frequency >= 0.0) || !std::isfinite(drive.frequency))
+      reject_parameter("drive/frequency", drive.frequency, "must be finite and not negative");
+    drive_ = drive;
+  }
+
+  StructureEnergies CentralDifferenceStructure::energies() const
+  {
+    StructureEnergies e = ledger_;
+    e.kinetic           = kinetic_energy(v_);
+    e.strain            = strain_energy(u_);
+    return e;
+  }
+} // namespace pdamp::fem
