@@ -28,14 +28,14 @@ namespace pdamp
     dem::ShakeSetup peers_scene(const std::string& law, const double dt, const double duration)
     {
       dem::ShakeSetup setup;
-      setup.shake.form                      = "one-minus-cos";
+      setup.shake.form                      = dem::ShakeForm::one_minus_cos;
       setup.shake.amplitude                 = 7.765318840e-4;
       setup.shake.frequency                 = 40.0;
       setup.shake.duration                  = duration;
       setup.shake.window                    = duration;
       setup.stepper.material                = dem::MaterialParameters{};
       setup.stepper.material.contact_law    = law;
-      setup.stepper.material.wall_stiffness = "pair";
+      setup.stepper.material.wall_stiffness = dem::WallStiffness::pair;
       setup.stepper.inside_size             = Eigen::Vector3d(9.45e-3, 6.68e-3, 9.45e-3);
       setup.stepper.dt                      = dt;
       setup.settle_s                        = 0.02;

@@ -2,11 +2,39 @@
 // includes parameter_handler.h (deal.II headers cost ~13 s a file to compile).
 #include "apps/parameter_file.h"
 
+#include "core/named_options.h"
+#include "dem/contact_law_registry.h"
+
 #include <deal.II/base/parameter_handler.h>
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
+#include <type_traits>
+
+namespace dealii::Patterns::Tools
+{
+  /// Keyword options (core/named_options.h) bound with add_parameter(): the Selection pattern
+  /// and both conversions come from the enum's keyword table, the one place it is spelled.
+  template <class T>
+  struct Convert<T, typename std::enable_if<std::is_enum<T>::value>::type>
+  {
+    static std::unique_ptr<PatternBase> to_pattern()
+    {
+      return std::make_unique<Selection>(pdamp::option_keywords<T>("|"));
+    }
+    static std::string to_string(const T& value, const PatternBase& = *to_pattern())
+    {
+      return pdamp::option_keyword(value);
+    }
+    // The pattern has accepted the text before this is called, so the parse cannot fail.
+    static T to_value(const std::string& text, const PatternBase& = *to_pattern())
+    {
+      return pdamp::parse_option<T>("keyword option", text);
+    }
+  };
+} // namespace dealii::Patterns::Tools
 
 namespace pdamp
 {
@@ -85,22 +113,19 @@ namespace pdamp
       prm.add_parameter("friction", p.friction,
                         "Coulomb friction coefficient, particle-particle and particle-wall [-] (paper eq. 13)",
                         Patterns::Double(0.0, 10.0));
-      prm.add_parameter("contact_law", p.contact_law,
-                        "olson: viscoelastic Hertz + Coulomb sliding (paper eqs. 11-13); hertz-mindlin: "
-                        "Hertz + Tsuji damping + Mindlin spring (the LAMMPS/LIGGGHTS peers' law)",
-                        Patterns::Selection("olson|hertz-mindlin"));
+      // The names, the pattern and the help come from the registry, the one list of laws.
+      prm.add_parameter("contact_law", p.contact_law, dem::contact_law_help(),
+                        Patterns::Selection(dem::contact_law_keywords("|")));
       prm.add_parameter("youngs_modulus", p.youngs_modulus, "Young's modulus of hertz-mindlin [Pa]",
                         Patterns::Double(0.0, 1e13));
       prm.add_parameter("restitution", p.restitution, "Restitution coefficient of hertz-mindlin (Tsuji) [-]",
                         Patterns::Double(0.0, 1.0));
       prm.add_parameter("wall_stiffness", p.wall_stiffness,
                         "Particle-wall contact stiffness: rigid (E* = E/(1-nu^2), R* = R; docs/design.md section 2) "
-                        "or pair (the particle-particle E* and G*, as the peers' decks give their walls)",
-                        Patterns::Selection("rigid|pair"));
+                        "or pair (the particle-particle E* and G*, as the peers' decks give their walls)");
       prm.add_parameter("olson_increment", p.olson_increment,
                         "olson load increment alpha^(1/2) alpha-dot dt: midpoint (paper eqs. 11-12 as printed) or "
-                        "exact (integral over the step; exact Hertz when E1 = 0, second order at contact onset)",
-                        Patterns::Selection("midpoint|exact"));
+                        "exact (integral over the step; exact Hertz when E1 = 0, second order at contact onset)");
       prm.leave_subsection();
     }
 
@@ -176,8 +201,7 @@ namespace pdamp
     void declare_scenes(ParameterHandler& prm, dem::ImpactParameters& impact, dem::ShakeParameters& shake)
     {
       prm.enter_subsection("impact");
-      prm.add_parameter("target", impact.target, "wall: sphere on a rigid wall; sphere: two identical spheres",
-                        Patterns::Selection("wall|sphere"));
+      prm.add_parameter("target", impact.target, "wall: sphere on a rigid wall; sphere: two identical spheres");
       prm.add_parameter("speed", impact.speed, "Approach speed of each sphere [m/s]", Patterns::Double(0.0, 1e3));
       prm.add_parameter("angle_deg", impact.angle_deg, "Angle of incidence from the normal [deg]",
                         Patterns::Double(0.0, 90.0));
@@ -186,8 +210,7 @@ namespace pdamp
       prm.leave_subsection();
 
       prm.enter_subsection("shake");
-      prm.add_parameter("form", shake.form, "sin: z = A sin(wt); one-minus-cos: z = A (1 - cos wt) (peers' decks)",
-                        Patterns::Selection("sin|one-minus-cos"));
+      prm.add_parameter("form", shake.form, "sin: z = A sin(wt); one-minus-cos: z = A (1 - cos wt) (peers' decks)");
       prm.add_parameter("amplitude", shake.amplitude, "Amplitude A [m] (default: 5 g at 40 Hz)", length(1.0));
       prm.add_parameter("frequency", shake.frequency, "Shaking frequency [Hz]", Patterns::Double(0.0, 1e6));
       prm.add_parameter("duration", shake.duration, "Shaking time after settling [s]", nonnegative());

@@ -78,14 +78,14 @@ namespace pdamp::dem
 
   /**
    * @brief E* / E and G* (docs/design.md section 2): 1/E* = sum (1-nu^2)/E, 1/G* = sum (2-nu)/G,
-   * G = E/(2(1+nu)); a rigid wall contributes nothing. MaterialParameters::wall_stiffness = `pair`
+   * G = E/(2(1+nu)); a rigid wall contributes nothing. MaterialParameters::wall_stiffness = WallStiffness::pair
    * gives walls the particle-particle values (the peers' decks).
    * @param[in] m    material
    * @param[in] kind contact kind
    */
   inline EffectiveModuli effective_moduli(const MaterialParameters& m, ContactKind kind)
   {
-    const bool   rigid_wall = kind == ContactKind::particle_wall && m.wall_stiffness == "rigid";
+    const bool   rigid_wall = kind == ContactKind::particle_wall && m.wall_stiffness == WallStiffness::rigid;
     const double bodies     = rigid_wall ? 1.0 : 2.0;
     const double G          = m.youngs_modulus / (2.0 * (1.0 + m.poisson));
     return {1.0 / (bodies * (1.0 - m.poisson * m.poisson)), G / (bodies * (2.0 - m.poisson))};

@@ -1,7 +1,6 @@
 #include "dem/contact_law_registry.h"
 
 #include "dem/granular_stepper.h"
-#include "core/invalid_parameter.h"
 
 namespace pdamp::dem
 {
@@ -25,12 +24,33 @@ namespace pdamp::dem
     return table;
   }
 
+  const ContactLawEntry* find_contact_law(const std::string& name)
+  {
+    for (const ContactLawEntry& e : contact_law_registry())
+      if (name == e.name)
+        return &e;
+    return nullptr;
+  }
+
+  std::string contact_law_keywords(const char* separator)
+  {
+    std::string text;
+    for (const ContactLawEntry& e : contact_law_registry())
+      text += (text.empty() ? "" : separator) + std::string(e.name);
+    return text;
+  }
+
+  std::string contact_law_help()
+  {
+    std::string text;
+    for (const ContactLawEntry& e : contact_law_registry())
+      text += (text.empty() ? "" : "; ") + std::string(e.name) + ": " + e.description;
+    return text;
+  }
+
   std::unique_ptr<DemStepper> make_stepper(Particles particles, const StepperSetup& setup)
   {
-    setup.material.validate();
-    for (const ContactLawEntry& e : contact_law_registry())
-      if (setup.material.contact_law == e.name)
-        return e.create(std::move(particles), setup);
-    pdamp::reject_parameter("material/contact_law", setup.material.contact_law, "unknown contact law");
+    setup.material.validate(); // rejects a name the registry does not hold
+    return find_contact_law(setup.material.contact_law)->create(std::move(particles), setup);
   }
 } // namespace pdamp::dem

@@ -26,8 +26,17 @@ namespace pdamp::dem
     const char*    description; ///< one line for `pdamp params` / help strings
   };
 
-  /** @brief All laws, the default (`olson`) first. */
+  /** @brief All laws, the default (`olson`) first: the one list of their names. */
   const std::vector<ContactLawEntry>& contact_law_registry();
+
+  /** @brief The registry's row named `name`, or nullptr. */
+  const ContactLawEntry* find_contact_law(const std::string& name);
+
+  /** @brief The laws' names joined by `separator` (e.g. "|" for the parameter-file pattern). */
+  std::string contact_law_keywords(const char* separator);
+
+  /** @brief Help text of `material/contact_law`: each name with its description. */
+  std::string contact_law_help();
 
   /**
    * @brief Build the stepper of setup.material.contact_law.

@@ -34,7 +34,7 @@ namespace pdamp::dem
     const double R     = 0.5 * diameter;
     const double theta = impact.angle_deg * pi / 180.0;
     const double v_n   = impact.speed * std::cos(theta), v_t = impact.speed * std::sin(theta);
-    const bool   wall  = impact.target == "wall";
+    const bool   wall  = impact.target == ImpactTarget::wall;
     // Start 1.5 steps of approach apart (not a whole number of steps, so that the first
     // overlap is not a round-off residue); contact start is interpolated anyway.
     const double gap = 1.5 * v_n * dt;

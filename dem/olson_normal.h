@@ -56,7 +56,7 @@ namespace pdamp::dem
       half_decay_  = std::exp(-0.5 * dt / m.tau1);
       E0_star_     = m.E0 * scale;
       E_inst_star_ = (m.E0 + m.E1) * scale;
-      exact_       = m.olson_increment == "exact";
+      exact_       = m.olson_increment == OlsonIncrement::exact;
     }
 
     /**

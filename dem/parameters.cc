@@ -1,6 +1,7 @@
 #include "dem/parameters.h"
 
 #include "core/invalid_parameter.h"
+#include "dem/contact_law_registry.h"
 
 #include <cmath>
 
@@ -26,22 +27,19 @@ namespace pdamp::dem
       reject_parameter("material/tau1", tau1, "must be positive");
     if (!(friction >= 0.0))
       reject_parameter("material/friction", friction, "must not be negative");
-    if (contact_law != "olson" && contact_law != "hertz-mindlin")
-      reject_parameter("material/contact_law", contact_law, "must be olson or hertz-mindlin");
+    if (find_contact_law(contact_law) == nullptr)
+    {
+      const std::string why = "must be " + contact_law_keywords(" or ");
+      reject_parameter("material/contact_law", contact_law, why.c_str());
+    }
     if (!(youngs_modulus > 0.0))
       reject_parameter("material/youngs_modulus", youngs_modulus, "must be positive");
     if (!(restitution > 0.0 && restitution <= 1.0))
       reject_parameter("material/restitution", restitution, "must lie in (0, 1]");
-    if (olson_increment != "midpoint" && olson_increment != "exact")
-      reject_parameter("material/olson_increment", olson_increment, "must be midpoint or exact");
-    if (wall_stiffness != "rigid" && wall_stiffness != "pair")
-      reject_parameter("material/wall_stiffness", wall_stiffness, "must be rigid or pair");
   }
 
   void ImpactParameters::validate() const
   {
-    if (target != "wall" && target != "sphere")
-      reject_parameter("impact/target", target, "must be wall or sphere");
     if (!(speed > 0.0))
       reject_parameter("impact/speed", speed, "must be positive");
     if (!(angle_deg >= 0.0 && angle_deg < 90.0))
@@ -50,8 +48,6 @@ namespace pdamp::dem
 
   void ShakeParameters::validate() const
   {
-    if (form != "sin" && form != "one-minus-cos")
-      reject_parameter("shake/form", form, "must be sin or one-minus-cos");
     if (!(amplitude >= 0.0))
       reject_parameter("shake/amplitude", amplitude, "must not be negative");
     if (!(frequency > 0.0))

@@ -9,10 +9,63 @@
  * glue checks ranges with bounded patterns first, `validate()` checks what a pattern cannot
  * (relations between entries). Defaults are the paper's scene (Olson 2003, section 3).
  */
+#include "core/named_options.h"
+
+#include <array>
 #include <string>
 
 namespace pdamp::dem
 {
+  /** @brief `material/wall_stiffness`: the particle-wall contact's moduli (docs/design.md
+   * section 2). */
+  enum class WallStiffness
+  {
+    rigid, ///< a rigid flat wall: E* = E/(1-nu^2), G* = G/(2-nu), R* = R
+    pair   ///< the particle-particle E* and G*, as the peers' LAMMPS/LIGGGHTS decks give walls
+  };
+  /** @brief Keywords of WallStiffness (core/named_options.h). */
+  constexpr std::array<NamedOption<WallStiffness>, 2> option_names(WallStiffness)
+  {
+    return {{{WallStiffness::rigid, "rigid"}, {WallStiffness::pair, "pair"}}};
+  }
+
+  /** @brief `material/olson_increment`: how the `olson` law evaluates eqs. 11-12's load
+   * increment alpha^(1/2) alpha-dot dt (olson_normal.h). */
+  enum class OlsonIncrement
+  {
+    midpoint, ///< the paper's eqs. 11-12 as printed (midpoint overlap)
+    exact     ///< the step's integral of alpha^(1/2) d(alpha): Hertz-exact at E1 = 0
+  };
+  /** @brief Keywords of OlsonIncrement. */
+  constexpr std::array<NamedOption<OlsonIncrement>, 2> option_names(OlsonIncrement)
+  {
+    return {{{OlsonIncrement::midpoint, "midpoint"}, {OlsonIncrement::exact, "exact"}}};
+  }
+
+  /** @brief `impact/target`. */
+  enum class ImpactTarget
+  {
+    wall,  ///< the cavity floor
+    sphere ///< an identical sphere, approaching at the same speed
+  };
+  /** @brief Keywords of ImpactTarget. */
+  constexpr std::array<NamedOption<ImpactTarget>, 2> option_names(ImpactTarget)
+  {
+    return {{{ImpactTarget::wall, "wall"}, {ImpactTarget::sphere, "sphere"}}};
+  }
+
+  /** @brief `shake/form`: the prescribed cavity motion z(t). */
+  enum class ShakeForm
+  {
+    sin,          ///< z = A sin(wt)
+    one_minus_cos ///< z = A (1 - cos wt) (the peers' decks: starts at rest)
+  };
+  /** @brief Keywords of ShakeForm. */
+  constexpr std::array<NamedOption<ShakeForm>, 2> option_names(ShakeForm)
+  {
+    return {{{ShakeForm::sin, "sin"}, {ShakeForm::one_minus_cos, "one-minus-cos"}}};
+  }
+
   /** @brief Section `particles`: the fill. */
   struct ParticlesParameters
   {
@@ -34,17 +87,13 @@ namespace pdamp::dem
     double      E1              = 34.5e9;   ///< relaxing modulus [Pa] (eq. 6)
     double      tau1            = 2.0e-6;   ///< relaxation time [s] (eq. 6)
     double      friction        = 0.30;     ///< Coulomb coefficient, particle-particle and particle-wall [-] (eq. 13)
-    std::string contact_law     = "olson";  ///< `olson` (eqs. 11-13) or `hertz-mindlin` (peers' law)
+    /** A name of the contact-law registry (contact_law_registry.h): `olson` (eqs. 11-13) or
+     *  `hertz-mindlin` (peers' law); validate() looks it up there. */
+    std::string contact_law     = "olson";
     double      youngs_modulus  = 206.8e9;  ///< elastic modulus of `hertz-mindlin` [Pa] (the peers' value)
     double      restitution     = 0.8;      ///< Tsuji restitution coefficient of `hertz-mindlin` [-]
-    /** Stiffness of the particle-wall contact: `rigid` (docs/design.md section 2:
-     *  E* = E/(1-nu^2), G* = G/(2-nu), R* = R) or `pair` (the walls use the particle-particle E*
-     *  and G*, as the peers' LAMMPS/LIGGGHTS decks do by passing the pair coefficients to their
-     *  walls). */
-    std::string wall_stiffness  = "rigid";
-    /** Load increment of `olson` (olson_normal.h): `midpoint` (the paper's eqs. 11-12 as
-     *  printed) or `exact` (the step's integral of alpha^(1/2) d(alpha): Hertz-exact at E1 = 0). */
-    std::string olson_increment = "midpoint";
+    WallStiffness  wall_stiffness  = WallStiffness::rigid;     ///< particle-wall moduli
+    OlsonIncrement olson_increment = OlsonIncrement::midpoint; ///< load increment of `olson`
 
     void validate() const;
   };
@@ -52,7 +101,7 @@ namespace pdamp::dem
   /** @brief Section `impact`: one sphere against a wall or an identical sphere. */
   struct ImpactParameters
   {
-    std::string target    = "wall"; ///< `wall` or `sphere`
+    ImpactTarget target   = ImpactTarget::wall; ///< what the sphere hits
     double      speed     = 0.2;    ///< approach speed of each sphere [m/s]
     double      angle_deg = 0.0;    ///< angle of incidence from the normal [deg]
     double      spin      = 0.0;    ///< initial spin about the axis normal to the plane of incidence [rad/s]
@@ -63,7 +112,7 @@ namespace pdamp::dem
   /** @brief Section `shake`: the cavity on a prescribed vertical motion z(t). */
   struct ShakeParameters
   {
-    std::string form      = "sin";       ///< `sin`: z = A sin(wt); `one-minus-cos`: z = A (1 - cos wt) (peers' decks)
+    ShakeForm   form      = ShakeForm::sin; ///< z(t)
     double      amplitude = 7.765319e-4; ///< A [m]; default gives 5 g at 40 Hz, as the peers' scene
     double      frequency = 40.0;        ///< [Hz]
     double      duration  = 0.1;         ///< shaking time after settling [s]

@@ -15,7 +15,7 @@ namespace pdamp::dem
     if (t <= 0.0)
       return m;
     const double w = 2.0 * pi * s.frequency;
-    if (s.form == "sin")
+    if (s.form == ShakeForm::sin)
     {
       m.position_world.z() = s.amplitude * std::sin(w * t);
       m.velocity_world.z() = s.amplitude * w * std::cos(w * t);

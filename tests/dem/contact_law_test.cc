@@ -33,7 +33,7 @@ TEST(DemContactLaw, OlsonElasticLimitIsHertzAtEveryStep)
   // loading and unloading. Tolerance 1e-12 relative: round-off of about 100 summed increments.
   MaterialParameters m;
   m.E1              = 0.0;
-  m.olson_increment = "exact";
+  m.olson_increment = OlsonIncrement::exact;
   const OlsonLaw law(m, ContactKind::particle_particle, 1e-8);
   OlsonLaw::History h;
   const double E_star = m.E0 / (2.0 * (1.0 - m.poisson * m.poisson)), R = 0.4e-3;
@@ -97,7 +97,7 @@ TEST(DemContactLaw, HertzTsujiMatchesPeersConstants)
   // Rigid wall (docs/design.md section 2): E* = E/(1-nu^2), twice the pair value; `pair` keeps
   // the pair value.
   EXPECT_DOUBLE_EQ(effective_moduli(m, ContactKind::particle_wall).E_scale, 2.0 * em.E_scale);
-  m.wall_stiffness = "pair";
+  m.wall_stiffness = WallStiffness::pair;
   EXPECT_DOUBLE_EQ(effective_moduli(m, ContactKind::particle_wall).E_scale, em.E_scale);
 
   // Force at a given overlap and approach speed: F = kn a d - alpha sqrt(m* kn a) v_n.

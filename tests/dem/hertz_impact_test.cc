@@ -36,11 +36,11 @@ namespace
     MaterialParameters m;
     m.E1              = 0.0;
     m.friction        = 0.0;
-    m.olson_increment = "exact";
+    m.olson_increment = OlsonIncrement::exact;
     return m;
   }
 
-  class DemHertzImpact : public ::testing::TestWithParam<const char*>
+  class DemHertzImpact : public ::testing::TestWithParam<ImpactTarget>
   {};
 } // namespace
 
@@ -53,7 +53,7 @@ TEST_P(DemHertzImpact, ClosedFormsAtFineStep)
   ImpactParameters         ip;
   ip.target = GetParam();
   ip.speed  = 0.2;
-  const bool   wall = ip.target == "wall";
+  const bool   wall = ip.target == ImpactTarget::wall;
   const double R    = 0.795e-3;
   const Closed c    = hertz(m, R, wall, wall ? ip.speed : 2.0 * ip.speed);
   const ImpactResult r = run_impact(ip, m, 2.0 * R, 1e-8);
@@ -71,7 +71,7 @@ TEST_P(DemHertzImpact, SecondOrderInDt)
   const MaterialParameters m = elastic();
   ImpactParameters         ip;
   ip.target = GetParam();
-  const bool   wall = ip.target == "wall";
+  const bool   wall = ip.target == ImpactTarget::wall;
   const double R    = 0.795e-3;
   const Closed c    = hertz(m, R, wall, wall ? ip.speed : 2.0 * ip.speed);
   double prev[3] = {0.0, 0.0, 0.0};
@@ -95,4 +95,4 @@ TEST_P(DemHertzImpact, SecondOrderInDt)
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Targets, DemHertzImpact, ::testing::Values("wall", "sphere"));
+INSTANTIATE_TEST_SUITE_P(Targets, DemHertzImpact, ::testing::Values(ImpactTarget::wall, ImpactTarget::sphere));

@@ -22,7 +22,7 @@ namespace
     MaterialParameters m;
     m.E1              = 0.0;
     m.friction        = 0.0;
-    m.olson_increment = "exact";
+    m.olson_increment = OlsonIncrement::exact;
     ParticlesParameters pp;
     pp.count    = 20;
     pp.diameter = 1.0e-3;

@@ -44,7 +44,7 @@ TEST(DemOlson, RestitutionConvergesWithDt)
   // below 1e-4 absolute at 31 ns (measured 8.4e-6); at the production step 0.5 us it is 2e-3.
   MaterialParameters m;
   m.friction = 0.0;
-  for (const char* target : {"wall", "sphere"})
+  for (const ImpactTarget target : {ImpactTarget::wall, ImpactTarget::sphere})
   {
     ImpactParameters ip;
     ip.target = target;
@@ -56,11 +56,11 @@ TEST(DemOlson, RestitutionConvergesWithDt)
       const double err = std::abs(run_impact(ip, m, 1.59e-3, dt).restitution - ref);
       if (level > 0)
       {
-        EXPECT_GT(std::log2(prev / err), 1.6) << target << " dt " << dt;
+        EXPECT_GT(std::log2(prev / err), 1.6) << pdamp::option_keyword(target) << " dt " << dt;
       }
       if (level == 4)
       {
-        EXPECT_LT(err, 1e-4) << target;
+        EXPECT_LT(err, 1e-4) << pdamp::option_keyword(target);
       }
       prev = err;
     }
@@ -102,7 +102,7 @@ TEST(DemOlson, PaperMidpointIncrementConvergesToHertzAndToExact)
   ImpactParameters ip;
   const double     R = 0.795e-3;
   MaterialParameters exact = m;
-  exact.olson_increment    = "exact";
+  exact.olson_increment    = OlsonIncrement::exact;
   const double reference   = run_impact(ip, exact, 2.0 * R, 1e-9).max_force_n; // Hertz to 1e-8
   double       prev        = 0.0;
   for (int level = 0; level < 3; ++level)
@@ -125,7 +125,7 @@ TEST(DemOlson, PaperMidpointIncrementConvergesToHertzAndToExact)
   MaterialParameters visco;
   visco.friction            = 0.0;
   MaterialParameters visco_exact = visco;
-  visco_exact.olson_increment    = "exact";
+  visco_exact.olson_increment    = OlsonIncrement::exact;
   const double dt = 0.5e-6 / 16.0;
   EXPECT_NEAR(run_impact(ip, visco, 1.59e-3, dt).restitution, run_impact(ip, visco_exact, 1.59e-3, dt).restitution,
               1e-4);
