@@ -2,6 +2,7 @@
 
 
 #include "core/constants.h"
+#include "dem/settle.h"
 
 #include <chrono>
 #include <cmath>
@@ -35,11 +36,10 @@ namespace pdamp::coupling
     // out, docs/design.md section 1); the bed comes to rest on the cavity floor.
     if (particles != nullptr)
     {
-      const CavityMotion rest = structure.attachment_motion();
-      const auto         n    = static_cast<std::uint64_t>(std::llround(setup.settle / setup.dt));
-      for (std::uint64_t k = 0; k < n; ++k)
-        particles->step(rest);
-      r.steps += n;
+      dem::SettleOptions settling;
+      settling.duration = setup.settle;
+      settling.motion   = structure.attachment_motion();
+      r.steps += dem::settle(*particles, settling).steps;
     }
 
     // Central differences lengthen the period by (w Dt)^2 / 24. With w Dt <= 0.005 at the drive

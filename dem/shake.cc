@@ -2,6 +2,7 @@
 
 #include "dem/contact_kinematics.h"
 #include "dem/contact_law_registry.h"
+#include "dem/settle.h"
 
 #include <chrono>
 #include <ctime>
@@ -55,22 +56,11 @@ namespace pdamp::dem
                        &stepper->particles()});
     };
 
-    EnergyLedger       at_window = stepper->ledger();
-    double             f2_sum    = 0.0;
-    auto               start     = std::chrono::steady_clock::now();
-    std::clock_t       cpu_start = std::clock();
-    if (sample_every && setup.on_sample)
-      sample(0);
-    for (std::uint64_t k = 1; k <= n_total; ++k)
-    {
-      const double t = (static_cast<double>(k) - static_cast<double>(n_settle)) * dt;
-      if (k == n_settle + 1)
-      {
-        // Timing covers the shaking phase only, as LAMMPS' loop time of its shaking run.
-        start     = std::chrono::steady_clock::now();
-        cpu_start = std::clock();
-      }
-      stepper->step(shake_motion(setup.shake, t));
+    EnergyLedger at_window = stepper->ledger();
+    double       f2_sum    = 0.0;
+    // What follows every step k (1-based, settling included): the window's opening ledger, the
+    // wall-force sum inside the window, samples and progress.
+    auto after_step = [&](const std::uint64_t k) {
       if (k > window_k)
         f2_sum += stepper->wrench().force_world.z() * stepper->wrench().force_world.z();
       if (k == window_k)
@@ -79,6 +69,23 @@ namespace pdamp::dem
         sample(k);
       if (setup.on_progress && (k % progress_every == 0 || k == n_total))
         setup.on_progress(static_cast<double>(k) / static_cast<double>(n_total));
+    };
+    if (sample_every && setup.on_sample)
+      sample(0);
+
+    // The cavity at rest (shake_motion is the rest pose for t <= 0) while the fill settles.
+    SettleOptions settling;
+    settling.duration   = setup.settle_s;
+    settling.after_step = [&]() { after_step(stepper->n_steps()); };
+    settle(*stepper, settling);
+
+    // Timing covers the shaking phase only, as LAMMPS' loop time of its shaking run.
+    const auto         start     = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
+    for (std::uint64_t k = n_settle + 1; k <= n_total; ++k)
+    {
+      stepper->step(shake_motion(setup.shake, (static_cast<double>(k) - static_cast<double>(n_settle)) * dt));
+      after_step(k);
     }
     const auto         stop     = std::chrono::steady_clock::now();
     const std::clock_t cpu_stop = std::clock();

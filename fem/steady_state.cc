@@ -93,41 +93,4 @@ namespace pdamp::fem
       return last_rms_;
     return n_y_ > 0 ? std::sqrt(sum_y2_ / static_cast<double>(n_y_)) : 0.0;
   }
-
-  SteadyResult run_steady_harmonic(Structure&           structure,
-                                   const HarmonicDrive& drive,
-                                   const double         dt,
-                                   const SteadyOptions& options)
-  {
-    // Refuse a bad step or frequency before anything is changed: step() throws for such a dt
-    // before touching the state (structure.h), the detector for a frequency <= 0.
-    if (!(dt > 0.0) || dt > structure.stable_step())
-      structure.step(dt);
-    SteadyStateDetector detector(drive.frequency, options, structure.time());
-    structure.set_drive(drive);
-    SteadyResult        r;
-    detector.add(structure.time(), structure.tip_displacement(), structure.tip_acceleration());
-    bool done = false;
-    while (!done)
-    {
-      structure.step(dt);
-      ++r.steps;
-      done = detector.add(structure.time(), structure.tip_displacement(),
-                          structure.tip_acceleration());
-    }
-    const HarmonicEstimate  e   = detector.estimate();
-    const StructureEnergies led = structure.energies();
-    r.tip_amplitude             = e.amplitude;
-    r.tip_phase                 = e.phase;
-    const double omega          = two_pi * drive.frequency;
-    r.tip_amplitude_from_rms    = detector.rms() * std::sqrt(2.0) / (omega * omega);
-    r.simulated_time            = structure.time();
-    r.energy_residual           = led.residual();
-    r.energy_residual_relative =
-      std::abs(led.drive_work) > 0.0 ? led.residual() / std::abs(led.drive_work) : 0.0;
-    r.converged   = detector.converged();
-    r.windows     = detector.n_windows();
-    r.last_change = detector.last_change();
-    return r;
-  }
 } // namespace pdamp::fem

@@ -5,9 +5,8 @@
  * whole drive cycles, each window gets its own first-harmonic fit, and the run is steady when
  * the amplitude's estimated distance from its limit (the change between the last two windows
  * plus what its geometric decay still leaves) is below a relative tolerance, once a minimum
- * time has passed; a maximum time ends it regardless. Pure helpers
- * (the coupling may move them): the detector sees samples only, and run_steady_harmonic() needs
- * only the Structure interface.
+ * time has passed; a maximum time ends it regardless. The detector sees samples only; the one
+ * driver of a frequency point is coupling/frequency_point.h (structure alone or with a fill).
  */
 #include "fem/harmonic_fit.h"
 #include "fem/structure.h"
@@ -74,32 +73,4 @@ namespace pdamp::fem
     bool             converged_   = false;
   };
 
-  /** @brief Outcome of a steady harmonic run of a structure alone. */
-  struct SteadyResult
-  {
-    double        tip_amplitude            = 0.0; ///< first-harmonic tip amplitude [m]
-    double        tip_phase                = 0.0; ///< its phase relative to the drive [rad]
-    /** @brief The paper's test processing: tip acceleration RMS x sqrt(2) / Omega^2 over the
-     * last window (docs/design.md section 5) [m]. */
-    double        tip_amplitude_from_rms   = 0.0;
-    double        simulated_time           = 0.0; ///< [s]
-    unsigned long steps                    = 0;   ///< [-]
-    double        energy_residual          = 0.0; ///< StructureEnergies::residual() [J]
-    double        energy_residual_relative = 0.0; ///< residual / drive work [-]
-    bool          converged                = false; ///< steady before max_time
-    unsigned int  windows                  = 0;   ///< windows closed [-]
-    double        last_change              = 0.0; ///< relative change of the last two [-]
-  };
-
-  /**
-   * @brief Drive the structure from its current state at a frequency until steady.
-   * @param[in,out] structure the model (its drive is replaced)
-   * @param[in] drive  amplitude [N] (tip-equivalent) and frequency [Hz]
-   * @param[in] dt     step [s]; above structure.stable_step() it is refused (std::invalid_argument)
-   * @param[in] options window and stop rules
-   */
-  SteadyResult run_steady_harmonic(Structure&           structure,
-                                   const HarmonicDrive& drive,
-                                   double               dt,
-                                   const SteadyOptions& options);
 } // namespace pdamp::fem

@@ -62,7 +62,11 @@ namespace
 // (frequency_point.cc), 1/2000 of the half-power bandwidth zeta = 2e-3, and the detector stops
 // when two 20-cycle windows agree to 1e-3 after the transient has decayed below it: 1e-3
 // relative is the required accuracy, and it holds below, on and above the resonance. The detector
-// must stop early (before time/max) in each case.
+// must stop early (before time/max) in each case. The paper's processing, RMS(acceleration)
+// sqrt 2 / Omega^2, gives the same amplitude for a harmonic steady state: relative 1e-3 covers
+// the window's partial sample (dt/T_window ~ 1e-6) and the transient left (~1e-3 at most, as
+// above). The ledger closes to the scheme's O(dt^2) residual (fem explicit_stepping_test.cc):
+// below 1e-4 of the drive's work.
 TEST(CoupledRun, LinearPointsMatchExactFrequencyResponse)
 {
   for (const std::string model : {"lumped", "eb", "eb-modal"})
@@ -82,6 +86,8 @@ TEST(CoupledRun, LinearPointsMatchExactFrequencyResponse)
       EXPECT_LT(r.simulated_time_s, setup.steady.max_time) << model << " at " << f << " Hz";
       EXPECT_NEAR(r.tip_amplitude_m / (force * std::abs(h)), 1.0, 1e-3) << model << " at " << f << " Hz";
       EXPECT_NEAR(r.tip_phase_rad, std::arg(h), 1e-3) << model << " at " << f << " Hz";
+      EXPECT_NEAR(r.tip_amplitude_accel_m / r.tip_amplitude_m, 1.0, 1e-3) << model << " at " << f << " Hz";
+      EXPECT_LT(std::abs(r.total.residual()), 1e-4 * std::abs(r.total.drive_work)) << model << " at " << f;
     }
   }
 }

@@ -81,7 +81,9 @@ TEST(DemFill, RandomFillSettlesUnderGravity)
   StepperSetup        s;
   auto st = make_stepper(random_fill(pp, s.material, s.inside_size), s);
   const double pe0 = st->ledger().gravitational;
-  const SettleResult r = settle(*st, 0.3);
+  SettleOptions so;
+  so.duration          = 0.3;
+  const SettleResult r = settle(*st, so);
   EXPECT_NEAR(r.time_s, 0.3, 0.5 * s.dt);
   EXPECT_EQ(r.steps, 600000u);
   const EnergyLedger L = st->ledger();

@@ -55,45 +55,6 @@ TEST(FemSteadyState, HarmonicFitRecoversSignal)
   EXPECT_NEAR(e.mean / mean, 1.0, 1e-10);
 }
 
-// Steady amplitude and phase of the lumped model and of a 4-element EB beam (scene values,
-// zeta = 0.002) against the model's own analytic receptance, at the damped resonance and at
-// -3 % / +3 % of it. Error budget (relative 1e-3 allowed): central difference at step dt
-// responds as if driven at Omega_e^2 = Omega^2 (1 - (Omega dt)^2/12) with damping scaled by
-// sin(Omega dt)/(Omega dt); with dt = 2e-5 s, Omega dt = 4.8e-3, the shift 1.9e-6 moves the
-// amplitude by at most 1.9e-6 / (2 zeta) = 5e-4 at the flanks and by ~4e-6 at the peak;
-// the transient left when the window change drops below 1e-6 (window 10 cycles) is ~1e-5. The
-// phase error is the same shift divided by 2 zeta in radians: 1e-3 rad allowed.
-TEST(FemSteadyState, SteadyAmplitudeMatchesAnalytic)
-{
-  SteadyOptions o;
-  o.window_cycles = 10;
-  o.tolerance     = 1e-6;
-  o.min_time      = 1.0;
-  o.max_time      = 60.0;
-  for (const std::string model : {"lumped", "eb"})
-  {
-    const StructureCase c  = scene(model, 4);
-    const double        fp = peak_frequency(c);
-    for (const double f : {fp, 0.97 * fp, 1.03 * fp})
-    {
-      const auto                 s = make_structure(c);
-      const std::complex<double> h = s->tip_receptance(f);
-      const double               force = 1e-3;
-      const SteadyResult r = run_steady_harmonic(*s, HarmonicDrive{force, f}, 2e-5, o);
-      EXPECT_TRUE(r.converged) << model << " " << f;
-      EXPECT_NEAR(r.tip_amplitude / (force * std::abs(h)), 1.0, 1e-3) << model << " " << f;
-      EXPECT_NEAR(r.tip_phase, std::arg(h), 1e-3) << model << " " << f;
-      // The paper's processing, RMS(acceleration) sqrt 2 / Omega^2, gives the same amplitude for
-      // a harmonic steady state: relative 1e-3 covers the window's partial sample (dt/T_window
-      // ~ 1e-4) and the remaining transient (~1e-5).
-      EXPECT_NEAR(r.tip_amplitude_from_rms / r.tip_amplitude, 1.0, 1e-3) << model << " " << f;
-      // The ledger closes to the scheme's O(dt^2) residual (explicit_stepping_test.cc).
-      EXPECT_LT(std::abs(r.energy_residual_relative), 1e-4) << model << " " << f;
-      EXPECT_NEAR(r.simulated_time / (static_cast<double>(r.steps) * 2e-5), 1.0, 1e-12);
-    }
-  }
-}
-
 // 200mV: the tip-equivalent force whose resonant amplitude, from mode 1 at the damped
 // resonance, is 0.2 mm; the lumped receptance gives it back to rounding (relative 1e-9: the
 // peak frequency formula is exact for one degree of freedom). 400mV is twice that force. The
