@@ -13,7 +13,7 @@ add_custom_target(pdamp_build_info
 
 add_library(pdamp_app STATIC
   case_parameters.cc
-  case_structure.cc
+  structure_builder.cc
   command_bench.cc
   command_impact.cc
   command_modes.cc
@@ -22,7 +22,7 @@ add_library(pdamp_app STATIC
   command_shake.cc
   command_studies.cc
   command_sweep.cc
-  coupled_case.cc
+  damped_structure.cc
   fill.cc
   json.cc
   lammps_peer.cc

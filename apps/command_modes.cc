@@ -1,9 +1,9 @@
-// `pdamp modes`: modal analysis of the structure model (apps/case_structure.h): the Eigen models
+// `pdamp modes`: modal analysis of the structure model (apps/structure_builder.h): the Eigen models
 // with their shapes at the beam nodes, the solid with each mode's class and its shapes on the mesh.
-#include "apps/case_structure.h"
+#include "apps/structure_builder.h"
 #include "apps/commands.h"
 #include "apps/run_context.h"
-#include "apps/structure_case.h"
+#include "apps/structure_builder.h"
 #include "apps/uff_export.h"
 
 #include <CLI/CLI.hpp>
@@ -154,7 +154,7 @@ namespace pdamp
                          "eb-modal); for " + run.parameters().structure.model + " use -o (HDF5 + XDMF)");
       try
       {
-        report = describe_case_modes(run.parameters(), structure_case(run.parameters()), shapes);
+        report = describe_case_modes(run.parameters(), structure_inputs(run.parameters()), shapes);
       }
       catch (const std::invalid_argument& e)
       {

@@ -2,7 +2,7 @@
 // state (coupling/frequency_point.h). Without particles (particles/count = 0, or
 // particles/rigid) it is the structure alone.
 #include "apps/commands.h"
-#include "apps/coupled_case.h"
+#include "apps/damped_structure.h"
 #include "apps/point_summary.h"
 #include "apps/progress.h"
 #include "apps/run_context.h"
@@ -39,7 +39,7 @@ namespace pdamp
       RunContext            run(*options, "run", command_line);
       const CaseParameters& p = run.parameters();
       ResultsFile*          results = run.results();
-      CoupledCase           coupled(p);
+      DampedStructure           coupled(p);
       Progress              progress("run " + p.structure.model + " at " + JsonObject::number(p.drive.frequency) +
                                        " Hz",
                                      run.quiet() || run.json());

@@ -4,7 +4,7 @@
 // after every round and rank 0 rewrites the results file, so an interrupted sweep keeps every
 // round it finished.
 #include "apps/commands.h"
-#include "apps/coupled_case.h"
+#include "apps/damped_structure.h"
 #include "apps/mpi_session.h"
 #include "apps/progress.h"
 #include "apps/run_context.h"
@@ -48,7 +48,7 @@ namespace pdamp
       const CaseParameters&                   p_;
       const std::vector<coupling::SweepPoint>& plan_;
       std::vector<std::size_t>                mine_;
-      std::optional<CoupledCase>              case_;
+      std::optional<DampedStructure>              case_;
     };
   } // namespace
 
@@ -72,7 +72,7 @@ namespace pdamp
       SweepResults results(coupling::plan_sweep(p.sweep.frequency_list(), p.sweep.mode));
       RankWork     work(p, results.plan(), coupling::points_of_rank(results.plan(), rank, n_ranks));
       // Built once up front so that a bad case fails before any point runs.
-      const CoupledCase probe(p);
+      const DampedStructure probe(p);
       const double      tip_force = probe.tip_force();
 
       std::size_t rounds = work.size();

@@ -1,7 +1,7 @@
 #include "apps/uff_export.h"
 
 #include "core/constants.h"
-#include "apps/coupled_case.h"
+#include "apps/damped_structure.h"
 #include "apps/run_context.h"
 #include "apps/uff.h"
 
@@ -120,7 +120,7 @@ namespace pdamp
     write_text(path, out.str());
   }
 
-  void write_sweep_uff(const std::string& path, const SweepResults& results, const CoupledCase& coupled,
+  void write_sweep_uff(const std::string& path, const SweepResults& results, const DampedStructure& coupled,
                        const std::string& model)
   {
     if (path.empty() || results.n_done() == 0)

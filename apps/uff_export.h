@@ -35,7 +35,7 @@ namespace CLI
 
 namespace pdamp
 {
-  class CoupledCase;
+  class DampedStructure;
 
   /** @brief The UFF node label of the cavity's inside centre. */
   constexpr int uff_cavity_node = 1001;
@@ -50,7 +50,7 @@ namespace pdamp
   void write_modes_uff(const std::string& path, const fem::ModesReport& report);
 
   /** @brief The sweep's FRFs; nothing when path is empty or no point finished. */
-  void write_sweep_uff(const std::string& path, const SweepResults& results, const CoupledCase& coupled,
+  void write_sweep_uff(const std::string& path, const SweepResults& results, const DampedStructure& coupled,
                        const std::string& model);
 
   /** @brief The run's time series (tip position at rest: `tip_rest` [m]). */

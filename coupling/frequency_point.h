@@ -5,6 +5,7 @@
  * structure at rest, then the harmonic drive runs until the tip's first-harmonic amplitude is
  * steady over windows of whole cycles, within the minimum and maximum times.
  */
+#include "core/scene_defaults.h"
 #include "coupling/coupled_stepper.h"
 #include "fem/steady_state.h"
 
@@ -16,7 +17,7 @@ namespace pdamp::coupling
   struct PointSetup
   {
     fem::HarmonicDrive drive;          ///< tip-equivalent amplitude [N] and frequency [Hz]
-    double             dt       = 0.5e-6; ///< DEM step (the structure's step when there is no DEM) [s]
+    double             dt       = scene_defaults::time_step; ///< DEM step (the structure's step when there is no DEM) [s]
     unsigned int       substeps = 0;   ///< DEM steps per structure step; 0: automatic (coupled_stepper.h)
     double             settle   = 0.05; ///< settling of the fill, structure at rest [s]
     fem::SteadyOptions steady;         ///< windows, tolerance, min and max drive time

@@ -5,6 +5,8 @@
  * names as in docs/design.md section 6). Defaults: the paper's scene (docs/design.md sections 1
  * and 5).
  */
+#include "core/scene_defaults.h"
+
 #include <string>
 #include <vector>
 
@@ -24,7 +26,7 @@ namespace pdamp::coupling
   /** @brief Section `time`: the fixed step and the run length limits. */
   struct TimeParameters
   {
-    double dt     = 0.5e-6; ///< time step [s] (paper: 0.5 us)
+    double dt     = scene_defaults::time_step; ///< time step [s] (paper: 0.5 us)
     double settle = 0.05;   ///< settling of the fill with the structure at rest [s]
     /// least simulated drive time of a frequency point [s]. 10 s is five decay times
     /// 1/(zeta omega_1) of the empty beam's start transient (e^-5 < 1 %); earlier, its beat with

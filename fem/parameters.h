@@ -8,6 +8,8 @@
  * The cavity section lives here because the cavity is, for the structure, a rigid body bolted to
  * the beam's top face at the tip; the DEM side only receives its inside dimensions.
  */
+#include "core/scene_defaults.h"
+
 #include <string>
 
 namespace pdamp::fem
@@ -33,9 +35,9 @@ namespace pdamp::fem
    * section 1). */
   struct CavityParameters
   {
-    double length  = 6.68e-3;  ///< inside length along the beam, x [m]
-    double width   = 9.45e-3;  ///< inside width across the beam, y [m]
-    double height  = 9.45e-3;  ///< inside height, z = vibration direction [m]
+    double length  = scene_defaults::cavity_length;  ///< inside length along the beam, x [m]
+    double width   = scene_defaults::cavity_width;   ///< inside width across the beam, y [m]
+    double height  = scene_defaults::cavity_height;  ///< inside height, z = vibration direction [m]
     double mass    = 2.0e-3;   ///< empty cavity mass [kg] (assumed)
     double offset  = 6.325e-3; ///< inside centre above the beam's top face [m] (1.6 mm floor + height/2)
     double setback = 5.0e-3;   ///< inside centre's distance from the free end, along x [m] (pdamp's addition)

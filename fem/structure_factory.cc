@@ -14,7 +14,7 @@ namespace pdamp::fem
 {
   namespace
   {
-    BeamModel case_beam_model(const StructureCase& c)
+    BeamModel case_beam_model(const StructureInputs& c)
     {
       c.beam.validate();
       c.cavity.validate();
@@ -30,7 +30,7 @@ namespace pdamp::fem
                          "is built by the deal.II solid library, not by pdamp_fem");
     }
 
-    unsigned int kept_modes(const StructureCase& c, const BeamModel& m)
+    unsigned int kept_modes(const StructureInputs& c, const BeamModel& m)
     {
       if (c.structure.modes > m.beam.n_unknowns())
         reject_parameter("structure/modes", c.structure.modes,
@@ -52,7 +52,7 @@ namespace pdamp::fem
     }
   } // namespace
 
-  LinearSystem build_system(const StructureCase& c)
+  LinearSystem build_system(const StructureInputs& c)
   {
     refuse_solid(c.structure.model);
     const BeamModel m = case_beam_model(c);
@@ -80,12 +80,12 @@ namespace pdamp::fem
     return s;
   }
 
-  std::unique_ptr<Structure> make_structure(const StructureCase& c)
+  std::unique_ptr<Structure> make_structure(const StructureInputs& c)
   {
     return std::make_unique<LinearStructure>(build_system(c));
   }
 
-  ModesReport describe_modes(const StructureCase& c)
+  ModesReport describe_modes(const StructureInputs& c)
   {
     refuse_solid(c.structure.model);
     const BeamModel m = case_beam_model(c);

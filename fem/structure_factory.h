@@ -18,7 +18,7 @@
 namespace pdamp::fem
 {
   /** @brief Everything that defines an Eigen structure model of a case. */
-  struct StructureCase
+  struct StructureInputs
   {
     BeamParameters      beam;      ///< section `beam` (also `mass_matrix`)
     CavityParameters    cavity;    ///< section `cavity` (the empty cavity's mass)
@@ -35,10 +35,10 @@ namespace pdamp::fem
    * first structure/modes modes.
    * @throws std::invalid_argument for invalid parameters, a deal.II model, or K > 2 N
    */
-  LinearSystem build_system(const StructureCase& c);
+  LinearSystem build_system(const StructureInputs& c);
 
   /** @brief build_system() as a steppable Structure (a LinearStructure). */
-  std::unique_ptr<Structure> make_structure(const StructureCase& c);
+  std::unique_ptr<Structure> make_structure(const StructureInputs& c);
 
   /** @brief What `pdamp modes` reports for a case. */
   struct ModesReport
@@ -58,5 +58,5 @@ namespace pdamp::fem
    * @brief The first structure/modes modes of the case's model (all it has if fewer: 1 for
    * `lumped`, 2N for `eb`, K for `eb-modal`), with shapes at the EB nodes.
    */
-  ModesReport describe_modes(const StructureCase& c);
+  ModesReport describe_modes(const StructureInputs& c);
 } // namespace pdamp::fem

@@ -11,7 +11,7 @@ namespace pdamp::fem
 {
   namespace
   {
-    void require_solid(const StructureCase& c)
+    void require_solid(const StructureInputs& c)
     {
       c.structure.validate();
       if (c.structure.model != "solid" && c.structure.model != "solid-modal")
@@ -22,7 +22,7 @@ namespace pdamp::fem
     // The full model's damped lumped-mass modes.
     SolidModes damped_modes(const SolidModel& m)
     {
-      return m.modes(SolidMass::lumped, std::max(m.structure_case().structure.modes, solid_damped_modes));
+      return m.modes(SolidMass::lumped, std::max(m.structure_inputs().structure.modes, solid_damped_modes));
     }
 
     struct Described
@@ -33,7 +33,7 @@ namespace pdamp::fem
 
     Described describe(const SolidModel& m, const SolidModeSelection which)
     {
-      const StructureCase& c = m.structure_case();
+      const StructureInputs& c = m.structure_inputs();
       const unsigned int   k = c.structure.modes;
       Described            out;
       SolidModesReport&    r = out.report;
@@ -66,7 +66,7 @@ namespace pdamp::fem
     }
   } // namespace
 
-  std::unique_ptr<Structure> make_solid_structure(const StructureCase&     c,
+  std::unique_ptr<Structure> make_solid_structure(const StructureInputs&     c,
                                                   const SolidParameters&   solid,
                                                   const SolidModeSelection which)
   {
@@ -78,7 +78,7 @@ namespace pdamp::fem
     return std::make_unique<LinearStructure>(modal_system(modes.selected(which, c.structure.modes)));
   }
 
-  SolidModesReport describe_solid_modes(const StructureCase&     c,
+  SolidModesReport describe_solid_modes(const StructureInputs&     c,
                                         const SolidParameters&   solid,
                                         const SolidModeSelection which)
   {
@@ -87,7 +87,7 @@ namespace pdamp::fem
   }
 
   SolidModesReport write_solid_modes(const std::string&       path_without_extension,
-                                     const StructureCase&     c,
+                                     const StructureInputs&     c,
                                      const SolidParameters&   solid,
                                      const SolidModeSelection which)
   {

@@ -37,7 +37,7 @@ namespace pdamp::fem
    * @param[in] which modes kept by `solid-modal`
    * @throws std::invalid_argument for another model or invalid parameters
    */
-  std::unique_ptr<Structure> make_solid_structure(const StructureCase&   c,
+  std::unique_ptr<Structure> make_solid_structure(const StructureInputs&   c,
                                                   const SolidParameters& solid,
                                                   SolidModeSelection which = SolidModeSelection::first);
 
@@ -68,7 +68,7 @@ namespace pdamp::fem
    * @param[in] solid mesh and element options
    * @param[in] which selection for `solid-modal`
    */
-  SolidModesReport describe_solid_modes(const StructureCase&   c,
+  SolidModesReport describe_solid_modes(const StructureInputs&   c,
                                         const SolidParameters& solid,
                                         SolidModeSelection     which = SolidModeSelection::first);
 
@@ -80,7 +80,7 @@ namespace pdamp::fem
    * @return the report
    */
   SolidModesReport write_solid_modes(const std::string&     path_without_extension,
-                                     const StructureCase&   c,
+                                     const StructureInputs&   c,
                                      const SolidParameters& solid,
                                      SolidModeSelection     which = SolidModeSelection::first);
 } // namespace pdamp::fem

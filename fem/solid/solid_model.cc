@@ -55,7 +55,7 @@ namespace pdamp::fem
     return d;
   }
 
-  SolidModel::SolidModel(const StructureCase& c, const SolidParameters& solid)
+  SolidModel::SolidModel(const StructureInputs& c, const SolidParameters& solid)
     : case_(c)
     , disc_(c.beam, c.cavity, c.added_mass, solid)
   {

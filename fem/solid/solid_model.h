@@ -67,12 +67,12 @@ namespace pdamp::fem
      * @param[in] c     case: beam, cavity, added mass, structure (modes), drive location
      * @param[in] solid mesh and element options
      */
-    SolidModel(const StructureCase& c, const SolidParameters& solid);
+    SolidModel(const StructureInputs& c, const SolidParameters& solid);
 
     /** @brief Mesh and matrices. */
     const SolidDiscretization& discretization() const { return disc_; }
     /** @brief The case. */
-    const StructureCase& structure_case() const { return case_; }
+    const StructureInputs& structure_inputs() const { return case_; }
     /** @brief Reduced load of a unit z force at the stinger [-]. */
     const Eigen::VectorXd& stinger_load() const { return stinger_; }
 
@@ -98,7 +98,7 @@ namespace pdamp::fem
     SolidExplicitSetup explicit_setup(const SolidModes& lumped_modes) const;
 
   private:
-    StructureCase       case_;
+    StructureInputs       case_;
     SolidDiscretization disc_;
     Eigen::VectorXd     stinger_;
   };

@@ -22,9 +22,9 @@ using pdamp::pi;
 namespace
 {
 
-  fem::StructureCase scene(const std::string& model, const unsigned int elements)
+  fem::StructureInputs scene(const std::string& model, const unsigned int elements)
   {
-    fem::StructureCase c;
+    fem::StructureInputs c;
     c.structure.model = model;
     c.structure.modes = 4;
     c.beam.elements   = elements;
@@ -92,7 +92,7 @@ TEST(CoupledRun, LinearPointsMatchExactFrequencyResponse)
   }
 }
 
-// The added-mass case (the fill's mass carried rigidly, fem::StructureCase::added_mass) on the
+// The added-mass case (the fill's mass carried rigidly, fem::StructureInputs::added_mass) on the
 // EB beam with the cavity centre over the tip node (no setback): a tip mass M = cavity + fill
 // with rotary inertia J + M e^2 about the node (fem/tip_body.h). The response peak, located by a
 // parabola through three steady points 0.1 % apart, must sit at the displacement resonance

@@ -14,9 +14,9 @@ using namespace pdamp::fem;
 
 namespace
 {
-  StructureCase scene()
+  StructureInputs scene()
   {
-    StructureCase c;
+    StructureInputs c;
     c.structure.model = "eb";
     c.beam.elements   = 6;
     return c;
@@ -31,7 +31,7 @@ namespace
 // is (-e theta, 0, w - s theta) with rotation -theta about y.
 TEST(FemAttachment, WrenchAndMotionMatchStatics)
 {
-  const StructureCase c   = scene();
+  const StructureInputs c   = scene();
   const LinearSystem  sys = build_system(c);
   const double        ei  = c.beam.youngs_modulus * c.beam.width * std::pow(c.beam.thickness, 3) / 12.0;
   const double        l   = c.beam.length;

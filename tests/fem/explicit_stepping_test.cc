@@ -17,9 +17,9 @@ using pdamp::two_pi;
 
 namespace
 {
-  StructureCase small_beam(const std::string& mass_matrix, double zeta)
+  StructureInputs small_beam(const std::string& mass_matrix, double zeta)
   {
-    StructureCase c;
+    StructureInputs c;
     c.structure.model     = "eb";
     c.beam.elements       = 2; // 4 unknowns: 10^6 steps in a few tens of milliseconds
     c.beam.mass_matrix    = mass_matrix;
@@ -69,7 +69,7 @@ TEST(FemExplicitStepping, RefusedAboveStableStep)
 {
   for (const std::string model : {"eb", "eb-modal", "lumped"})
   {
-    StructureCase c   = small_beam("consistent", 0.002);
+    StructureInputs c   = small_beam("consistent", 0.002);
     c.structure.model = model;
     const auto s      = make_structure(c);
     try
@@ -128,7 +128,7 @@ TEST(FemExplicitStepping, EnergyLedgerClosesToSecondOrder)
   double worst[2];
   for (int k = 0; k < 2; ++k)
   {
-    StructureCase c = small_beam("consistent", 0.01);
+    StructureInputs c = small_beam("consistent", 0.01);
     c.beam.elements = 4;
     LinearStructure s(build_system(c));
     const double    dt = 3e-5 / (k + 1); // stable step 3.6e-5 s

@@ -13,9 +13,9 @@ using namespace pdamp::fem;
 
 namespace
 {
-  StructureCase scene(const std::string& model, unsigned int modes = 4, unsigned int elements = 20)
+  StructureInputs scene(const std::string& model, unsigned int modes = 4, unsigned int elements = 20)
   {
-    StructureCase c;
+    StructureInputs c;
     c.structure.model = model;
     c.structure.modes = modes;
     c.beam.elements   = elements;
@@ -79,14 +79,14 @@ TEST(FemLumpedModal, LumpedEqualsEbModalK1)
 // so 80 elements and relative 1e-5 leave a margin of ~10.
 TEST(FemLumpedModal, LumpedEquivalentOfScene)
 {
-  const StructureCase    c  = scene("eb");
+  const StructureInputs    c  = scene("eb");
   const BeamModel        m  = build_beam_model(c.beam, cavity_tip_body(c.beam, c.cavity),
                                                MassMatrix::consistent, c.drive_location);
   const LumpedEquivalent l  = lumped_equivalent(m.modal_data(1));
   EXPECT_NEAR(l.stiffness / l.mass / (m.modes.omega[0] * m.modes.omega[0]), 1.0, 1e-14);
   EXPECT_NEAR(l.damping / (2.0 * c.beam.damping_ratio * m.modes.omega[0] * l.mass), 1.0, 1e-14);
 
-  StructureCase bare    = scene("eb", 4, 80);
+  StructureInputs bare    = scene("eb", 4, 80);
   bare.cavity.mass      = 0.0;
   bare.cavity.setback   = 0.0;
   const double      mb  = c.beam.density * c.beam.width * c.beam.thickness * c.beam.length;
@@ -159,7 +159,7 @@ TEST(FemLumpedModal, ModesReportConsistent)
   EXPECT_EQ(eb.node_translation(0, 0), 0.0);
   EXPECT_EQ(eb.node_rotation(0, 0), 0.0);
   // Cavity z = w_tip - s theta_tip (tip_body.h).
-  const StructureCase c = scene("eb", 4, n);
+  const StructureInputs c = scene("eb", 4, n);
   EXPECT_NEAR((eb.node_translation(n, 0) - c.cavity.setback * eb.node_rotation(n, 0)) /
                 eb.modes.attachment(2, 0),
               1.0, 1e-12);

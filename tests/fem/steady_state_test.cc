@@ -19,18 +19,18 @@ using pdamp::pi;
 namespace
 {
 
-  StructureCase scene(const std::string& model, unsigned int elements)
+  StructureInputs scene(const std::string& model, unsigned int elements)
   {
-    StructureCase c;
+    StructureInputs c;
     c.structure.model = model;
     c.beam.elements   = elements;
     return c;
   }
 
   // Damped resonance of the lumped model (peak of the displacement receptance) [Hz].
-  double peak_frequency(const StructureCase& c)
+  double peak_frequency(const StructureInputs& c)
   {
-    StructureCase l   = c;
+    StructureInputs l   = c;
     l.structure.model = "lumped";
     const ModesReport r = describe_modes(l);
     const double      z = r.modes.damping_ratio[0];
@@ -64,7 +64,7 @@ TEST(FemSteadyState, HarmonicFitRecoversSignal)
 // misses the true maximum of a Q = 250 resonance by < (1e-5 Q)^2 ~ 6e-6).
 TEST(FemSteadyState, CalibratedDriveLevels)
 {
-  const StructureCase c  = scene("lumped", 20);
+  const StructureInputs c  = scene("lumped", 20);
   const double        f0 = calibrated_tip_force(c.beam, c.cavity);
   const auto          l  = make_structure(c);
   const double        fp = peak_frequency(c);

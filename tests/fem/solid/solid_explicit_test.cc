@@ -27,7 +27,7 @@ namespace
 
   SolidExplicitStructure undamped_base_model()
   {
-    StructureCase c       = test::solid_scene("solid");
+    StructureInputs c       = test::solid_scene("solid");
     c.beam.damping_ratio  = 0.0;
     const SolidModel m(c, test::solid_options(0));
     return SolidExplicitStructure(m.explicit_setup(m.modes(SolidMass::lumped, 12)));

@@ -125,7 +125,7 @@ TEST(SolidMesh, FootprintMovesWithTheBody)
 // 2e-16 x 8e8). Refinement 1 of the file is compared by its sizes.
 TEST(SolidMesh, GeneratedAndFileMeshAgree)
 {
-  const StructureCase c    = test::solid_scene();
+  const StructureInputs c    = test::solid_scene();
   SolidParameters     file = test::solid_options(0);
   file.mesh_file           = PDAMP_SOURCE_DIR "/meshes/solid_bar.msh";
   const SolidModel  from_file(c, file);

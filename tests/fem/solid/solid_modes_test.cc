@@ -84,7 +84,7 @@ TEST(SolidModes, FirstModeAgainstEulerBernoulli)
   EXPECT_NEAR(f1 / eb[0], 1.0, 0.01);
   EXPECT_GT(f1, eb[0]);
 
-  StructureCase no_poisson = test::solid_scene();
+  StructureInputs no_poisson = test::solid_scene();
   no_poisson.beam.poisson  = 0.0;
   const SolidModel m0(no_poisson, test::solid_options(1));
   const double     f0 = m0.modes(SolidMass::consistent, 1).data.omega[0] / two_pi;
@@ -204,7 +204,7 @@ TEST(SolidModes, LinearElementsLock)
 // to the same first-mode modal force: drive[0] = attachment(2, 0) (relative 1e-12).
 TEST(SolidModes, ModalK1MatchesLumped)
 {
-  const StructureCase c = test::solid_scene("solid-modal", 1);
+  const StructureInputs c = test::solid_scene("solid-modal", 1);
   const SolidModel&   m = test::scene_model(0);
   const ModalData     d = m.modes(SolidMass::consistent, 1).selected(SolidModeSelection::first, 1);
   EXPECT_NEAR(d.drive[0] / d.attachment(2, 0), 1.0, 1e-12);

@@ -12,9 +12,9 @@
 namespace pdamp::fem::test
 {
   /** @brief The paper's scene (docs/design.md section 1) with a solid model. */
-  inline StructureCase solid_scene(const std::string& model = "solid-modal", unsigned int modes = 4)
+  inline StructureInputs solid_scene(const std::string& model = "solid-modal", unsigned int modes = 4)
   {
-    StructureCase c;
+    StructureInputs c;
     c.structure.model = model;
     c.structure.modes = modes;
     return c;
@@ -40,9 +40,9 @@ namespace pdamp::fem::test
   }
 
   /** @brief The EB beam's first frequencies for the scene (40 elements: converged to 1e-7). */
-  inline Eigen::VectorXd eb_frequencies_hz(const StructureCase& c)
+  inline Eigen::VectorXd eb_frequencies_hz(const StructureInputs& c)
   {
-    StructureCase eb   = c;
+    StructureInputs eb   = c;
     eb.structure.model = "eb";
     eb.structure.modes = 4;
     eb.beam.elements   = 40;

@@ -1,6 +1,6 @@
 #pragma once
 /**
- * @file case_structure.h
+ * @file structure_builder.h
  * @brief The structure of a case for any `structure/model`: the Eigen models (`lumped`, `eb`,
  * `eb-modal`) from fem/structure_factory.h, the deal.II solid (`solid`, `solid-modal`) from
  * fem/solid/solid_factory.h with the `solid` section. The solid needs PETSc and SLEPc, so MPI is
@@ -19,16 +19,26 @@
 
 namespace pdamp
 {
+  /** @brief The structure sections of a case; no added mass (the particles are simulated). */
+  inline fem::StructureInputs structure_inputs(const CaseParameters& p)
+  {
+    fem::StructureInputs c;
+    c.beam           = p.beam;
+    c.cavity         = p.cavity;
+    c.structure      = p.structure;
+    c.drive_location = p.drive.location;
+    return c;
+  }
   /** @brief Whether `structure/model` names a deal.II solid model (`solid`, `solid-modal`). */
   bool is_solid_model(const std::string& model);
 
   /**
    * @brief The steppable structure of a case.
    * @param[in] p the case (its `solid` section is read for the solid models)
-   * @param[in] c the structure inputs derived from p (structure_case(), plus any added mass)
+   * @param[in] c the structure inputs derived from p (structure_inputs(), plus any added mass)
    * @throws std::invalid_argument naming the entry for invalid input
    */
-  std::unique_ptr<fem::Structure> make_case_structure(const CaseParameters& p, const fem::StructureCase& c);
+  std::unique_ptr<fem::Structure> make_case_structure(const CaseParameters& p, const fem::StructureInputs& c);
 
   /** @brief What `pdamp modes` reports; exactly one of the two reports is set. */
   struct CaseModes
@@ -49,6 +59,6 @@ namespace pdamp
    *                        written as `<shapes_path>.h5` + `<shapes_path>.xdmf` (ParaView)
    * @throws std::invalid_argument naming the entry for invalid input
    */
-  CaseModes describe_case_modes(const CaseParameters& p, const fem::StructureCase& c,
+  CaseModes describe_case_modes(const CaseParameters& p, const fem::StructureInputs& c,
                                 const std::string& shapes_path = {});
 } // namespace pdamp

@@ -1,6 +1,6 @@
 #pragma once
 /**
- * @file coupled_case.h
+ * @file damped_structure.h
  * @brief A case's structure with its damper, ready to run frequency points: the structure model
  * of `structure/model` carrying the cavity, and the DEM fill in it (none for an empty cavity; a
  * rigid mass instead for `particles/rigid`). Used by `pdamp run` and `pdamp sweep`.
@@ -16,11 +16,11 @@
 namespace pdamp
 {
   /** @brief Structure + fill of one case; successive points continue from the state reached. */
-  class CoupledCase
+  class DampedStructure
   {
   public:
     /** @throws UsageError for inconsistent input (a step the structure cannot take, a bad fill) */
-    explicit CoupledCase(const CaseParameters& p);
+    explicit DampedStructure(const CaseParameters& p);
 
     /**
      * @brief Run one frequency point from the current state: the first one settles the fill.

@@ -1,4 +1,4 @@
-#include "apps/case_structure.h"
+#include "apps/structure_builder.h"
 
 #include "apps/mpi_session.h"
 
@@ -6,7 +6,7 @@ namespace pdamp
 {
   bool is_solid_model(const std::string& model) { return model == "solid" || model == "solid-modal"; }
 
-  std::unique_ptr<fem::Structure> make_case_structure(const CaseParameters& p, const fem::StructureCase& c)
+  std::unique_ptr<fem::Structure> make_case_structure(const CaseParameters& p, const fem::StructureInputs& c)
   {
     if (!is_solid_model(c.structure.model))
       return fem::make_structure(c);
@@ -14,7 +14,7 @@ namespace pdamp
     return fem::make_solid_structure(c, p.solid, fem::parse_solid_mode_selection(c.structure.mode_selection));
   }
 
-  CaseModes describe_case_modes(const CaseParameters& p, const fem::StructureCase& c, const std::string& shapes_path)
+  CaseModes describe_case_modes(const CaseParameters& p, const fem::StructureInputs& c, const std::string& shapes_path)
   {
     CaseModes out;
     if (!is_solid_model(c.structure.model))

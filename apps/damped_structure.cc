@@ -1,22 +1,22 @@
-#include "apps/coupled_case.h"
+#include "apps/damped_structure.h"
 
-#include "apps/case_structure.h"
+#include "apps/structure_builder.h"
 #include "apps/fill.h"
 #include "apps/run_context.h"
-#include "apps/structure_case.h"
+#include "apps/structure_builder.h"
 #include "dem/contact_law_registry.h"
 #include "fem/drive_calibration.h"
 
 namespace pdamp
 {
-  CoupledCase::CoupledCase(const CaseParameters& p)
+  DampedStructure::DampedStructure(const CaseParameters& p)
     : p_(p)
   {
     try
     {
       // The drive levels are calibrated on the empty-cavity beam (docs/design.md section 1).
       force_ = fem::level_tip_force(p.drive.level, p.drive.force, fem::calibrated_tip_force(p.beam, p.cavity));
-      fem::StructureCase c = structure_case(p);
+      fem::StructureInputs c = structure_inputs(p);
       if (p.particles.rigid)
         c.added_mass = fill_mass(p);
       structure_ = make_case_structure(p, c);
@@ -41,7 +41,7 @@ namespace pdamp
     dem_              = dem::make_stepper(std::move(particles), setup);
   }
 
-  coupling::PointResult CoupledCase::run(const double frequency, const std::function<void(double)>& progress,
+  coupling::PointResult DampedStructure::run(const double frequency, const std::function<void(double)>& progress,
                                          const std::function<void(double, const fem::Structure&)>& on_step)
   {
     coupling::PointSetup setup;
