@@ -64,8 +64,7 @@ namespace pdamp
       prm.add_parameter("elements", p.elements, "Euler-Bernoulli elements along the beam [-]",
                         Patterns::Integer(1, 10000));
       prm.add_parameter("mass_matrix", p.mass_matrix,
-                        "Euler-Bernoulli mass matrix: consistent, or lumped (HRZ diagonal; larger stable step)",
-                        Patterns::Selection("consistent|lumped"));
+                        "Euler-Bernoulli mass matrix: consistent, or lumped (HRZ diagonal; larger stable step)");
       prm.leave_subsection();
     }
 
@@ -140,8 +139,7 @@ namespace pdamp
       prm.add_parameter("mode_selection", s.mode_selection,
                         "Which K modes solid-modal keeps: first (the lowest K of any class: vertical, lateral, "
                         "torsion, ...) or vertical-bending (the lowest K vertical-bending modes); the beam models "
-                        "have vertical bending only",
-                        Patterns::Selection("first|vertical-bending"));
+                        "have vertical bending only");
       prm.leave_subsection();
 
       prm.enter_subsection("solid");

@@ -11,7 +11,7 @@ namespace pdamp
     if (!is_solid_model(c.structure.model))
       return fem::make_structure(c);
     require_mpi();
-    return fem::make_solid_structure(c, p.solid, fem::parse_solid_mode_selection(c.structure.mode_selection));
+    return fem::make_solid_structure(c, p.solid, c.structure.mode_selection);
   }
 
   CaseModes describe_case_modes(const CaseParameters& p, const fem::StructureInputs& c, const std::string& shapes_path)
@@ -23,7 +23,7 @@ namespace pdamp
       return out;
     }
     require_mpi();
-    const fem::SolidModeSelection which = fem::parse_solid_mode_selection(c.structure.mode_selection);
+    const fem::SolidModeSelection which = c.structure.mode_selection;
     out.solid = shapes_path.empty() ? fem::describe_solid_modes(c, p.solid, which)
                                     : fem::write_solid_modes(shapes_path, c, p.solid, which);
     return out;

@@ -30,7 +30,7 @@ namespace pdamp::fem
     // The stinger position does not enter mode 1's tip quantities; the free end is passed only
     // because build_beam_model needs a location that drives mode 1.
     const BeamModel m = build_beam_model(beam, cavity_tip_body(beam, cavity, 0.0),
-                                         parse_mass_matrix(beam.mass_matrix), beam.length);
+                                         beam.mass_matrix, beam.length);
     return calibrated_tip_force(m.modal_data(1), target_amplitude);
   }
 

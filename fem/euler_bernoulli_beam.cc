@@ -6,15 +6,6 @@
 
 namespace pdamp::fem
 {
-  MassMatrix parse_mass_matrix(const std::string& keyword)
-  {
-    if (keyword == "consistent")
-      return MassMatrix::consistent;
-    if (keyword == "lumped")
-      return MassMatrix::lumped;
-    reject_parameter("beam/mass_matrix", keyword, "must be consistent or lumped");
-  }
-
   EulerBernoulliBeam::EulerBernoulliBeam(const BeamParameters& beam,
                                          const TipBody&        tip,
                                          const MassMatrix      mass_matrix)

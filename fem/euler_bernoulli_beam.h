@@ -22,16 +22,6 @@
 
 namespace pdamp::fem
 {
-  /** @brief How the beam's mass is discretised. */
-  enum class MassMatrix
-  {
-    consistent, ///< M_e of the cubic shape functions
-    lumped      ///< HRZ diagonal
-  };
-
-  /** @brief Parse `beam/mass_matrix` (`consistent` or `lumped`); std::invalid_argument else. */
-  MassMatrix parse_mass_matrix(const std::string& keyword);
-
   /** @brief Assembled Euler-Bernoulli cantilever with its tip body. */
   class EulerBernoulliBeam
   {

@@ -22,8 +22,6 @@ namespace pdamp::fem
       reject_parameter("beam/damping_ratio", damping_ratio, "must lie in [0, 1)");
     if (elements < 1)
       reject_parameter("beam/elements", elements, "must be at least 1");
-    if (mass_matrix != "consistent" && mass_matrix != "lumped")
-      reject_parameter("beam/mass_matrix", mass_matrix, "must be consistent or lumped");
   }
 
   void CavityParameters::validate() const
@@ -45,8 +43,6 @@ namespace pdamp::fem
       reject_parameter("structure/model", model, "must be lumped, eb, eb-modal, solid or solid-modal");
     if (modes < 1)
       reject_parameter("structure/modes", modes, "must be at least 1");
-    if (mode_selection != "first" && mode_selection != "vertical-bending")
-      reject_parameter("structure/mode_selection", mode_selection, "must be first or vertical-bending");
   }
 
   void SolidParameters::validate() const

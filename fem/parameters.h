@@ -8,12 +8,39 @@
  * The cavity section lives here because the cavity is, for the structure, a rigid body bolted to
  * the beam's top face at the tip; the DEM side only receives its inside dimensions.
  */
+#include "core/named_options.h"
 #include "core/scene_defaults.h"
+
+#include <array>
 
 #include <string>
 
 namespace pdamp::fem
 {
+  /** @brief `beam/mass_matrix`: how the Euler-Bernoulli beam's mass is discretised. */
+  enum class MassMatrix
+  {
+    consistent, ///< M_e of the cubic shape functions
+    lumped      ///< HRZ diagonal (larger stable step)
+  };
+  /** @brief Keywords of MassMatrix (core/named_options.h). */
+  constexpr std::array<NamedOption<MassMatrix>, 2> option_names(MassMatrix)
+  {
+    return {{{MassMatrix::consistent, "consistent"}, {MassMatrix::lumped, "lumped"}}};
+  }
+
+  /** @brief `structure/mode_selection`: which modes a solid modal reduction keeps. */
+  enum class SolidModeSelection
+  {
+    first,           ///< the lowest K modes of any class (default, as `eb-modal`)
+    vertical_bending ///< the lowest K vertical-bending modes (no torsion or lateral motion)
+  };
+  /** @brief Keywords of SolidModeSelection. */
+  constexpr std::array<NamedOption<SolidModeSelection>, 2> option_names(SolidModeSelection)
+  {
+    return {{{SolidModeSelection::first, "first"}, {SolidModeSelection::vertical_bending, "vertical-bending"}}};
+  }
+
   /** @brief Section `beam`: the aluminium cantilever (6061-T6 values assumed, docs/design.md
    * section 1). */
   struct BeamParameters
@@ -26,7 +53,7 @@ namespace pdamp::fem
     double       density        = 2700.0;  ///< rho [kg/m^3]
     double       damping_ratio  = 0.002;   ///< modal damping ratio of mode 1 [-] (loss factor 0.004)
     unsigned int elements       = 20;      ///< Euler-Bernoulli elements [-]
-    std::string  mass_matrix    = "consistent"; ///< EB beam mass: `consistent` or `lumped` (HRZ) (pdamp's addition)
+    MassMatrix   mass_matrix    = MassMatrix::consistent; ///< EB beam mass (pdamp's addition)
 
     void validate() const;
   };
@@ -53,7 +80,7 @@ namespace pdamp::fem
     /// which K modes `solid-modal` keeps: `first` (the lowest K of any class) or
     /// `vertical-bending` (the lowest K vertical-bending modes); the beam models have only
     /// vertical bending, where the two are the same (pdamp's addition)
-    std::string mode_selection = "first";
+    SolidModeSelection mode_selection = SolidModeSelection::first;
 
     void validate() const;
   };

@@ -20,7 +20,7 @@ namespace pdamp::fem
       c.cavity.validate();
       c.structure.validate();
       return build_beam_model(c.beam, cavity_tip_body(c.beam, c.cavity, c.added_mass),
-                              parse_mass_matrix(c.beam.mass_matrix), c.drive_location);
+                              c.beam.mass_matrix, c.drive_location);
     }
 
     void refuse_solid(const std::string& model)

@@ -9,15 +9,6 @@
 
 namespace pdamp::fem
 {
-  SolidModeSelection parse_solid_mode_selection(const std::string& keyword)
-  {
-    if (keyword == "first")
-      return SolidModeSelection::first;
-    if (keyword == "vertical-bending")
-      return SolidModeSelection::vertical_bending;
-    reject_parameter("structure/mode_selection", keyword, "must be first or vertical-bending");
-  }
-
   std::vector<unsigned int> SolidModes::selection(const SolidModeSelection which,
                                                   const unsigned int       k) const
   {

@@ -32,17 +32,6 @@ namespace pdamp::fem
     lumped      ///< Gauss-Lobatto quadrature (the explicit model's)
   };
 
-  /** @brief Which modes a solid modal reduction keeps. */
-  enum class SolidModeSelection
-  {
-    first,           ///< the lowest K modes of any class (default, as `eb-modal`)
-    vertical_bending ///< the lowest K vertical-bending modes (no torsion or lateral motion)
-  };
-
-  /** @brief Parse `first` or `vertical-bending`; std::invalid_argument naming
-   * `structure/mode_selection` otherwise. */
-  SolidModeSelection parse_solid_mode_selection(const std::string& keyword);
-
   /** @brief The lowest modes of the solid. */
   struct SolidModes
   {

@@ -22,7 +22,7 @@ namespace
     StructureInputs c;
     c.structure.model     = "eb";
     c.beam.elements       = 2; // 4 unknowns: 10^6 steps in a few tens of milliseconds
-    c.beam.mass_matrix    = mass_matrix;
+    c.beam.mass_matrix    = pdamp::parse_option<MassMatrix>("beam/mass_matrix", mass_matrix);
     c.beam.damping_ratio  = zeta;
     return c;
   }

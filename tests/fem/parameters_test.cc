@@ -23,9 +23,11 @@ TEST(FemParameters, UnknownModelRejected)
 
 TEST(FemParameters, UnknownMassMatrixRejected)
 {
+  // The keyword is parsed once, from the option's one table (parameters.h).
+  EXPECT_THROW(pdamp::parse_option<MassMatrix>("beam/mass_matrix", "diagonal"), std::invalid_argument);
+  EXPECT_EQ(pdamp::parse_option<MassMatrix>("beam/mass_matrix", "lumped"), MassMatrix::lumped);
+  EXPECT_EQ(pdamp::option_keywords<SolidModeSelection>("|"), "first|vertical-bending");
   BeamParameters b;
-  b.mass_matrix = "diagonal";
-  EXPECT_THROW(b.validate(), std::invalid_argument);
-  b.mass_matrix = "lumped";
+  b.mass_matrix = MassMatrix::lumped;
   EXPECT_NO_THROW(b.validate());
 }
