@@ -48,7 +48,7 @@ namespace pdamp
       if (results != nullptr || !uff->empty())
         series.emplace(p.drive.frequency, coupled.tip_force(), *export_options, coupled.structure());
       const auto on_step = [&](const double t, const fem::Structure& s) {
-        series->on_step(t, s, coupled.particles());
+        series->on_step(t, s, coupled.fill());
       };
       const auto write_series = [&] {
         if (results != nullptr)

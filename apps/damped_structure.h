@@ -37,8 +37,9 @@ namespace pdamp
     bool has_particles() const { return dem_ != nullptr; }
     /** @brief The structure (for its time series). */
     const fem::Structure& structure() const { return *structure_; }
-    /** @brief The particles now (valid until the next step), nullptr without a simulated fill. */
-    const dem::Particles* particles() const { return dem_ ? &dem_->particles() : nullptr; }
+    /** @brief The fill's stepper (its particles() copies the arrays: ask only when needed),
+     * nullptr without a simulated fill. */
+    const dem::DemStepper* fill() const { return dem_.get(); }
 
   private:
     CaseParameters                   p_;

@@ -47,7 +47,7 @@ namespace pdamp
       particles_.take(t, *particles);
   }
 
-  void RunSeries::on_step(const double t, const fem::Structure& s, const dem::Particles* particles)
+  void RunSeries::on_step(const double t, const fem::Structure& s, const dem::DemStepper* fill)
   {
     if (n_steps_++ == 0)
     {
@@ -62,8 +62,9 @@ namespace pdamp
     }
     if (n_steps_ % every_ == 0)
       sample(t, s);
+    // The particles are copied out (with full-step velocities) only for a snapshot.
     if (n_steps_ % snapshot_every_ == 0)
-      snapshot(t, s, particles);
+      snapshot(t, s, fill != nullptr ? &fill->particles() : nullptr);
   }
 
   void RunSeries::write(ResultsFile& f) const

@@ -20,6 +20,7 @@
 #include "apps/particle_snapshots.h"
 #include "apps/results_file.h"
 #include "dem/particles.h"
+#include "dem/stepper.h"
 #include "fem/structure.h"
 
 #include <cstdint>
@@ -47,8 +48,9 @@ namespace pdamp
     RunSeries(double frequency, double force_amplitude, const RunSeriesOptions& options,
               const fem::Structure& structure);
 
-    /** @brief After each structure step; particles: nullptr without a fill. */
-    void on_step(double time, const fem::Structure& structure, const dem::Particles* particles);
+    /** @brief After each structure step; fill: the DEM stepper, nullptr without a fill (its
+     *  particles are read only at a snapshot). */
+    void on_step(double time, const fem::Structure& structure, const dem::DemStepper* fill);
 
     /** @brief Write `series/`, `beam/`, `snapshots/` and FILE.xdmf beside the results file. */
     void write(ResultsFile& results) const;

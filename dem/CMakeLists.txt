@@ -6,7 +6,10 @@ add_library(pdamp_dem
   contact_kinematics.cc
   box_cavity.cc
   neighbour_grid.cc
+  gap_bins.cc
   step_kernels.cc
+  kick_tables.cc
+  full_step_velocities.cc
   granular_stepper.cc
   contact_law_registry.cc
   initial_fill.cc

@@ -5,16 +5,17 @@
  * loop); the contact law is a template parameter of the implementation (granular_stepper.h),
  * chosen at run time through the registry (contact_law_registry.h).
  */
+#include "core/scene_defaults.h"
 #include "dem/box_cavity.h"
 #include "dem/energy_ledger.h"
 #include "dem/parameters.h"
+#include "dem/particle_view.h"
 #include "dem/particles.h"
 #include "core/cavity_boundary.h"
 
 #include <Eigen/Core>
 
 #include <cstdint>
-#include <vector>
 
 namespace pdamp::dem
 {
@@ -30,8 +31,8 @@ namespace pdamp::dem
   struct StepperSetup
   {
     MaterialParameters  material;                                     ///< law and its constants
-    Eigen::Vector3d     inside_size = Eigen::Vector3d(6.68e-3, 9.45e-3, 9.45e-3); ///< cavity inside x, y, z [m]
-    double              dt          = 0.5e-6;                         ///< fixed time step [s]
+    Eigen::Vector3d     inside_size = Eigen::Vector3d(scene_defaults::cavity_length, scene_defaults::cavity_width, scene_defaults::cavity_height); ///< cavity inside x, y, z [m]
+    double              dt          = scene_defaults::time_step;               ///< fixed time step [s]
     StepperOptions      options;                                      ///< numerical settings
     pdamp::CavityMotion motion;                                       ///< cavity state at t = 0
   };
@@ -51,10 +52,17 @@ namespace pdamp::dem
     virtual void step(const pdamp::CavityMotion& motion_next) = 0;
 
     /**
-     * @brief Particles at the current time level, velocities at full steps. The reference is
-     * valid until the next call of step() or reorder(); call again after stepping.
+     * @brief Particles at the current time level, velocities at full steps: a copy, refreshed on
+     * the first call after a step (O(n)). The reference is valid until the next call of step();
+     * call again after stepping. To read a few arrays, view() copies nothing.
      */
     virtual const Particles& particles() const = 0;
+
+    /**
+     * @brief The same state as particles() without a copy: arrays by reference, full-step
+     * velocities formed only when asked. Valid until the next call of step().
+     */
+    virtual ParticleView view() const = 0;
 
     /** @brief The cavity (geometry and current motion). */
     virtual const BoxCavity& cavity() const = 0;
@@ -64,12 +72,6 @@ namespace pdamp::dem
 
     /** @brief Energy account now (computes the stored energies, O(n_contacts)). */
     virtual EnergyLedger ledger() const = 0;
-
-    /** @brief Rebuild the neighbour lists now (history is carried over by key). */
-    virtual void rebuild_neighbours() = 0;
-
-    /** @brief Reorder the particles (new index k = old new_to_old[k]) and rebuild; history kept. */
-    virtual void reorder(const std::vector<std::uint32_t>& new_to_old) = 0;
 
     /** @brief Simulated time since construction [s]. */
     virtual double time() const = 0;

@@ -1,6 +1,7 @@
 // Per-contact state survives a forced neighbour rebuild and a reordering of the particles.
 #include "dem/granular_stepper.h"
 #include "dem/initial_fill.h"
+#include "dem/stepper_inspection.h"
 
 #include <gtest/gtest.h>
 
@@ -63,22 +64,23 @@ namespace
   void check_history(const char* law)
   {
     GranularStepper<Law> st = settled_bed<Law>(law);
-    const auto pairs = snapshot(st.pair_table()), walls = snapshot(st.wall_table());
+    const auto pairs = snapshot(StepperInspection::pair_table(st));
+    const auto walls = snapshot(StepperInspection::wall_table(st));
     ASSERT_GT(pairs.size(), 20u);
     ASSERT_GT(walls.size(), 5u);
     // Forced rebuild: exactly the same state for the same keys (it is only copied).
     GranularStepper<Law> rebuilt = st;
-    rebuilt.rebuild_neighbours();
-    EXPECT_EQ(snapshot(rebuilt.pair_table()), pairs);
-    EXPECT_EQ(snapshot(rebuilt.wall_table()), walls);
+    StepperInspection::rebuild_neighbours(rebuilt);
+    EXPECT_EQ(snapshot(StepperInspection::pair_table(rebuilt)), pairs);
+    EXPECT_EQ(snapshot(StepperInspection::wall_table(rebuilt)), walls);
     // Reordering: a random permutation; keys are on stable ids, so again exactly equal.
     GranularStepper<Law> reordered = st;
     std::vector<std::uint32_t> perm(st.particles().size());
     std::iota(perm.begin(), perm.end(), 0u);
     std::shuffle(perm.begin(), perm.end(), std::mt19937(5));
-    reordered.reorder(perm);
-    EXPECT_EQ(snapshot(reordered.pair_table()), pairs);
-    EXPECT_EQ(snapshot(reordered.wall_table()), walls);
+    StepperInspection::reorder(reordered, perm);
+    EXPECT_EQ(snapshot(StepperInspection::pair_table(reordered)), pairs);
+    EXPECT_EQ(snapshot(StepperInspection::wall_table(reordered)), walls);
     // And the runs go on alike: positions by id after 2000 steps agree to 1e-12 m absolute
     // (only the force summation order differs: round-off, growing slowly in a settled bed).
     for (int k = 0; k < 2000; ++k)

@@ -1,0 +1,91 @@
+#pragma once
+/**
+ * @file contact_work.h
+ * @brief Energy-ledger work of the contact forces (docs/design.md section 4: the ledger).
+ *
+ * Each contact's force enters with the trapezoidal rule over the step's contact-point
+ * displacement, 1/2 (f_old . ds_old + f_new . ds_new), ds = dt (v_i - v_j) + arms x dt omega at
+ * the half-step velocities; summed over contacts this is exactly the work velocity Verlet's
+ * kinetic energy sees, up to the O(dt^2) term dt^2/8 sum |f|^2/m at the run's ends. Both contact
+ * loops (pair_forces.h, wall_forces.h) book through ContactWorkSum, so the rule is written once.
+ */
+#include "dem/contact_kinematics.h"
+#include "dem/contact_table.h"
+
+#include <Eigen/Core>
+
+namespace pdamp::dem
+{
+  /** @brief Cumulative contact work of a run, taken from the particles by each mechanism [J]. */
+  struct ContactWork
+  {
+    double normal_pp     = 0.0; ///< by normal forces of particle-particle contacts
+    double tangential_pp = 0.0; ///< by tangential forces of particle-particle contacts
+    double normal_pw     = 0.0; ///< by normal forces of particle-wall contacts
+    double tangential_pw = 0.0; ///< by tangential forces of particle-wall contacts
+    double walls_input   = 0.0; ///< done on the particles by the walls' motion
+  };
+
+  /**
+   * @brief The work one contact loop books in one force evaluation [J], summed locally (in
+   * registers) and added to ContactWork once per loop. Displacements over the step: dx of the
+   * contact point relative to the other body (translation; for a wall, minus the wall's own
+   * displacement there), dth = dt (R_i omega_i + R_j omega_j) of the spins (world frame) [m].
+   */
+  struct ContactWorkSum
+  {
+    double normal      = 0.0; ///< taken by normal forces
+    double tangential  = 0.0; ///< taken by tangential forces
+    double walls_input = 0.0; ///< done by the walls' motion (wall loop only)
+
+    /**
+     * @brief A contact that opened during the step: the last half of its trapezoid, the force of
+     * the previous step over this step's displacement.
+     * @param[in] tr  the contact's trace (previous force, normal, normal force)
+     * @param[in] dx  relative contact-point displacement [m]
+     * @param[in] dth spin displacement [m]
+     */
+    void opened(const ContactTrace& tr, const Eigen::Vector3d& dx, const Eigen::Vector3d& dth) noexcept
+    {
+      const double s_old  = tr.force_prev.dot(dx) - triple(tr.normal_prev, tr.force_prev, dth);
+      const double wn_old = tr.f_n_prev * tr.normal_prev.dot(dx);
+      normal -= 0.5 * wn_old;
+      tangential -= 0.5 * (s_old - wn_old);
+    }
+
+    /**
+     * @brief A closed contact: both halves of the trapezoid (the previous force's half only if
+     * it touched at the last step).
+     * @param[in] f    force on i now [N]
+     * @param[in] tq   n x f_t, whose moment on the spins is -R tq [N]
+     * @param[in] wn   normal force times its displacement along the current normal [J]
+     * @param[in] was_touching the contact was closed at the last step (tr is valid)
+     * @param[in] tr   the contact's trace, not yet overwritten by this step's force
+     * @param[in] dx   relative contact-point displacement [m]
+     * @param[in] dth  spin displacement [m]
+     */
+    void closed(const Eigen::Vector3d& f, const Eigen::Vector3d& tq, double wn, bool was_touching,
+                const ContactTrace& tr, const Eigen::Vector3d& dx, const Eigen::Vector3d& dth) noexcept
+    {
+      double s = f.dot(dx) - tq.dot(dth);
+      if (was_touching)
+      {
+        s += tr.force_prev.dot(dx) - triple(tr.normal_prev, tr.force_prev, dth);
+        wn += tr.f_n_prev * tr.normal_prev.dot(dx);
+      }
+      normal -= 0.5 * wn;
+      tangential -= 0.5 * (s - wn);
+    }
+
+    /**
+     * @brief Work of the wall's motion on the particle: the trapezoid of the contact force over
+     * the wall's displacement at the contact point.
+     * @param[in] f_sum previous plus current force on i (a missing one is zero) [N]
+     * @param[in] dw    the wall's displacement at the contact point over the step [m]
+     */
+    void wall_moved(const Eigen::Vector3d& f_sum, const Eigen::Vector3d& dw) noexcept
+    {
+      walls_input += 0.5 * f_sum.dot(dw);
+    }
+  };
+} // namespace pdamp::dem
