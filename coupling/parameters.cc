@@ -74,8 +74,9 @@ namespace pdamp::coupling
         parts.push_back(parse_frequency(token, frequencies));
       if (parts.size() != 3 || parts[1] < parts[0])
         reject_parameter("sweep/frequencies", frequencies, "range must be start:stop:step with stop >= start");
-      // Points are start + k step; the half-step slack keeps `stop` in despite rounding.
-      const double n = std::floor((parts[1] - parts[0]) / parts[2] + 0.5 + 1e-9);
+      // Points are start + k step up to stop, never past it; a slack of 1e-6 step keeps a stop
+      // that is on the grid up to rounding (37.3:37.6:0.025 gives 11.99999999999997 steps).
+      const double n = std::floor((parts[1] - parts[0]) / parts[2] + 1e-6);
       if (n + static_cast<double>(list.size()) > 1e5)
         reject_parameter("sweep/frequencies", frequencies, "more than 100000 points");
       for (double k = 0; k <= n; ++k)

@@ -16,6 +16,22 @@ TEST(SweepParameters, RangeIncludesStop)
   EXPECT_NEAR(f.back(), 46.0, 1e-12); // absolute: k*step in double, exact to rounding
 }
 
+TEST(SweepParameters, RangeNeverPassesStop)
+{
+  // A stop off the grid ends the range at the last point below it: 30:46.6:1 is 30..46, not
+  // 47 (which rounding to the nearest count gave). A stop on the grid up to rounding stays in:
+  // (37.6 - 37.3) / 0.025 is 11.99999999999997 in double.
+  SweepParameters s;
+  s.frequencies = "30:46.6:1";
+  auto f        = s.frequency_list();
+  ASSERT_EQ(f.size(), 17u);
+  EXPECT_DOUBLE_EQ(f.back(), 46.0);
+  s.frequencies = "37.3:37.6:0.025";
+  f             = s.frequency_list();
+  ASSERT_EQ(f.size(), 13u);
+  EXPECT_NEAR(f.back(), 37.6, 1e-12); // absolute: k*step in double, exact to rounding
+}
+
 TEST(SweepParameters, ListParsed)
 {
   SweepParameters s;
