@@ -51,7 +51,7 @@ namespace pdamp::dem
 
     /**
      * @brief At the start of a step: the cavity's state at the new time level (once it has
-     * rotated, its axes are no longer the world's until the next rebuild).
+     * rotated, its axes are taken as not the world's until a rebuild at the world's axes).
      */
     void cavity_moved(const pdamp::CavityMotion& motion) noexcept
     {
@@ -105,7 +105,8 @@ namespace pdamp::dem
     /** @brief Scratch of max(pair, wall) rows for a contact loop's rows in contact. */
     std::uint32_t* busy_rows() noexcept { return busy_rows_.data(); }
 
-    /** @brief Whether the cavity rotated since the rebuild (its axes are no longer the world's). */
+    /** @brief Whether the cavity's axes may differ from the world's: it was tilted at the
+     *  rebuild or has rotated since. */
     bool rotated() const noexcept { return rotated_; }
 
     /** @brief Rebuilds so far [-]. */
@@ -167,7 +168,9 @@ namespace pdamp::dem
     busy_rows_.resize(std::max(pairs_.size(), walls_.size()));
     gap_bins_.sort(p.position_world, pairs_.first, pairs_.second, pairs_.reach, skin_);
     displacement_bound_ = 0.0;
-    rotated_            = false;
+    // A rebuild in a tilted cavity leaves its axes tilted: the wall pass and the rebuild check
+    // must not take them for the world's until the cavity is back at the world's axes.
+    rotated_ = cavity.motion().rotation_world != Eigen::Matrix3d::Identity();
     ++n_rebuilds_;
   }
 } // namespace pdamp::dem

@@ -24,7 +24,7 @@ namespace pdamp::dem
    * reaction to the cavity's wrench; drop the state of contacts that opened; book their work.
    * @param[in]     law     the particle-wall law
    * @param[in]     cavity  the box at t + dt (and its position at t, for the walls' work)
-   * @param[in]     rotated the cavity rotated since the rebuild (else its axes are the world's)
+   * @param[in]     rotated the cavity's axes may differ from the world's (NeighbourList::rotated())
    * @param[out]    busy    scratch of at least table.size() rows
    * @param[in,out] table   the wall rows: history, trace and touching updated
    * @param[in,out] p       positions at t + dt and half-step velocities in; force and torque summed
@@ -59,9 +59,8 @@ namespace pdamp::dem
     const bool                   count = work != nullptr;
     ContactWorkSum               sum_w;
     Eigen::Vector3d force_on_cavity = Eigen::Vector3d::Zero(), moment_on_cavity = Eigen::Vector3d::Zero();
-    // Pass 1, lean: the rows that overlap now or touched at the last step. While the cavity has
-    // not rotated since the rebuild its axes are the world's, and a face's distance is one
-    // coordinate.
+    // Pass 1, lean: the rows that overlap now or touched at the last step. While the cavity's
+    // axes are the world's (never tilted since the rebuild), a face's distance is one coordinate.
     const std::size_t n_rows = table.size();
     std::size_t       n_busy = 0;
     // distance(i, axis): particle i's cavity coordinate along axis, relative to the centre.

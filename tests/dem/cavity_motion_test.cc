@@ -116,3 +116,34 @@ TEST(DemCavityMotion, NoParticleEscapesAtTenG)
   EXPECT_LT(worst, 0.01 * R);
   EXPECT_GT(st.ledger().dissipated(), 0.0);
 }
+
+TEST(DemCavityMotion, RotatedCavityFindsWallContactsRightAfterARebuild)
+{
+  // The cavity tilted by 0.1 rad about y; a sphere pressed 0.1 um into its floor, 2 mm from the
+  // centre along -x (cavity frame). Measured along the world's z axis the sphere looks 0.2 mm
+  // clear of the floor, so a wall pass that takes the cavity's axes for the world's right after
+  // a neighbour rebuild (the constructor's, here) misses the contact. The initial forces must
+  // hold it: one wall contact, and a force on the cavity along minus its floor normal with the
+  // Hertz magnitude 4/3 E* sqrt(R) alpha^1.5 of hertz-mindlin at rest (no damping force, no
+  // tangential spring yet; E* = E/(1-nu^2) on a rigid wall). Relative 1e-6: the 0.1 um overlap
+  // is set through the rotation to ~1e-19 m of rounding (1e-12 relative), far inside that.
+  MaterialParameters m;
+  m.contact_law = "hertz-mindlin";
+  StepperSetup s;
+  s.material                   = m;
+  s.options.gravity_world      = Eigen::Vector3d::Zero();
+  s.motion.rotation_world      = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  s.motion.position_world      = Eigen::Vector3d(0.3, 0.0, 0.01);
+  const double          R      = 0.795e-3, alpha = 1e-7;
+  const Eigen::Vector3d local(-2e-3, 0.0, -0.5 * s.inside_size.z() + R - alpha);
+  Particles             p;
+  p.add(s.motion.position_world + s.motion.rotation_world * local, Eigen::Vector3d::Zero(), R, m.density);
+  const Eigen::Vector3d world_offset = s.motion.rotation_world * local;
+  ASSERT_GT(0.5 * s.inside_size.z() + world_offset.z(), R + 1e-4); // clear along world z
+  GranularStepper<HertzMindlinLaw> st(std::move(p), s);
+  EXPECT_EQ(st.n_touching_walls(), 1u);
+  const double          E_star = m.youngs_modulus / (1.0 - m.poisson * m.poisson);
+  const double          hertz  = 4.0 / 3.0 * E_star * std::sqrt(R) * std::pow(alpha, 1.5);
+  const Eigen::Vector3d floor_normal = s.motion.rotation_world.col(2);
+  EXPECT_NEAR(-st.wrench().force_world.dot(floor_normal) / hertz, 1.0, 1e-6);
+}
