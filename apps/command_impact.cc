@@ -41,7 +41,8 @@ namespace pdamp
         .add("steps", static_cast<unsigned long long>(r.steps));
       run.print_summary(summary);
       if (!run.json() && !run.quiet())
-        std::cout << "impact (" << p.material.contact_law << ", " << option_keyword(p.impact.target) << ", " << p.impact.speed
+        std::cout << "impact (" << p.material.contact_law << ", " << option_keyword(p.impact.target) << ", "
+                  << p.impact.speed
                   << " m/s, " << p.impact.angle_deg << " deg): restitution " << r.restitution << ", contact "
                   << r.contact_time_s * 1e6 << " us (" << r.contact_time_s / p.time.dt << " steps), max force "
                   << r.max_force_n << " N, max overlap " << r.max_overlap_m * 1e6 << " um\n";

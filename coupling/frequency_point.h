@@ -17,7 +17,8 @@ namespace pdamp::coupling
   struct PointSetup
   {
     fem::HarmonicDrive drive;          ///< tip-equivalent amplitude [N] and frequency [Hz]
-    double             dt       = scene_defaults::time_step; ///< DEM step (the structure's step when there is no DEM) [s]
+    /// DEM step (the structure's step when there is no DEM) [s]
+    double             dt       = scene_defaults::time_step;
     unsigned int       substeps = 0;   ///< DEM steps per structure step; 0: automatic (coupled_stepper.h)
     double             settle   = 0.05; ///< settling of the fill, structure at rest [s]
     fem::SteadyOptions steady;         ///< windows, tolerance, min and max drive time

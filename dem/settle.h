@@ -23,9 +23,10 @@ namespace pdamp::dem
   /** @brief How long and how settle() runs. */
   struct SettleOptions
   {
-    double             duration            = 0.0; ///< longest settling time [s]; round(duration/dt) steps
-    double             kinetic_tolerance_j = 0.0; ///< stop earlier once the kinetic energy is below (checked every 1000 steps; 0: never) [J]
-    pdamp::CavityMotion motion;                   ///< the cavity's (constant) state while settling
+    double duration = 0.0; ///< longest settling time [s]: round(duration / dt) steps
+    /// stop earlier once the kinetic energy is below this (checked every 1000 steps; 0: never) [J]
+    double              kinetic_tolerance_j = 0.0;
+    pdamp::CavityMotion motion; ///< the cavity's (constant) state while settling
     /** Called after every step (e.g. to sample a series); may be empty. */
     std::function<void()> after_step;
   };

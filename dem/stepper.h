@@ -31,7 +31,9 @@ namespace pdamp::dem
   struct StepperSetup
   {
     MaterialParameters  material;                                     ///< law and its constants
-    Eigen::Vector3d     inside_size = Eigen::Vector3d(scene_defaults::cavity_length, scene_defaults::cavity_width, scene_defaults::cavity_height); ///< cavity inside x, y, z [m]
+    /// cavity inside x, y, z [m]
+    Eigen::Vector3d inside_size = Eigen::Vector3d(scene_defaults::cavity_length, scene_defaults::cavity_width,
+                                                  scene_defaults::cavity_height);
     double              dt          = scene_defaults::time_step;               ///< fixed time step [s]
     StepperOptions      options;                                      ///< numerical settings
     pdamp::CavityMotion motion;                                       ///< cavity state at t = 0
