@@ -26,9 +26,14 @@ namespace pdamp::fem
     set_state(Eigen::VectorXd::Zero(n_unknowns), Eigen::VectorXd::Zero(n_unknowns));
   }
 
+  double CentralDifferenceStructure::phase_at(const double t) const
+  {
+    return phase_switch_ + two_pi * drive_.frequency * (t - time_switch_);
+  }
+
   double CentralDifferenceStructure::drive_value(const double t) const
   {
-    return drive_.amplitude * std::sin(two_pi * drive_.frequency * t);
+    return drive_.amplitude * std::sin(phase_at(t));
   }
 
   void CentralDifferenceStructure::set_state(const Eigen::VectorXd& displacement,
@@ -45,6 +50,8 @@ namespace pdamp::fem
     time_       = 0.0;
     time_carry_ = 0.0;
     n_steps_    = 0;
+    phase_switch_ = 0.0;
+    time_switch_  = 0.0;
 
     // Equilibrium at t = 0 fixes a_0, so that the first step is already second order.
     drive_prev_       = drive_value(0.0);
@@ -55,6 +62,29 @@ namespace pdamp::fem
 
     ledger_                = StructureEnergies{};
     ledger_.initial_stored = kinetic_energy(v_) + strain_energy(u_);
+  }
+
+  void CentralDifferenceStructure::start_from_equilibrium(const bool harmonic, const double carried_mass)
+  {
+    if (!(carried_mass >= 0.0) || !std::isfinite(carried_mass))
+      reject_parameter("carried mass", carried_mass, "must be finite and not negative");
+    // The held wrench (a settled fill's weight and moment) as a static load: without it the
+    // first step would apply it as a step load and ring the structure at f1 (measured: 4.7 um
+    // at the tip for the paper's fill, the size of the off-resonance responses).
+    Eigen::VectorXd u = solve_dynamic_stiffness(0.0, 0.0, wrench_load_).real();
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(u.size());
+    if (harmonic)
+    {
+      if (!(drive_.frequency > 0.0))
+        reject_parameter("drive/frequency", drive_.frequency, "must be positive for a steady start");
+      // F sin(Omega t) = Im(F e^{i Omega t}): u = Im(U e^{i Omega t}), so u(0) = Im U and
+      // u'(0) = Omega Re U.
+      const double           omega = two_pi * drive_.frequency;
+      const Eigen::VectorXcd U     = solve_dynamic_stiffness(omega, carried_mass, drive_vector() * drive_.amplitude);
+      u += U.imag();
+      v = omega * U.real();
+    }
+    set_state(u, v);
   }
 
   void CentralDifferenceStructure::check_step(const double dt) const
@@ -155,7 +185,11 @@ namespace pdamp::fem
       reject_parameter("drive/force", drive.amplitude, "must be finite");
     if (!(drive.frequency >= 0.0) || !std::isfinite(drive.frequency))
       reject_parameter("drive/frequency", drive.frequency, "must be finite and not negative");
-    drive_ = drive;
+    // The phase runs on through the change (a jump would start a transient of up to twice the
+    // steady amplitude at each point of a continuation sweep).
+    phase_switch_ = std::fmod(phase_at(time_), two_pi);
+    time_switch_  = time_;
+    drive_        = drive;
   }
 
   StructureEnergies CentralDifferenceStructure::energies() const

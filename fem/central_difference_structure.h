@@ -42,13 +42,16 @@ namespace pdamp::fem
     CavityMotion      attachment_motion() const override;
     void              apply_wrench(const CavityWrench& wrench) override;
     void              set_drive(const HarmonicDrive& drive) override;
+    double            drive_phase() const override { return phase_at(time_); }
+    void              start_from_equilibrium(bool harmonic, double carried_mass) override;
     double            tip_displacement() const override { return tip_component(u_); }
     double            tip_acceleration() const override { return tip_component(a_); }
     StructureEnergies energies() const override;
 
     /**
-     * @brief Restart from a given state at t = 0 with the energy ledger zeroed; the initial
-     * acceleration solves M a = f(0) - K u - C v (the full damping, not the step's).
+     * @brief Restart from a given state at t = 0 with the energy ledger zeroed and the drive's
+     * phase 0; the initial acceleration solves M a = f(0) + A^T w - K u - C v (the full
+     * damping, not the step's; w the wrench held now).
      * @param[in] displacement u(0) (units of the unknowns)
      * @param[in] velocity     u'(0) (units of the unknowns per second)
      */
@@ -97,6 +100,13 @@ namespace pdamp::fem
     virtual double tip_component(const Eigen::VectorXd& q) const = 0;
     /** @brief Position of the cavity's inside centre at rest [m]. */
     virtual Eigen::Vector3d attachment_rest_world() const = 0;
+    /**
+     * @brief U with (K + i Omega C - Omega^2 (M + m A_t^T A_t)) U = load, A_t the translation
+     * rows of A (a rigid mass m carried at the cavity centre); Omega = 0 gives K U = load.
+     * @throws std::invalid_argument naming `drive/frequency` where the matrix is singular
+     */
+    virtual Eigen::VectorXcd solve_dynamic_stiffness(double omega, double carried_mass,
+                                                     const Eigen::VectorXd& load) const = 0;
     /** @brief load . v, the power of a generalised wrench load at velocity v; a model whose
      *  wrench loads live on a few unknowns sums over those only. */
     virtual double wrench_load_power(const Eigen::VectorXd& load, const Eigen::VectorXd& v) const
@@ -107,6 +117,7 @@ namespace pdamp::fem
   private:
     void   check_step(double dt) const;
     double drive_value(double t) const;
+    double phase_at(double t) const;
 
     double      omega_max_ = 0.0;
     std::string omega_max_basis_;
@@ -116,6 +127,8 @@ namespace pdamp::fem
     Eigen::VectorXd wrench_load_prev_; ///< A^T w contained in a_ (the load at time_)
     double          drive_prev_ = 0.0; ///< drive value contained in a_
     HarmonicDrive   drive_;
+    double          phase_switch_ = 0.0; ///< drive phase at the last change of drive [rad]
+    double          time_switch_  = 0.0; ///< time of that change [s]
     Eigen::VectorXd v_old_, rhs_, v_mid_, load_sum_; ///< work vectors (no allocation per step)
 
     double            time_         = 0.0;

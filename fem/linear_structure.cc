@@ -1,6 +1,7 @@
 #include "fem/linear_structure.h"
 
 #include "core/constants.h"
+#include "core/invalid_parameter.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -93,16 +94,25 @@ namespace pdamp::fem
       w = system_.node_deflection * displacement();
   }
 
+  Eigen::VectorXcd LinearStructure::solve_dynamic_stiffness(const double omega, const double carried_mass,
+                                                            const Eigen::VectorXd& load) const
+  {
+    using Complex = std::complex<double>;
+    const auto      translation = system_.attachment.topRows<3>();
+    const Eigen::MatrixXd mass  = system_.mass + carried_mass * translation.transpose() * translation;
+    const Eigen::MatrixXcd z    = system_.stiffness.cast<Complex>() - (omega * omega) * mass.cast<Complex>() +
+                               Complex(0.0, omega) * system_.damping.cast<Complex>();
+    Eigen::FullPivLU<Eigen::MatrixXcd> lu(z);
+    if (!lu.isInvertible())
+      reject_parameter("drive/frequency", omega / two_pi, "is an undamped natural frequency of the structure");
+    return lu.solve(load.cast<Complex>());
+  }
+
   std::complex<double> LinearStructure::tip_receptance(const double frequency) const
   {
     // Steady state of M u'' + C u' + K u = b Im(e^{i Omega t}): u = Im(U e^{i Omega t}) with
     // (K - Omega^2 M + i Omega C) U = b, and the tip is row 2 of A.
-    const double          omega = two_pi * frequency;
-    const Eigen::MatrixXcd z =
-      system_.stiffness.cast<std::complex<double>>() -
-      (omega * omega) * system_.mass.cast<std::complex<double>>() +
-      std::complex<double>(0.0, omega) * system_.damping.cast<std::complex<double>>();
-    const Eigen::VectorXcd u = z.partialPivLu().solve(system_.drive.cast<std::complex<double>>());
+    const Eigen::VectorXcd u = solve_dynamic_stiffness(two_pi * frequency, 0.0, system_.drive);
     return system_.attachment.row(2).cast<std::complex<double>>().dot(u);
   }
 } // namespace pdamp::fem

@@ -11,7 +11,9 @@
  *   vibration direction);
  * - the attachment point is the cavity's inside centre; "tip" displacement means the z
  *   displacement of that point (the lumped model's mass, the paper's "master cavity node");
- * - the drive is a harmonic force F sin(2 pi f t) with t = 0 at the start of the run; F is the
+ * - the drive is a harmonic force F sin(theta(t)), theta = theta_s + 2 pi f (t - t_s): the phase
+ *   theta runs on continuously where set_drive() changes the frequency at t_s (a stepped-sine
+ *   sweep has no phase jump), and theta = 2 pi f t from a set_state() at t = 0; F is the
  *   tip-equivalent amplitude: the lumped model applies it at the mass, continuum models apply
  *   F phi_c1 / phi_s1 at the stinger so that every model sees the same first-mode modal force
  *   (docs/design.md section 1; phi_c1, phi_s1: mode-1 displacement at cavity and stinger).
@@ -105,8 +107,23 @@ namespace pdamp::fem
      */
     virtual void apply_wrench(const CavityWrench& wrench) = 0;
 
-    /** @brief Set the harmonic drive; it takes effect from the next step on. */
+    /** @brief Set the harmonic drive; it takes effect from the next step on, its phase
+     * continuing from drive_phase() now. */
     virtual void set_drive(const HarmonicDrive& drive) = 0;
+
+    /**
+     * @brief Restart at t = 0 (energy ledger zeroed, drive phase 0) about the static equilibrium
+     * under the wrench held now, K u_s = A^T w (docs/design.md section 5): at rest there, or,
+     * with `harmonic`, in the steady motion of the linear model under the drive set now with a
+     * rigid mass carried at the cavity's inside centre (translation only: a fill riding along),
+     * u(t) = u_s + Im(U e^{i Omega t}), (K + i Omega C - Omega^2 (M + m A_t^T A_t)) U = b F.
+     * @param[in] harmonic     add the steady harmonic motion (needs a drive of positive frequency)
+     * @param[in] carried_mass m [kg], not negative
+     */
+    virtual void start_from_equilibrium(bool harmonic, double carried_mass) = 0;
+
+    /** @brief Phase theta of the drive F sin(theta) at time() [rad] (not wrapped). */
+    virtual double drive_phase() const = 0;
 
     /** @brief z displacement of the cavity's inside centre at time() [m]. */
     virtual double tip_displacement() const = 0;

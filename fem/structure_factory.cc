@@ -56,23 +56,39 @@ namespace pdamp::fem
   {
     refuse_solid(c.structure.model);
     const BeamModel m = case_beam_model(c);
+    // Damping is the empty cavity's in every case (the paper kept the beam's tuned c whatever
+    // the cavity held): modal ratios imposed on the loaded modes would give a rigid fill
+    // sqrt(1 + m_f / m_eq) = 1.0137 times the damping of the particle runs, and the added-mass
+    // reference a peak 1.4 % low against a passive fill.
+    StructureInputs empty_inputs = c;
+    empty_inputs.added_mass      = 0.0;
+    const BeamModel empty        = c.added_mass > 0.0 ? case_beam_model(empty_inputs) : m;
     LinearSystem    s;
     Eigen::MatrixXd q_map; // beam unknowns per unit of the system's unknowns
     if (c.structure.model == "eb")
     {
-      s     = m.system;
-      q_map = Eigen::MatrixXd::Identity(m.beam.n_unknowns(), m.beam.n_unknowns());
+      s         = m.system;
+      s.damping = empty.system.damping; // the same unknowns
+      q_map     = Eigen::MatrixXd::Identity(m.beam.n_unknowns(), m.beam.n_unknowns());
     }
     else if (c.structure.model == "eb-modal")
     {
       const unsigned int k = kept_modes(c, m);
       s     = modal_system(m.modal_data(k));
       q_map = m.modes.shapes.leftCols(k);
+      // The empty beam's C in the loaded modes (diagonal when nothing is added).
+      if (c.added_mass > 0.0)
+      {
+        const Eigen::MatrixXd d = q_map.transpose() * empty.system.damping * q_map;
+        s.damping               = 0.5 * (d + d.transpose()); // exact symmetry, as modal_damping_matrix()
+      }
     }
     else // lumped (validate() admits nothing else): the coordinate is the cavity z of mode 1
     {
-      const ModalData mode1 = m.modal_data(1);
-      s     = lumped_system(lumped_equivalent(mode1), m.system.attachment_rest_world);
+      const ModalData  mode1  = m.modal_data(1);
+      LumpedEquivalent lumped = lumped_equivalent(mode1);
+      lumped.damping          = lumped_equivalent(empty.modal_data(1)).damping; // c = 2 zeta sqrt(k m) of the empty m_eq
+      s     = lumped_system(lumped, m.system.attachment_rest_world);
       q_map = m.modes.shapes.col(0) / mode1.attachment(2, 0);
     }
     s.node_x          = m.beam.node_coordinates();

@@ -1,7 +1,6 @@
 #include "fem/solid/solid_explicit_structure.h"
 
 #include "core/constants.h"
-#include "core/constants.h"
 #include "core/invalid_parameter.h"
 
 #include <Eigen/Dense>
@@ -93,6 +92,30 @@ namespace pdamp::fem
   {
     const Eigen::VectorXd p = mass_shapes_.transpose() * v;
     return p.dot(modal_damping_.cwiseProduct(p));
+  }
+
+  Eigen::VectorXcd SolidExplicitStructure::solve_dynamic_stiffness(const double omega, const double carried_mass,
+                                                                   const Eigen::VectorXd& load) const
+  {
+    // Z = A + P D P^T with A = K - W^2 (M + m E) (real, sparse; E: the body's translations),
+    // P = M Phi_d and D = i W diag(c): by Woodbury Z^-1 L = y - Y D (I + P^T Y D)^-1 P^T y,
+    // y = A^-1 L, Y = A^-1 P (one factorisation, k + 1 solves, a k x k complex system).
+    using Complex                 = std::complex<double>;
+    Eigen::SparseMatrix<double> a = s_.stiffness - (omega * omega) * s_.lumped_mass;
+    for (unsigned int k = 0; k < 3; ++k)
+      a.coeffRef(s_.body_index + k, s_.body_index + k) -= omega * omega * carried_mass;
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(a);
+    if (ldlt.info() != Eigen::Success)
+      reject_parameter("drive/frequency", omega / two_pi, "is a natural frequency of the solid");
+    const Eigen::VectorXd y = ldlt.solve(load);
+    if (omega == 0.0 || modal_damping_.size() == 0)
+      return y.cast<Complex>();
+    const Eigen::MatrixXd  Y = ldlt.solve(mass_shapes_);
+    const Eigen::VectorXcd d = Complex(0.0, omega) * modal_damping_.cast<Complex>();
+    const Eigen::MatrixXcd small =
+      Eigen::MatrixXcd::Identity(d.size(), d.size()) + (mass_shapes_.transpose() * Y).cast<Complex>() * d.asDiagonal();
+    const Eigen::VectorXcd z = small.partialPivLu().solve((mass_shapes_.transpose() * y).cast<Complex>());
+    return y.cast<Complex>() - Y.cast<Complex>() * d.cwiseProduct(z);
   }
 
   double SolidExplicitStructure::kinetic_energy(const Eigen::VectorXd& v) const

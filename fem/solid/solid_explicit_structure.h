@@ -92,6 +92,8 @@ namespace pdamp::fem
     void   solve_mass(const Eigen::VectorXd& r, Eigen::VectorXd& a) const override;
     void   solve_step_mass(double dt, const Eigen::VectorXd& r, Eigen::VectorXd& a) override;
     double damping_power(const Eigen::VectorXd& v) const override;
+    Eigen::VectorXcd solve_dynamic_stiffness(double omega, double carried_mass,
+                                             const Eigen::VectorXd& load) const override;
     double kinetic_energy(const Eigen::VectorXd& v) const override;
     double strain_energy(const Eigen::VectorXd& u) const override;
     const Eigen::VectorXd& drive_vector() const override { return s_.drive; }

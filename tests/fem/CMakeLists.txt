@@ -5,6 +5,7 @@ pdamp_add_test(test_fem
     lumped_modal_test.cc
     explicit_stepping_test.cc
     steady_state_test.cc
+    steady_start_test.cc
     attachment_test.cc
   LIBS pd::fem)
 
