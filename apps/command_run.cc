@@ -59,7 +59,7 @@ namespace pdamp
       coupling::PointResult r;
       try
       {
-        r = coupled.run(p.drive.frequency, [&](const double f) { progress.update(f); },
+        r = coupled.run(p.drive.frequency, true, [&](const double f) { progress.update(f); },
                         series ? std::function<void(double, const fem::Structure&)>(on_step)
                                : std::function<void(double, const fem::Structure&)>());
       }
@@ -79,7 +79,7 @@ namespace pdamp
       if (!run.json() && !run.quiet())
         std::cout << p.structure.model << (coupled.has_particles() ? " + damper" : "") << " at " << r.frequency_hz
                   << " Hz, tip force " << coupled.tip_force() << " N: tip amplitude " << r.tip_amplitude_m
-                  << " m, phase " << r.tip_phase_rad << " rad, " << (r.converged ? "steady" : "NOT steady")
+                  << " +- " << r.tip_amplitude_stderr_m << " m, phase " << r.tip_phase_rad << " rad, " << (r.converged ? "steady" : "NOT steady")
                   << " after " << r.simulated_time_s << " s (" << r.steps << " steps, " << r.wall_time_s
                   << " s wall), energy residual " << r.total.residual() << " J of " << r.total.drive_work
                   << " J put in\n";

@@ -39,9 +39,10 @@ namespace pdamp
       coupling::PointResult run(const std::size_t i, const std::function<void(double)>& progress)
       {
         const coupling::SweepPoint& s = plan_[mine_[i]];
-        if (s.fresh_start || !case_)
+        // One case per rank: the fill settles once and every fresh point copies the settled bed.
+        if (!case_)
           case_.emplace(p_);
-        return case_->run(s.frequency, progress);
+        return case_->run(s.frequency, s.fresh_start, progress);
       }
 
     private:

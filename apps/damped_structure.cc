@@ -1,11 +1,12 @@
 #include "apps/damped_structure.h"
 
-#include "apps/structure_builder.h"
 #include "apps/fill.h"
 #include "apps/run_context.h"
 #include "apps/structure_builder.h"
 #include "dem/contact_law_registry.h"
 #include "fem/drive_calibration.h"
+
+#include <iostream>
 
 namespace pdamp
 {
@@ -41,24 +42,52 @@ namespace pdamp
     dem_              = dem::make_stepper(std::move(particles), setup);
   }
 
-  coupling::PointResult DampedStructure::run(const double frequency, const std::function<void(double)>& progress,
-                                         const std::function<void(double, const fem::Structure&)>& on_step)
+  coupling::PointResult DampedStructure::run(const double frequency, const bool fresh,
+                                             const std::function<void(double)>&                      progress,
+                                             const std::function<void(double, const fem::Structure&)>& on_step)
   {
     coupling::PointSetup setup;
-    setup.drive                = fem::HarmonicDrive{force_, frequency};
-    setup.dt                   = p_.time.dt;
-    setup.substeps             = p_.time.substeps;
-    setup.settle               = settled_ ? 0.0 : p_.time.settle;
-    setup.steady.window_cycles = p_.steady.window_cycles;
-    setup.steady.tolerance     = p_.steady.tolerance;
-    setup.steady.min_time      = p_.time.min;
-    setup.steady.max_time      = p_.time.max;
-    setup.on_progress          = progress;
-    setup.on_step              = on_step;
-    settled_                   = true;
+    setup.drive               = fem::HarmonicDrive{force_, frequency};
+    setup.dt                  = p_.time.dt;
+    setup.substeps            = p_.time.substeps;
+    setup.start               = fresh || !used_ ? p_.time.start : coupling::PointStart::continued;
+    setup.steady.batch_cycles = p_.steady.batch_cycles;
+    setup.steady.tolerance    = p_.steady.tolerance;
+    setup.steady.min_time     = p_.time.min;
+    setup.steady.max_time     = p_.time.max;
+    setup.on_progress         = progress;
+    setup.on_step             = on_step;
     try
     {
-      return coupling::run_frequency_point(*structure_, dem_.get(), setup);
+      if (dem_ != nullptr && settled_ == nullptr)
+      {
+        // Once per case, with the structure at rest (its weight and the fill's are left out
+        // while settling, docs/design.md section 1).
+        coupling::FillSettling rules;
+        rules.min_time         = p_.time.settle;
+        rules.max_time         = p_.time.settle_max;
+        rules.kinetic_fraction = p_.time.settle_kinetic;
+        settling_              = coupling::settle_fill(*structure_, *dem_, rules);
+        if (!settling_.at_rest)
+          std::cerr << "pdamp: warning: the fill is not at rest after time/settle_max = " << p_.time.settle_max
+                    << " s: kinetic energy " << settling_.kinetic_energy_j << " J, above "
+                    << settling_.kinetic_limit_j << " J (time/settle_kinetic x m g d)\n";
+        settled_ = dem_->clone();
+      }
+      else if (setup.start != coupling::PointStart::continued && used_)
+      {
+        fem::StructureInputs c = structure_inputs(p_);
+        if (p_.particles.rigid)
+          c.added_mass = fill_mass(p_);
+        structure_ = make_case_structure(p_, c);
+        if (settled_ != nullptr)
+          dem_ = settled_->clone();
+      }
+      used_                   = true;
+      coupling::PointResult r = coupling::run_frequency_point(*structure_, dem_.get(), setup);
+      r.settle_time_s           = settling_.time_s;
+      r.settle_kinetic_energy_j = settling_.kinetic_energy_j;
+      return r;
     }
     catch (const std::invalid_argument& e)
     {

@@ -6,6 +6,7 @@
  * rigid mass instead for `particles/rigid`). Used by `pdamp run` and `pdamp sweep`.
  */
 #include "apps/case_parameters.h"
+#include "coupling/fill_settling.h"
 #include "coupling/frequency_point.h"
 #include "dem/stepper.h"
 #include "fem/structure.h"
@@ -15,7 +16,11 @@
 
 namespace pdamp
 {
-  /** @brief Structure + fill of one case; successive points continue from the state reached. */
+  /**
+   * @brief Structure + fill of one case. The fill settles once (the first point asks for it)
+   * and the settled bed is kept: every fresh point starts from a copy of it (same seed, same
+   * bed), a continued point from the state the previous point left.
+   */
   class DampedStructure
   {
   public:
@@ -23,13 +28,19 @@ namespace pdamp
     explicit DampedStructure(const CaseParameters& p);
 
     /**
-     * @brief Run one frequency point from the current state: the first one settles the fill.
+     * @brief Run one frequency point.
      * @param[in] frequency drive frequency [Hz]
+     * @param[in] fresh     true: start as time/start says, structure restarted and the settled
+     *                      fill copied; false: continue from the state reached (sweeps up/down)
      * @param[in] progress  fraction of time/max done (may be empty)
      * @throws RunFailure when the run goes unstable
      */
-    coupling::PointResult run(double frequency, const std::function<void(double)>& progress = {},
+    coupling::PointResult run(double frequency, bool fresh, const std::function<void(double)>& progress = {},
                               const std::function<void(double, const fem::Structure&)>& on_step = {});
+
+    /** @brief How the fill's settling ended (all zero without a simulated fill, or before the
+     * first point). */
+    const coupling::SettleReport& settling() const { return settling_; }
 
     /** @brief The drive's tip-equivalent force amplitude for drive/level [N]. */
     double tip_force() const { return force_; }
@@ -46,6 +57,8 @@ namespace pdamp
     double                           force_ = 0.0;
     std::unique_ptr<fem::Structure>  structure_;
     std::unique_ptr<dem::DemStepper> dem_;
-    bool                             settled_ = false;
+    std::unique_ptr<dem::DemStepper> settled_; ///< the settled bed every fresh point copies
+    coupling::SettleReport           settling_;
+    bool                             used_ = false; ///< a point has run on structure_ / dem_
   };
 } // namespace pdamp

@@ -168,7 +168,16 @@ namespace pdamp
 
       prm.enter_subsection("time");
       prm.add_parameter("dt", c.time.dt, "Time step [s] (paper: 0.5e-6)", Patterns::Double(0.0, 1.0));
-      prm.add_parameter("settle", c.time.settle, "Settling of the fill, structure at rest [s]", nonnegative());
+      prm.add_parameter("settle", c.time.settle, "Least settling of the fill, structure at rest [s]", nonnegative());
+      prm.add_parameter("settle_max", c.time.settle_max,
+                        "Most settling time [s]; a fill not at rest by then is reported with a warning", nonnegative());
+      prm.add_parameter("settle_kinetic", c.time.settle_kinetic,
+                        "The fill is at rest when its kinetic energy is below this fraction of m g d (fill mass, "
+                        "gravity, largest diameter) [-]",
+                        Patterns::Double(1e-300, 1.0));
+      prm.add_parameter("start", c.time.start,
+                        "How a fresh point starts: steady (static equilibrium under the fill's weight plus the "
+                        "linear steady state with the fill as rigid added mass) or rest (static equilibrium at rest)");
       prm.add_parameter("min", c.time.min, "Least simulated drive time of a frequency point [s]", nonnegative());
       prm.add_parameter("max", c.time.max, "Most simulated drive time of a frequency point [s] (paper: 15)",
                         nonnegative());
@@ -180,10 +189,13 @@ namespace pdamp
       prm.leave_subsection();
 
       prm.enter_subsection("steady");
-      prm.add_parameter("window_cycles", c.steady.window_cycles, "Whole drive cycles per amplitude window [-]",
+      prm.add_parameter("batch_cycles", c.steady.batch_cycles,
+                        "Whole drive cycles per batch of the batch-means estimate, doubled while the batches are "
+                        "correlated [-]",
                         Patterns::Integer(1, 100000));
       prm.add_parameter("tolerance", c.steady.tolerance,
-                        "Steady when the amplitude changes by less than this between windows [-, relative]",
+                        "Steady when the amplitude's standard error is below this, relative, with no trend left "
+                        "(after time/min) [-]",
                         Patterns::Double(0.0, 1.0));
       prm.leave_subsection();
 

@@ -18,10 +18,17 @@ namespace pdamp
     JsonObject j;
     j.add("frequency_hz", r.frequency_hz)
       .add("tip_amplitude_m", r.tip_amplitude_m)
+      .add("tip_amplitude_stderr_m", r.tip_amplitude_stderr_m)
+      .add("n_batches", static_cast<unsigned long long>(r.n_batches))
+      .add("batch_cycles", static_cast<unsigned long long>(r.batch_cycles))
       .add("tip_phase_rad", r.tip_phase_rad)
       .add("tip_amplitude_accel_m", r.tip_amplitude_accel_m)
       .add("converged", r.converged)
       .add("simulated_time_s", r.simulated_time_s)
+      .add("averaged_time_s", r.averaged_time_s)
+      .add("start", option_keyword(r.start))
+      .add("settle_time_s", r.settle_time_s)
+      .add("settle_kinetic_energy_j", r.settle_kinetic_energy_j)
       .add("steps", static_cast<unsigned long long>(r.steps))
       .add("wall_time_s", r.wall_time_s)
       .add("dissipated_per_cycle_j", dissipation_json(r.per_cycle))
@@ -37,6 +44,11 @@ namespace pdamp
   {
     f.write_scalar(g + "/frequency", r.frequency_hz, "Hz");
     f.write_scalar(g + "/tip_amplitude", r.tip_amplitude_m, "m");
+    f.write_scalar(g + "/tip_amplitude_stderr", r.tip_amplitude_stderr_m, "m");
+    f.write_scalar(g + "/n_batches", static_cast<double>(r.n_batches), "1");
+    f.write_scalar(g + "/averaged_time", r.averaged_time_s, "s");
+    f.write_scalar(g + "/settle_time", r.settle_time_s, "s");
+    f.write_scalar(g + "/settle_kinetic_energy", r.settle_kinetic_energy_j, "J");
     f.write_scalar(g + "/tip_phase", r.tip_phase_rad, "rad");
     f.write_scalar(g + "/tip_amplitude_accel", r.tip_amplitude_accel_m, "m");
     f.write_scalar(g + "/converged", r.converged ? 1.0 : 0.0, "1");

@@ -13,7 +13,8 @@ namespace pdamp
     // The numbers of a PointResult in a fixed order; slot 0 is 1 for a finished point, so a
     // point nobody finished sums to all zeros.
     constexpr std::size_t n_energy_fields = 8;
-    constexpr std::size_t n_fields        = 11 + 2 * n_energy_fields;
+    constexpr std::size_t n_head          = 18; // slots before the energies
+    constexpr std::size_t n_fields        = n_head + 2 * n_energy_fields;
 
     void pack_energies(const coupling::CoupledEnergies& e, double* out)
     {
@@ -39,7 +40,7 @@ namespace pdamp
 
     void pack(const coupling::PointResult& r, double* out)
     {
-      const double v[11] = {1.0,
+      const double v[n_head] = {1.0,
                             r.frequency_hz,
                             r.tip_amplitude_m,
                             r.tip_phase_rad,
@@ -49,10 +50,17 @@ namespace pdamp
                             static_cast<double>(r.steps), // exact below 2^53
                             r.wall_time_s,
                             static_cast<double>(r.substeps),
+                            r.tip_amplitude_stderr_m,
+                            static_cast<double>(r.n_batches),
+                            static_cast<double>(r.batch_cycles),
+                            r.averaged_time_s,
+                            r.settle_time_s,
+                            r.settle_kinetic_energy_j,
+                            static_cast<double>(r.start),
                             0.0};
-      std::copy(v, v + 11, out);
-      pack_energies(r.per_cycle, out + 11);
-      pack_energies(r.total, out + 11 + n_energy_fields);
+      std::copy(v, v + n_head, out);
+      pack_energies(r.per_cycle, out + n_head);
+      pack_energies(r.total, out + n_head + n_energy_fields);
     }
 
     coupling::PointResult unpack(const double* in)
@@ -67,16 +75,24 @@ namespace pdamp
       r.steps                 = static_cast<std::uint64_t>(in[7]);
       r.wall_time_s           = in[8];
       r.substeps              = static_cast<unsigned int>(in[9]);
-      r.per_cycle             = unpack_energies(in + 11);
-      r.total                 = unpack_energies(in + 11 + n_energy_fields);
+      r.tip_amplitude_stderr_m  = in[10];
+      r.n_batches               = static_cast<unsigned int>(in[11]);
+      r.batch_cycles            = static_cast<unsigned int>(in[12]);
+      r.averaged_time_s         = in[13];
+      r.settle_time_s           = in[14];
+      r.settle_kinetic_energy_j = in[15];
+      r.start                   = static_cast<coupling::PointStart>(static_cast<int>(in[16]));
+      r.per_cycle             = unpack_energies(in + n_head);
+      r.total                 = unpack_energies(in + n_head + n_energy_fields);
       return r;
     }
 
     /// The finished points as columns, in plan order: what write() and summary() report.
     struct Columns
     {
-      std::vector<double> freq, amp, phase, accel, sim, wall, steps, dis_s, dis_n, dis_pp, dis_pw, residual, work;
-      std::vector<int>    converged, direction, branch;
+      std::vector<double> freq, amp, stderr_amp, phase, accel, sim, averaged, wall, steps, dis_s, dis_n, dis_pp, dis_pw,
+        residual, work, settle_time, settle_kinetic;
+      std::vector<int> converged, direction, branch, n_batches;
     };
 
     Columns gather(const std::vector<coupling::SweepPoint>& plan,
@@ -90,6 +106,11 @@ namespace pdamp
         const auto& r = *done[k];
         c.freq.push_back(r.frequency_hz);
         c.amp.push_back(r.tip_amplitude_m);
+        c.stderr_amp.push_back(r.tip_amplitude_stderr_m);
+        c.n_batches.push_back(static_cast<int>(r.n_batches));
+        c.averaged.push_back(r.averaged_time_s);
+        c.settle_time.push_back(r.settle_time_s);
+        c.settle_kinetic.push_back(r.settle_kinetic_energy_j);
         c.phase.push_back(r.tip_phase_rad);
         c.accel.push_back(r.tip_amplitude_accel_m);
         c.sim.push_back(r.simulated_time_s);
@@ -164,6 +185,11 @@ namespace pdamp
       f.write_scalar("sweep/tip_force", tip_force, "N");
       f.write("sweep/frequency", c.freq, "Hz");
       f.write("sweep/tip_amplitude", c.amp, "m");
+      f.write("sweep/tip_amplitude_stderr", c.stderr_amp, "m");
+      f.write_integers("sweep/n_batches", c.n_batches, "1");
+      f.write("sweep/averaged_time", c.averaged, "s");
+      f.write("sweep/settle_time", c.settle_time, "s");
+      f.write("sweep/settle_kinetic_energy", c.settle_kinetic, "J");
       f.write("sweep/tip_phase", c.phase, "rad");
       f.write("sweep/tip_amplitude_accel", c.accel, "m");
       f.write_integers("sweep/converged", c.converged, "1");
@@ -185,16 +211,16 @@ namespace pdamp
 
   void SweepResults::print_table(std::ostream& out) const
   {
-    out << "  frequency [Hz]  dir  tip amplitude [m]  phase [rad]  accel. amplitude [m]  steady  drive time [s]  wall [s]\n";
+    out << "  frequency [Hz]  dir  tip amplitude [m]  std. error [m]  phase [rad]  accel. amplitude [m]  steady  drive time [s]  wall [s]\n";
     for (std::size_t k = 0; k < plan_.size(); ++k)
     {
       if (!done_[k])
         continue;
       const auto& r = *done_[k];
       char        line[200];
-      std::snprintf(line, sizeof line, "  %14.4f  %3s  %17.6e  %11.4f  %20.6e  %6s  %14.3f  %8.2f\n", r.frequency_hz,
-                    plan_[k].direction == 0 ? "-" : (plan_[k].direction > 0 ? "up" : "dn"), r.tip_amplitude_m,
-                    r.tip_phase_rad, r.tip_amplitude_accel_m, r.converged ? "yes" : "no", r.simulated_time_s,
+      std::snprintf(line, sizeof line, "  %14.4f  %3s  %17.6e  %14.3e  %11.4f  %20.6e  %6s  %14.3f  %8.2f\n",
+                    r.frequency_hz, plan_[k].direction == 0 ? "-" : (plan_[k].direction > 0 ? "up" : "dn"),
+                    r.tip_amplitude_m, r.tip_amplitude_stderr_m, r.tip_phase_rad, r.tip_amplitude_accel_m, r.converged ? "yes" : "no", r.simulated_time_s,
                     r.wall_time_s);
       out << line;
     }
@@ -217,12 +243,17 @@ namespace pdamp
     j.add("points", static_cast<unsigned long long>(c.freq.size()))
       .add("frequency_hz", c.freq)
       .add("tip_amplitude_m", c.amp)
+      .add("tip_amplitude_stderr_m", c.stderr_amp)
+      .add("n_batches", as_doubles(c.n_batches))
+      .add("averaged_time_s", c.averaged)
       .add("tip_phase_rad", c.phase)
       .add("tip_amplitude_accel_m", c.accel)
       .add("converged", as_doubles(c.converged))
       .add("direction", as_doubles(c.direction))
       .add("simulated_time_s", c.sim)
-      .add("wall_time_s", c.wall);
+      .add("wall_time_s", c.wall)
+      .add("settle_time_s", c.settle_time)
+      .add("settle_kinetic_energy_j", c.settle_kinetic);
     // The largest sampled amplitude per direction (the fresh or the increasing branch first).
     for (const int d : {0, 1, -1})
       if (peak_a[d + 1] >= 0.0)

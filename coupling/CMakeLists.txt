@@ -1,6 +1,7 @@
 # coupling: the cavity on the structure, coupled stepping, drive, steady state, sweeps.
 add_library(pdamp_coupling
   coupled_stepper.cc
+  fill_settling.cc
   frequency_point.cc
   parameters.cc
   sweep_plan.cc

@@ -13,6 +13,8 @@ namespace pdamp::coupling
   {
     Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& R)
     {
+      if (R == Eigen::Matrix3d::Identity()) // the lumped model's cavity never turns
+        return Eigen::Vector3d::Zero();
       const Eigen::AngleAxisd a(R);
       return a.angle() * a.axis();
     }
@@ -93,9 +95,21 @@ namespace pdamp::coupling
     structure_.drift(h);
     const CavityMotion after = structure_.attachment_motion();
     CavityWrench       mean;
+    // The walls move with each DEM step's mean velocity (c_{k+1} - c_k) / dt, the half-step
+    // velocity the particles have in that step's contacts (velocity Verlet) and the one the
+    // ledger's wall work uses; the structure's predicted full-step velocity would put dt/2 a of
+    // spurious relative velocity into every wall contact.
+    const double    dt_dem     = h / n_sub_;
+    Eigen::Vector3d c_previous = before.position_world, r_previous = rotation_vector(before.rotation_world);
     for (unsigned int k = 1; k <= n_sub_; ++k)
     {
-      dem_->step(k == n_sub_ ? after : interpolate(before, after, static_cast<double>(k) / n_sub_, h));
+      CavityMotion m = k == n_sub_ ? after : interpolate(before, after, static_cast<double>(k) / n_sub_, h);
+      const Eigen::Vector3d r  = rotation_vector(m.rotation_world);
+      m.velocity_world         = (m.position_world - c_previous) / dt_dem;
+      m.angular_velocity_world = (r - r_previous) / dt_dem;
+      c_previous               = m.position_world;
+      r_previous               = r;
+      dem_->step(m);
       mean.force_world += dem_->wrench().force_world;
       mean.moment_world += dem_->wrench().moment_world;
     }

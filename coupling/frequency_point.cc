@@ -1,11 +1,10 @@
 #include "coupling/frequency_point.h"
 
-
 #include "core/constants.h"
-#include "dem/settle.h"
 
 #include <chrono>
 #include <cmath>
+#include <vector>
 
 namespace pdamp::coupling
 {
@@ -24,6 +23,22 @@ namespace pdamp::coupling
       d.coupling_mismatch      = (a.coupling_mismatch - b.coupling_mismatch) * scale;
       return d;
     }
+
+    double fill_mass(const dem::DemStepper* particles)
+    {
+      if (particles == nullptr)
+        return 0.0;
+      const dem::ParticleView v = particles->view();
+      double                  m = 0.0;
+      for (std::uint32_t i = 0; i < v.size(); ++i)
+        m += v.mass(i);
+      return m;
+    }
+
+    double wrapped(const double phase)
+    {
+      return std::remainder(phase, two_pi); // (-pi, pi]
+    }
   } // namespace
 
   PointResult run_frequency_point(fem::Structure& structure, dem::DemStepper* particles, const PointSetup& setup)
@@ -31,15 +46,19 @@ namespace pdamp::coupling
     const auto  start = std::chrono::steady_clock::now();
     PointResult r;
     r.frequency_hz = setup.drive.frequency;
+    r.start        = setup.start;
 
-    // Settling: the structure is held at rest (its weight and the fill's static load are left
-    // out, docs/design.md section 1); the bed comes to rest on the cavity floor.
-    if (particles != nullptr)
+    structure.set_drive(setup.drive); // phase-continuous for a continued point
+    if (setup.start != PointStart::continued)
     {
-      dem::SettleOptions settling;
-      settling.duration = setup.settle;
-      settling.motion   = structure.attachment_motion();
-      r.steps += dem::settle(*particles, settling).steps;
+      // About static equilibrium under the settled fill's weight (no step load at the start),
+      // in the linear steady state with the fill riding along as rigid mass (for a ride-along
+      // point the answer itself: no transient to wait for) or at rest; the fill is carried to
+      // the cavity's new state.
+      structure.apply_wrench(particles != nullptr ? particles->wrench() : CavityWrench{});
+      structure.start_from_equilibrium(setup.start == PointStart::steady, fill_mass(particles));
+      if (particles != nullptr)
+        particles->carry_with_cavity(structure.attachment_motion());
     }
 
     // Central differences lengthen the period by (w Dt)^2 / 24. With w Dt <= 0.005 at the drive
@@ -48,14 +67,15 @@ namespace pdamp::coupling
     const double   accuracy_step = 0.005 / (two_pi * setup.drive.frequency);
     CoupledStepper coupled(structure, particles, setup.dt, setup.substeps, accuracy_step);
     r.substeps = coupled.substeps();
-    structure.set_drive(setup.drive);
+    // One time origin for drive and fit: the fit's sin(Omega t) with t from the point's start is
+    // the drive's sin(theta) shifted by theta at that start.
+    const double             phase_at_start = structure.drive_phase();
     fem::SteadyStateDetector detector(setup.drive.frequency, setup.steady, 0.0);
     detector.add(0.0, structure.tip_displacement(), structure.tip_acceleration());
 
-    // Energies at the last two window ends give the dissipation per cycle of the last window.
-    CoupledEnergies at_last_window, at_window_before;
-    unsigned int    windows_seen = 0;
-    double          next_report  = 0.0;
+    // Energies at every cycle end, for the dissipation per cycle over the cycles the estimate uses.
+    std::vector<CoupledEnergies> at_cycle_end = {coupled.energies()};
+    double                       next_report  = 0.0;
     for (bool done = false; !done;)
     {
       coupled.step();
@@ -63,12 +83,8 @@ namespace pdamp::coupling
       done           = detector.add(t, structure.tip_displacement(), structure.tip_acceleration());
       if (setup.on_step)
         setup.on_step(t, structure);
-      if (detector.n_windows() != windows_seen)
-      {
-        windows_seen     = detector.n_windows();
-        at_window_before = at_last_window;
-        at_last_window   = coupled.energies();
-      }
+      if (detector.n_cycles() + 1 != at_cycle_end.size())
+        at_cycle_end.push_back(coupled.energies());
       if (setup.on_progress && t >= next_report)
       {
         setup.on_progress(t / setup.steady.max_time);
@@ -76,19 +92,22 @@ namespace pdamp::coupling
       }
     }
 
-    const fem::HarmonicEstimate e     = detector.estimate();
-    const double                omega = two_pi * setup.drive.frequency;
-    r.tip_amplitude_m                 = e.amplitude;
-    r.tip_phase_rad                   = e.phase;
-    r.tip_amplitude_accel_m           = detector.rms() * std::sqrt(2.0) / (omega * omega);
-    r.converged                       = detector.converged();
-    r.simulated_time_s                = coupled.time();
-    r.steps += particles != nullptr ? coupled.dem_steps() : 0;
-    if (particles == nullptr)
-      r.steps += static_cast<std::uint64_t>(std::llround(coupled.time() / coupled.structure_step()));
+    const fem::SteadyEstimate e     = detector.estimate();
+    const double              omega = two_pi * setup.drive.frequency;
+    r.tip_amplitude_m                = e.amplitude;
+    r.tip_amplitude_stderr_m         = e.amplitude_stderr;
+    r.n_batches                      = e.n_batches;
+    r.batch_cycles                   = e.batch_cycles;
+    r.tip_phase_rad                  = wrapped(e.fit.phase - phase_at_start);
+    r.tip_amplitude_accel_m          = e.rms * std::sqrt(2.0) / (omega * omega);
+    r.converged                      = detector.converged();
+    r.simulated_time_s               = coupled.time();
+    r.averaged_time_s                = e.n_cycles / setup.drive.frequency;
+    r.steps = particles != nullptr ? coupled.dem_steps()
+                                   : static_cast<std::uint64_t>(std::llround(coupled.time() / coupled.structure_step()));
     r.total = coupled.energies();
-    if (windows_seen >= 2)
-      r.per_cycle = difference(at_last_window, at_window_before, 1.0 / setup.steady.window_cycles);
+    if (e.n_cycles > 0)
+      r.per_cycle = difference(at_cycle_end[e.first_cycle + e.n_cycles], at_cycle_end[e.first_cycle], 1.0 / e.n_cycles);
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
   }

@@ -1,12 +1,15 @@
 #pragma once
 /**
  * @file frequency_point.h
- * @brief One point of a frequency response (docs/design.md section 5): the fill settles with the
- * structure at rest, then the harmonic drive runs until the tip's first-harmonic amplitude is
- * steady over windows of whole cycles, within the minimum and maximum times.
+ * @brief One point of a frequency response (docs/design.md section 5): the structure starts
+ * about its static equilibrium under the settled fill's weight, in the linear steady state with
+ * the fill as rigid added mass (default), at rest, or from the state the previous point of a
+ * continuation sweep left; the drive runs, phase-continuous, until the tip's cycle-wise
+ * first-harmonic amplitude is steady by batch means (fem/steady_state.h).
  */
 #include "core/scene_defaults.h"
 #include "coupling/coupled_stepper.h"
+#include "coupling/point_start.h"
 #include "fem/steady_state.h"
 
 #include <functional>
@@ -20,8 +23,8 @@ namespace pdamp::coupling
     /// DEM step (the structure's step when there is no DEM) [s]
     double             dt       = scene_defaults::time_step;
     unsigned int       substeps = 0;   ///< DEM steps per structure step; 0: automatic (coupled_stepper.h)
-    double             settle   = 0.05; ///< settling of the fill, structure at rest [s]
-    fem::SteadyOptions steady;         ///< windows, tolerance, min and max drive time
+    PointStart         start    = PointStart::steady;
+    fem::SteadyOptions steady;         ///< batches, tolerance, min and max drive time
     std::function<void(double)> on_progress; ///< fraction of time/max done (may be empty)
     /** @brief Called after each structure step with the time since the drive started [s]. */
     std::function<void(double, const fem::Structure&)> on_step;
@@ -30,23 +33,30 @@ namespace pdamp::coupling
   /** @brief What a frequency point reports. */
   struct PointResult
   {
-    double frequency_hz          = 0.0;
-    double tip_amplitude_m       = 0.0; ///< first-harmonic fit of the last window [m]
-    double tip_phase_rad         = 0.0; ///< its phase relative to the drive sin(wt) [rad]
-    double tip_amplitude_accel_m = 0.0; ///< tip acceleration RMS x sqrt 2 / w^2 (the paper's test) [m]
-    bool   converged             = false;
-    double simulated_time_s      = 0.0; ///< drive time, settling excluded [s]
-    std::uint64_t steps          = 0;   ///< DEM steps (structure steps without particles), settling included
-    double wall_time_s           = 0.0;
-    CoupledEnergies per_cycle;          ///< change over the last window, per drive cycle [J]
-    CoupledEnergies total;              ///< since the drive started [J]
-    unsigned int    substeps = 1;       ///< DEM steps per structure step used [-]
+    double frequency_hz            = 0.0;
+    double tip_amplitude_m         = 0.0; ///< mean cycle-wise first-harmonic amplitude (batch means) [m]
+    double tip_amplitude_stderr_m  = 0.0; ///< its standard error [m]
+    unsigned int n_batches         = 0;   ///< batches of the estimate [-]
+    unsigned int batch_cycles      = 0;   ///< cycles per batch [-]
+    double tip_phase_rad           = 0.0; ///< phase of the fit over the cycles used, relative to the drive [rad]
+    double tip_amplitude_accel_m   = 0.0; ///< tip acceleration RMS x sqrt 2 / w^2 over those cycles (the paper's test) [m]
+    bool   converged               = false;
+    double simulated_time_s        = 0.0; ///< drive time, settling excluded [s]
+    double averaged_time_s         = 0.0; ///< drive time the estimate rests on [s]
+    std::uint64_t steps            = 0;   ///< DEM steps (structure steps without particles) of the drive
+    double wall_time_s             = 0.0;
+    CoupledEnergies per_cycle;            ///< change over the cycles used, per drive cycle [J]
+    CoupledEnergies total;                ///< since the drive started [J]
+    unsigned int    substeps = 1;         ///< DEM steps per structure step used [-]
+    PointStart      start    = PointStart::steady; ///< how the point began
+    double settle_time_s           = 0.0; ///< settling of the bed this point's fill came from [s] (0: no fill)
+    double settle_kinetic_energy_j = 0.0; ///< its kinetic energy at the end of settling [J]
   };
 
   /**
-   * @brief Settle (DEM only, cavity at rest), then drive and couple until steady.
-   * @param[in,out] structure at rest at t = 0
-   * @param[in,out] particles DEM in the cavity at the structure's rest position, or nullptr
+   * @brief Start (setup.start), drive and couple until steady.
+   * @param[in,out] structure at any state; a fresh start restarts it at t = 0
+   * @param[in,out] particles a settled DEM fill in the cavity, or nullptr
    * @throws std::invalid_argument for a step the structure cannot take (exit 2 in the CLI);
    *         std::runtime_error when the DEM goes unstable (exit 1)
    */

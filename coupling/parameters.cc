@@ -24,8 +24,14 @@ namespace pdamp::coupling
   {
     if (!(dt > 0.0))
       reject_parameter("time/dt", dt, "must be positive");
-    if (!(settle >= 0.0))
-      reject_parameter("time/settle", settle, "must not be negative");
+    if (!(settle >= 0.0) || !std::isfinite(settle))
+      reject_parameter("time/settle", settle, "must be finite and not negative");
+    if (!(settle_max >= settle) || !std::isfinite(settle_max))
+      reject_parameter("time/settle_max", settle_max, "must be finite and not below time/settle");
+    if (!(settle_kinetic > 0.0) || !std::isfinite(settle_kinetic))
+      reject_parameter("time/settle_kinetic", settle_kinetic, "must be positive and finite");
+    if (start == PointStart::continued)
+      reject_parameter("time/start", "continued", "must be steady or rest (up/down sweeps continue by themselves)");
     if (!(min >= 0.0))
       reject_parameter("time/min", min, "must not be negative");
     if (!(max >= min && max > 0.0))
@@ -34,8 +40,8 @@ namespace pdamp::coupling
 
   void SteadyParameters::validate() const
   {
-    if (window_cycles < 1)
-      reject_parameter("steady/window_cycles", window_cycles, "must be at least 1");
+    if (batch_cycles < 1)
+      reject_parameter("steady/batch_cycles", batch_cycles, "must be at least 1");
     if (!(tolerance > 0.0))
       reject_parameter("steady/tolerance", tolerance, "must be positive");
   }

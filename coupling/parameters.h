@@ -6,6 +6,7 @@
  * and 5).
  */
 #include "core/scene_defaults.h"
+#include "coupling/point_start.h"
 
 #include <string>
 #include <vector>
@@ -27,7 +28,13 @@ namespace pdamp::coupling
   struct TimeParameters
   {
     double dt     = scene_defaults::time_step; ///< time step [s] (paper: 0.5 us)
-    double settle = 0.05;   ///< settling of the fill with the structure at rest [s]
+    double settle = 0.05;   ///< least settling of the fill with the structure at rest [s]
+    /// most settling time [s]; a fill not at rest by then is reported with a warning
+    double settle_max = 2.0;
+    /// the fill is at rest below this fraction of m g d (fill mass, gravity, largest diameter) [-]
+    double settle_kinetic = 1e-6;
+    /// how a fresh point starts: `steady` (linear steady state, fill as rigid added mass) or `rest`
+    PointStart start = PointStart::steady;
     /// least simulated drive time of a frequency point [s]. 10 s is five decay times
     /// 1/(zeta omega_1) of the empty beam's start transient (e^-5 < 1 %); earlier, its beat with
     /// the drive can make two windows agree by chance (measured: 2.9 % error at 6.8 s).
@@ -45,8 +52,8 @@ namespace pdamp::coupling
    * section 5). */
   struct SteadyParameters
   {
-    unsigned int window_cycles = 20;   ///< whole drive cycles per amplitude window [-]
-    double       tolerance     = 1e-3; ///< relative change of amplitude between windows [-]
+    unsigned int batch_cycles = 10;   ///< whole drive cycles per batch of the batch means (doubled while correlated) [-]
+    double       tolerance    = 1e-3; ///< largest standard error of the amplitude, relative [-]
 
     void validate() const;
   };

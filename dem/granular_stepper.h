@@ -37,6 +37,8 @@ namespace pdamp::dem
     GranularStepper(Particles particles, const StepperSetup& setup);
 
     void                       step(const pdamp::CavityMotion& motion_next) override;
+    std::unique_ptr<DemStepper> clone() const override { return std::make_unique<GranularStepper>(*this); }
+    void                       carry_with_cavity(const pdamp::CavityMotion& motion) override;
     const Particles&           particles() const override { return velocities_.particles(p_); }
     ParticleView               view() const override { return ParticleView(p_, velocities_); }
     const BoxCavity&           cavity() const override { return cavity_; }

@@ -113,6 +113,35 @@ namespace pdamp::dem
   }
 
   template <class Law>
+  void GranularStepper<Law>::carry_with_cavity(const pdamp::CavityMotion& to)
+  {
+    const double              before = ledger().mechanical();
+    const pdamp::CavityMotion from   = cavity_.motion();
+    const Eigen::Matrix3d     turn   = to.rotation_world * from.rotation_world.transpose();
+    // The stored (half-step) velocities and the full-step ones differ by the step's kick only,
+    // which is relative to the cavity and carried with the rest.
+    for (std::uint32_t i = 0; i < p_.size(); ++i)
+    {
+      const Eigen::Vector3d r_from = p_.position_world[i] - from.position_world;
+      const Eigen::Vector3d v_rel  = p_.velocity_world[i] - from.velocity_world -
+                                    from.angular_velocity_world.cross(r_from);
+      const Eigen::Vector3d r_to   = turn * r_from;
+      p_.position_world[i]          = to.position_world + r_to;
+      p_.velocity_world[i]          = to.velocity_world + to.angular_velocity_world.cross(r_to) + turn * v_rel;
+      p_.omega_world[i] = to.angular_velocity_world + turn * (p_.omega_world[i] - from.angular_velocity_world);
+      p_.force_world[i]  = turn * p_.force_world[i];
+      p_.torque_world[i] = turn * p_.torque_world[i];
+    }
+    wrench_.force_world  = turn * wrench_.force_world;
+    wrench_.moment_world = turn * wrench_.moment_world;
+    cavity_.move_to(to);
+    cavity_.move_to(to); // no step between: the previous pose is this one
+    lists_.cavity_moved(to);
+    rebuild(); // also marks the full-step velocity caches stale
+    initial_mechanical_ += ledger().mechanical() - before;
+  }
+
+  template <class Law>
   EnergyLedger GranularStepper<Law>::ledger() const
   {
     EnergyLedger L;

@@ -77,10 +77,31 @@ namespace pdamp::dem
       return {std::max(0.0, h.F0 + h.F1), 0.0}; // tensile clamp (section 2)
     }
 
-    /** @brief Elastic energy held by the long-time branch, 8/15 E0* sqrt(R*) alpha^(5/2) [J]. */
-    double stored_energy(double overlap, double R_star, const History&) const noexcept
+    /**
+     * @brief Elastic energy held by the contact [J]: the long-time branch's Hertz energy
+     * 8/15 E0* sqrt(R*) alpha^(5/2) plus what the relaxing branch's spring holds, the work it
+     * would give back if unloaded faster than it relaxes. Unloaded so, the branch is Hertzian
+     * with E1*: F1(a) = c (a^(3/2) - a_z^(3/2)), c = 4/3 E1* sqrt(R*), vanishing at a_z with
+     * a_z^(3/2) = alpha^(3/2) - F1 / c, so it holds
+     * c [2/5 (alpha^(5/2) - a_z^(5/2)) - a_z^(3/2) (alpha - a_z)] (also for F1 < 0, a_z > alpha).
+     * With tau1 -> infinity that is 8/15 E1* sqrt(R*) alpha^(5/2), and the law is elastic with
+     * E0 + E1: the ledger then shows no dissipation inside a contact. Counting the E0 branch
+     * alone booked the relaxing branch's energy as dissipated until the contact opened (15 % of
+     * the impact energy at peak compression).
+     */
+    double stored_energy(double overlap, double R_star, const History& h) const noexcept
     {
-      return 8.0 / 15.0 * E0_star_ * std::sqrt(R_star) * overlap * overlap * std::sqrt(overlap);
+      const double root_R = std::sqrt(R_star);
+      const double a32    = overlap * std::sqrt(overlap);
+      double       u      = 8.0 / 15.0 * E0_star_ * root_R * overlap * a32;
+      if (two_E1_star_ > 0.0)
+      {
+        const double c   = 2.0 / 3.0 * two_E1_star_ * root_R; // 4/3 E1* sqrt(R*)
+        const double z32 = std::max(0.0, a32 - h.F1 / c);       // F1 above the elastic value: rounding
+        const double z   = std::cbrt(z32 * z32);
+        u += c * (0.4 * (overlap * a32 - z * z32) - z32 * (overlap - z));
+      }
+      return u;
     }
 
     /** @brief Instantaneous effective modulus (E0 + E1)* [Pa]: the stiffest, for the time step. */

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <memory>
 
 namespace pdamp::dem
 {
@@ -52,6 +53,21 @@ namespace pdamp::dem
      * @brief Advance by dt. @param[in] motion_next the cavity's state at the new time t + dt.
      */
     virtual void step(const pdamp::CavityMotion& motion_next) = 0;
+
+    /** @brief An independent copy of the whole state (particles, contact histories, ledger). */
+    virtual std::unique_ptr<DemStepper> clone() const = 0;
+
+    /**
+     * @brief Carry the fill rigidly to a new cavity state, as if bolted to it: each sphere keeps
+     * its position and velocity relative to the cavity (and its spin relative to the cavity's)
+     * and takes the new cavity's rigid motion, x' = c' + R' R^T (x - c), v' = v_c' + w' x
+     * (x' - c') + R' R^T v_rel. Used to start a driven point with a settled fill moving with
+     * the structure. The contacts' overlaps are unchanged; their tangential springs are not
+     * rotated (the cavity turns by ~1e-3 rad). The change of mechanical energy is booked as an
+     * input of the ledger's initial state (EnergyLedger::initial_mechanical), so its residual
+     * is unchanged. The neighbour lists are rebuilt.
+     */
+    virtual void carry_with_cavity(const pdamp::CavityMotion& motion) = 0;
 
     /**
      * @brief Particles at the current time level, velocities at full steps: a copy, refreshed on

@@ -25,6 +25,15 @@ namespace pdamp::fem
     ++n_;
   }
 
+  void HarmonicFit::merge(const HarmonicFit& other)
+  {
+    if (other.omega_ != omega_)
+      throw std::logic_error("harmonic fit: merging fits of different frequencies");
+    normal_ += other.normal_;
+    rhs_ += other.rhs_;
+    n_ += other.n_;
+  }
+
   void HarmonicFit::clear()
   {
     normal_.setZero();

@@ -32,6 +32,9 @@ namespace pdamp::fem
     /** @brief Add one sample x(t). */
     void add(double t, double x);
 
+    /** @brief Add the samples of another fit at the same frequency (the sums add). */
+    void merge(const HarmonicFit& other);
+
     /** @brief Forget all samples. */
     void clear();
 

@@ -1,6 +1,5 @@
 #include "fem/steady_state.h"
 
-#include "core/constants.h"
 #include "core/invalid_parameter.h"
 
 #include <algorithm>
@@ -11,86 +10,164 @@ namespace pdamp::fem
 {
   void SteadyOptions::validate() const
   {
-    if (window_cycles < 1)
-      reject_parameter("steady/window_cycles", window_cycles, "must be at least 1");
-    if (!(tolerance > 0.0))
-      reject_parameter("steady/tolerance", tolerance, "must be positive");
-    if (!(min_time >= 0.0))
-      reject_parameter("time/min", min_time, "must not be negative");
+    if (batch_cycles < 1)
+      reject_parameter("steady/batch_cycles", batch_cycles, "must be at least 1");
+    if (!(tolerance > 0.0) || !std::isfinite(tolerance))
+      reject_parameter("steady/tolerance", tolerance, "must be positive and finite");
+    if (min_batches < 4)
+      reject_parameter("steady/min_batches", min_batches, "must be at least 4 (two per half for the trend test)");
+    if (!(min_time >= 0.0) || !std::isfinite(min_time))
+      reject_parameter("time/min", min_time, "must be finite and not negative");
     if (!(max_time >= min_time) || !std::isfinite(max_time))
       reject_parameter("time/max", max_time, "must be finite and not below time/min");
   }
 
-  SteadyStateDetector::SteadyStateDetector(const double         frequency,
-                                           const SteadyOptions& options,
-                                           const double         start)
+  SteadyStateDetector::SteadyStateDetector(const double frequency, const SteadyOptions& options, const double start)
     : options_(options)
+    , frequency_(frequency)
     , start_(start)
-    , window_length_(options.window_cycles / frequency)
-    , window_end_(start + options.window_cycles / frequency)
-    , fit_(frequency)
-    , last_change_(std::numeric_limits<double>::infinity())
+    , cycle_length_(1.0 / frequency)
+    , cycle_end_(start + 1.0 / frequency)
+    , current_(frequency)
   {
     options_.validate();
   }
 
   bool SteadyStateDetector::add(const double t, const double x, const double y)
   {
-    if (t >= window_end_)
+    if (t >= cycle_end_)
     {
-      // The window [end - length, end) is complete: compare its amplitude with the last one.
-      const HarmonicEstimate e = fit_.estimate();
-      if (n_windows_ > 0)
-      {
-        // The amplitude still moving by d per window, with d shrinking by q = d / d_previous,
-        // has |d| q / (1 - q) left to go (Aitken): a start transient decaying by exp(-zeta w T)
-        // per window of length T gives q near 1 at resonance, where |d| alone says "steady"
-        // far too early (measured: a 20-cycle window at 38 Hz stopped 2.7e-3 short). A
-        // beat (q < 0) is bounded by |d|; a growing change (q >= 1) is not converging at all.
-        const double d     = e.amplitude - last_.amplitude;
-        const double scale = std::max(e.amplitude, std::numeric_limits<double>::min());
-        double       left  = 0.0;
-        // Below 1e-6 relative a change is rounding and fit noise, whose ratio q means nothing
-        // (a physical transient with zeta = 2e-3 decays by q <= 0.9 per window of >= 20 cycles).
-        if (std::abs(d) < 1e-6 * scale)
-          left = 0.0;
-        else if (n_windows_ > 1 && last_difference_ != 0.0)
-        {
-          const double q = d / last_difference_;
-          left           = q >= 1.0 ? std::numeric_limits<double>::infinity() : (q > 0.0 ? std::abs(d) * q / (1.0 - q) : 0.0);
-        }
-        else
-          left = std::numeric_limits<double>::infinity(); // two changes are needed for q
-        last_difference_ = d;
-        last_change_     = (std::abs(d) + left) / scale;
-        converged_       = last_change_ < options_.tolerance && window_end_ - start_ >= options_.min_time;
-      }
-      last_     = e;
-      last_rms_ = std::sqrt(sum_y2_ / static_cast<double>(n_y_));
-      ++n_windows_;
-      fit_.clear();
+      const HarmonicEstimate e = current_.estimate();
+      cycles_.push_back({current_, e.amplitude, sum_y2_, n_y_});
+      current_.clear();
       sum_y2_ = 0.0;
       n_y_    = 0;
-      // A step longer than a window (very coarse dt) skips window ends instead of closing
-      // windows with a single sample.
-      while (window_end_ <= t)
-        window_end_ += window_length_;
+      // A step longer than a cycle (very coarse dt) skips cycle ends instead of closing
+      // cycles with a single sample.
+      while (cycle_end_ <= t)
+        cycle_end_ += cycle_length_;
+      last_      = evaluate();
+      checked_   = true;
+      converged_ = t - start_ >= options_.min_time && last_.n_batches >= options_.min_batches && last_.no_trend &&
+                   last_.amplitude_stderr <= options_.tolerance * last_.amplitude;
     }
-    fit_.add(t, x);
+    current_.add(t, x);
     sum_y2_ += y * y;
     ++n_y_;
     return converged_ || t - start_ >= options_.max_time;
   }
 
-  HarmonicEstimate SteadyStateDetector::estimate() const
+  SteadyEstimate SteadyStateDetector::estimate() const
   {
-    return n_windows_ > 0 ? last_ : fit_.estimate();
+    if (checked_)
+      return last_;
+    SteadyEstimate e;
+    e.fit       = current_.estimate();
+    e.amplitude = e.fit.amplitude;
+    e.rms       = n_y_ > 0 ? std::sqrt(sum_y2_ / static_cast<double>(n_y_)) : 0.0;
+    e.amplitude_stderr = std::numeric_limits<double>::infinity();
+    return e;
   }
 
-  double SteadyStateDetector::rms() const
+  SteadyEstimate SteadyStateDetector::evaluate() const
   {
-    if (n_windows_ > 0)
-      return last_rms_;
-    return n_y_ > 0 ? std::sqrt(sum_y2_ / static_cast<double>(n_y_)) : 0.0;
+    const std::size_t n      = cycles_.size();
+    const std::size_t usable = n - n / 4; // the first quarter is the warm-up
+    SteadyEstimate    r;
+
+    // Batches: start at batch_cycles, double while correlated and enough batches remain.
+    std::size_t         b = options_.batch_cycles;
+    std::vector<double> means;
+    double              mean = 0.0, spread = 0.0;
+    for (;;)
+    {
+      const std::size_t nb = usable / b;
+      means.assign(nb, 0.0);
+      const std::size_t first = n - nb * b;
+      for (std::size_t j = 0; j < nb; ++j)
+      {
+        for (std::size_t k = 0; k < b; ++k)
+          means[j] += cycles_[first + j * b + k].amplitude;
+        means[j] /= static_cast<double>(b);
+      }
+      mean = 0.0;
+      for (const double m : means)
+        mean += m;
+      mean = nb > 0 ? mean / static_cast<double>(nb) : 0.0;
+      double s2 = 0.0, c1 = 0.0;
+      for (std::size_t j = 0; j < nb; ++j)
+      {
+        s2 += (means[j] - mean) * (means[j] - mean);
+        if (j + 1 < nb)
+          c1 += (means[j] - mean) * (means[j + 1] - mean);
+      }
+      spread         = nb > 1 ? std::sqrt(s2 / static_cast<double>(nb - 1)) : 0.0;
+      r.lag1         = s2 > 0.0 ? c1 / s2 : 0.0;
+      r.n_batches    = static_cast<unsigned int>(nb);
+      r.batch_cycles = static_cast<unsigned int>(b);
+      r.first_cycle  = static_cast<unsigned int>(first);
+      r.n_cycles     = static_cast<unsigned int>(nb * b);
+      r.uncorrelated = nb >= 2 && r.lag1 <= 2.0 / std::sqrt(static_cast<double>(nb));
+      if (r.uncorrelated || usable / (2 * b) < options_.min_batches)
+        break;
+      b *= 2;
+    }
+    const double nb = static_cast<double>(r.n_batches);
+    r.amplitude     = mean;
+    if (r.n_batches < 2)
+      r.amplitude_stderr = std::numeric_limits<double>::infinity();
+    else
+      // Uncorrelated within the test's power, the lag-1 correlation left still widens the error:
+      // for an AR(1) sequence of batch means var(mean) = s^2/n (1 + r)/(1 - r).
+      r.amplitude_stderr = r.uncorrelated ? spread / std::sqrt(nb) * std::sqrt((1.0 + std::max(0.0, r.lag1)) /
+                                                                              (1.0 - std::max(0.0, r.lag1)))
+                                          : spread;
+
+    // Trend: first against second half of the batches.
+    if (r.n_batches >= 4)
+    {
+      const std::size_t h  = r.n_batches / 2;
+      double            m1 = 0.0, m2 = 0.0;
+      for (std::size_t j = 0; j < h; ++j)
+        m1 += means[j];
+      for (std::size_t j = h; j < r.n_batches; ++j)
+        m2 += means[j];
+      m1 /= static_cast<double>(h);
+      m2 /= static_cast<double>(r.n_batches - h);
+      r.trend               = m2 - m1;
+      const double sigma_d  = spread * std::sqrt(1.0 / static_cast<double>(h) + 1.0 / static_cast<double>(r.n_batches - h));
+      r.no_trend            = std::abs(r.trend) <= std::max(2.0 * sigma_d, 0.2 * options_.tolerance * std::abs(mean));
+    }
+
+    // The fit and the RMS over the same cycles.
+    HarmonicFit   fit(frequency_);
+    double        sum_y2 = 0.0;
+    unsigned long n_y    = 0;
+    for (std::size_t k = r.first_cycle; k < n; ++k)
+    {
+      fit.merge(cycles_[k].fit);
+      sum_y2 += cycles_[k].sum_y2;
+      n_y += cycles_[k].n_y;
+    }
+    if (r.n_cycles > 0)
+    {
+      r.fit = fit.estimate();
+      r.rms = std::sqrt(sum_y2 / static_cast<double>(n_y));
+    }
+    else
+    {
+      // Too few cycles for one batch: the cycles so far.
+      HarmonicFit all(frequency_);
+      for (const Cycle& c : cycles_)
+      {
+        all.merge(c.fit);
+        sum_y2 += c.sum_y2;
+        n_y += c.n_y;
+      }
+      r.fit       = all.estimate();
+      r.amplitude = r.fit.amplitude;
+      r.rms       = std::sqrt(sum_y2 / static_cast<double>(n_y));
+    }
+    return r;
   }
 } // namespace pdamp::fem

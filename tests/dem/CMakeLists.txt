@@ -7,6 +7,7 @@ pdamp_add_test(test_dem
           ledger_test.cc
           history_test.cc
           particle_view_test.cc
+          carry_test.cc
           neighbour_test.cc
           fill_test.cc
           cavity_motion_test.cc

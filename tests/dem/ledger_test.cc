@@ -107,3 +107,46 @@ TEST(DemLedger, DissipativeLedgerClosesOverShakenRunHertzMindlin)
 {
   check_shaken_ledger("hertz-mindlin");
 }
+
+// The relaxing branch's spring holds energy too (olson_normal.h, stored_energy): with
+// tau1 -> infinity (1e3 s, 1e9 x the contact time) the law is elastic with E0 + E1, so at peak
+// compression of a wall impact the ledger must show no dissipation: below 1e-4 of the impact
+// energy (the `exact` increment makes both branches Hertz at every step; what is left is the
+// relaxation over the contact, 3e-6 / 1e3 s, and the ledger's O(dt^2) stagger mid-contact,
+// small at dt = 10 ns). Before, only the E0 branch was
+// counted as stored: E1 / (E0 + E1) = 15 % of the impact energy showed as dissipated at peak.
+// With the paper's tau1 the stored part is positive and below the elastic value.
+TEST(DemLedger, RelaxingBranchEnergyIsStoredNotDissipated)
+{
+  for (const double tau1 : {1e3, MaterialParameters{}.tau1})
+  {
+    MaterialParameters m;
+    m.tau1            = tau1;
+    m.friction        = 0.0;
+    m.olson_increment = OlsonIncrement::exact;
+    StepperSetup s;
+    s.material              = m;
+    s.options.gravity_world = Eigen::Vector3d::Zero();
+    s.dt                    = 1e-8; // ~300 steps per contact: the ledger's O(dt^2) stagger mid-contact is small
+    const double R = 0.795e-3, v = 0.3;
+    Particles    p;
+    p.add(Eigen::Vector3d(0.0, 0.0, -0.5 * s.inside_size.z() + R + 1e-7), Eigen::Vector3d(0.0, 0.0, -v), R, m.density);
+    GranularStepper<OlsonLaw> st(p, s);
+    const double kinetic0 = st.ledger().kinetic_translational;
+    // Step to peak compression: the velocity turns.
+    while (st.particles().velocity_world[0].z() < 0.0)
+      st.step(pdamp::CavityMotion{});
+    const EnergyLedger L = st.ledger();
+    ASSERT_GT(L.stored_normal, 0.5 * kinetic0);
+    if (tau1 > 1.0)
+      EXPECT_LT(std::abs(L.dissipated_normal), 1e-4 * kinetic0) << L.dissipated_normal / kinetic0;
+    else
+    {
+      EXPECT_GT(L.dissipated_normal, 0.0);
+      EXPECT_LT(L.dissipated_normal, 0.15 * kinetic0);
+    }
+    // The residual mid-contact is the scheme's O(dt^2) stagger: measured 1.3e-5 at 10 ns,
+    // 3e-2 at 0.5 us (2500 x for 50 x the step).
+    EXPECT_LT(std::abs(L.residual()), 1e-4 * kinetic0);
+  }
+}

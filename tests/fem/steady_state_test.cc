@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <complex>
 #include <stdexcept>
 #include <string>
@@ -81,31 +83,138 @@ TEST(FemSteadyState, CalibratedDriveLevels)
   EXPECT_NEAR(f0 * peak / 0.2e-3, 1.0, 1e-4);
 }
 
-// The detector's stop rules: no convergence before min_time, a stop at max_time.
+// The detector's stop rules: no convergence before min_time, a stop at max_time. A pure sine
+// has equal cycle amplitudes: the first check after min_time (with 10 batches of 2 cycles in
+// the last 3/4 of the cycles, i.e. after 27 cycles = 0.675 s at 40 Hz) stops it with a standard
+// error of rounding size, amplitude to 1e-9.
 TEST(FemSteadyState, DetectorHonoursMinAndMaxTime)
 {
   SteadyOptions o;
-  o.window_cycles = 2;
-  o.tolerance     = 1e-3;
-  o.min_time      = 0.5;
-  o.max_time      = 1.0;
+  o.batch_cycles = 2;
+  o.tolerance    = 1e-3;
+  o.min_time     = 0.8;
+  o.max_time     = 2.0;
   SteadyStateDetector d(40.0, o);
   double              t = 0.0;
   bool                stop = false;
   while (!stop)
   {
     stop = d.add(t, std::sin(2.0 * pi * 40.0 * t));
-    if (t < 0.5)
+    if (t < 0.8)
     {
       EXPECT_FALSE(d.converged()) << t;
     }
     t += 1e-4;
   }
   EXPECT_TRUE(d.converged());
-  EXPECT_GE(t, 0.5);
-  EXPECT_LT(t, 0.56);
+  EXPECT_GE(t, 0.8);
+  EXPECT_LT(t, 0.83);
   EXPECT_NEAR(d.estimate().amplitude, 1.0, 1e-9);
+  EXPECT_LT(d.estimate().amplitude_stderr, 1e-9);
+  EXPECT_GE(d.estimate().n_batches, 10u);
   SteadyOptions bad = o;
   bad.max_time      = 0.1;
   EXPECT_THROW(SteadyStateDetector(40.0, bad), std::invalid_argument);
+
+  SteadyOptions short_run = o; // max_time before min_batches: stops unconverged
+  short_run.min_time      = 0.0;
+  short_run.max_time      = 0.3;
+  SteadyStateDetector e(40.0, short_run);
+  for (t = 0.0; !e.add(t, std::sin(2.0 * pi * 40.0 * t)); t += 1e-4)
+    ;
+  EXPECT_FALSE(e.converged());
+  EXPECT_NEAR(t, 0.3, 2e-4);
+}
+
+namespace
+{
+  // Drive response plus a start transient at the beam's f1 decaying with 1/(zeta omega_1) =
+  // 2.1 s: the beat that made the old window rule stop at +26 % (the 1-sphere curve at 37.7 Hz).
+  double beating(const double t, const double f, const double amplitude, const double transient)
+  {
+    const double f1 = 38.06, tau = 1.0 / (2e-3 * 2.0 * pi * f1);
+    return amplitude * std::sin(2.0 * pi * f * t + 0.3) + transient * std::exp(-t / tau) * std::sin(2.0 * pi * f1 * t);
+  }
+} // namespace
+
+// A transient that beats with the drive cannot stop the detector on a crest of the beat: at the
+// damped cases' settings (2 % tolerance, 2 s minimum, 10-cycle batches) and transients of
+// 0.5 to 2 times the steady amplitude, at 36.0, 37.3 and 37.7 Hz (beat periods 0.5 to 2.8 s),
+// the reported amplitude is within its stated error, max(2 standard errors, the tolerance), of
+// the steady amplitude, and no converged result is more than 2 % off (measured: all converge,
+// after 3.7-14.6 s, within 1.5 %).
+TEST(FemSteadyState, TransientBeatIsNotMistakenForSteadyState)
+{
+  SteadyOptions o;
+  o.batch_cycles = 10;
+  o.tolerance    = 0.02;
+  o.min_time     = 2.0;
+  o.max_time     = 30.0;
+  for (const double f : {36.0, 37.3, 37.7})
+    for (const double transient : {0.5, 1.0, 2.0})
+    {
+      SteadyStateDetector d(f, o);
+      double              t = 0.0;
+      while (!d.add(t, beating(t, f, 1.0, transient)))
+        t += 2e-5;
+      const SteadyEstimate e = d.estimate();
+      EXPECT_LE(std::abs(e.amplitude - 1.0), std::max(2.0 * e.amplitude_stderr, o.tolerance))
+        << f << " Hz, transient " << transient << ": " << e.amplitude << " +- " << e.amplitude_stderr << " after "
+        << t << " s";
+      if (d.converged())
+      {
+        EXPECT_LE(std::abs(e.amplitude - 1.0), o.tolerance) << f << " Hz, transient " << transient;
+      }
+    }
+}
+
+// A stationary random amplitude (AR(1) cycle to cycle with correlation 0.8, i.e. ~9 cycles of
+// memory, like a bouncing fill's): over 200 independent runs the true mean lies within 2
+// reported standard errors in at least 88 % of them (95 % for an exact estimate, +-3 % for 200
+// runs; batch means from ~16 batches, whose own spread is uncertain by ~18 %, give a little
+// less: measured 184 of 200), and the error is neither grossly under- nor over-stated: the
+// mean absolute error over the mean reported standard error is between 0.6 and 1.0
+// (sqrt(2/pi) = 0.80 for an exact one; measured 0.88, and 1.10 before the AR(1) widening).
+TEST(FemSteadyState, BatchMeansGiveAnHonestStandardError)
+{
+  SteadyOptions o;
+  o.batch_cycles = 10;
+  o.tolerance    = 1e-3; // never met: each run goes to max_time
+  o.min_time     = 0.0;
+  o.max_time     = 8.0;
+  const double f = 37.5, rho = 0.8, noise = 0.05;
+  std::uint64_t state = 12345;
+  const auto uniform = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  const auto gaussian = [&] { return std::sqrt(-2.0 * std::log(1.0 - uniform())) * std::cos(2.0 * pi * uniform()); };
+  int    covered = 0;
+  double abs_error = 0.0, reported = 0.0;
+  const int runs = 200;
+  for (int run = 0; run < runs; ++run)
+  {
+    SteadyStateDetector d(f, o);
+    double              a = 0.0; // the AR(1) deviation of this cycle's amplitude
+    long                cycle = -1;
+    for (long k = 0;; ++k)
+    {
+      const double t = static_cast<double>(k) * 1e-4;
+      const long   c = static_cast<long>(std::floor(t * f));
+      if (c != cycle)
+      {
+        a     = rho * a + std::sqrt(1.0 - rho * rho) * noise * gaussian();
+        cycle = c;
+      }
+      if (d.add(t, (1.0 + a) * std::sin(2.0 * pi * f * t)))
+        break;
+    }
+    const SteadyEstimate e = d.estimate();
+    covered += std::abs(e.amplitude - 1.0) <= 2.0 * e.amplitude_stderr;
+    abs_error += std::abs(e.amplitude - 1.0);
+    reported += e.amplitude_stderr;
+  }
+  EXPECT_GE(covered, static_cast<int>(0.88 * runs)) << covered << " of " << runs;
+  EXPECT_GE(abs_error / reported, 0.6);
+  EXPECT_LE(abs_error / reported, 1.0);
 }

@@ -1,0 +1,43 @@
+#include "coupling/fill_settling.h"
+
+#include "core/invalid_parameter.h"
+#include "dem/settle.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pdamp::coupling
+{
+  SettleReport settle_fill(const fem::Structure& structure, dem::DemStepper& fill, const FillSettling& rules)
+  {
+    if (!(rules.min_time >= 0.0) || !std::isfinite(rules.min_time))
+      reject_parameter("time/settle", rules.min_time, "must be finite and not negative");
+    if (!(rules.max_time >= rules.min_time) || !std::isfinite(rules.max_time))
+      reject_parameter("time/settle_max", rules.max_time, "must be finite and not below time/settle");
+    if (!(rules.kinetic_fraction > 0.0) || !std::isfinite(rules.kinetic_fraction))
+      reject_parameter("time/settle_kinetic", rules.kinetic_fraction, "must be positive and finite");
+
+    const dem::ParticleView v = fill.view();
+    double                  mass = 0.0, diameter = 0.0;
+    for (std::uint32_t i = 0; i < v.size(); ++i)
+    {
+      mass += v.mass(i);
+      diameter = std::max(diameter, 2.0 * v.radius[i]);
+    }
+    constexpr double gravity = 9.81; // [m/s^2], the stepper's default (dem/stepper.h)
+
+    SettleReport report;
+    report.kinetic_limit_j = rules.kinetic_fraction * mass * gravity * diameter;
+    dem::SettleOptions options;
+    options.duration            = rules.max_time;
+    options.min_duration        = rules.min_time;
+    options.kinetic_tolerance_j = report.kinetic_limit_j;
+    options.motion              = structure.attachment_motion();
+    const dem::SettleResult s   = dem::settle(fill, options);
+    report.time_s               = s.time_s;
+    report.kinetic_energy_j     = s.kinetic_j;
+    report.at_rest              = s.kinetic_j < report.kinetic_limit_j;
+    report.steps                = s.steps;
+    return report;
+  }
+} // namespace pdamp::coupling
