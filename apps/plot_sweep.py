@@ -5,7 +5,9 @@ Olson (2003), Figs. 4-7: one marker style per curve, amplitude in mm, frequency 
     apps/plot_sweep.py SWEEP.h5[=LABEL] [SWEEP.h5[=LABEL] ...] -o fig.png [--title T] [--accel]
 
 A `both` sweep is drawn as two curves, increasing (filled markers) and decreasing (open).
-Points that did not reach steady state are drawn with a grey edge. Used by
+Each point carries its standard error as an error bar of +-2 standard errors (batch means of
+the cycle amplitudes, README "Frequency points"); points that did not reach steady state are
+drawn with a grey ring. Used by
 scripts/validate_olson2003.py and scripts/compare_models.py.
 """
 import argparse
@@ -32,15 +34,18 @@ def read_sweep(path):
 
 
 def curves(data, accel=False):
-    """(label suffix, frequency, amplitude, converged) per direction, frequency ascending."""
+    """(label suffix, frequency, amplitude, converged, direction, standard error) per direction,
+    frequency ascending (the standard error is zero for files written before it existed)."""
     amp = data["tip_amplitude_accel"] if accel else data["tip_amplitude"]
+    se = data.get("tip_amplitude_stderr", np.zeros_like(amp))
     out = []
     for d, suffix in ((0, ""), (1, " (increasing)"), (-1, " (decreasing)")):
         sel = data["direction"] == d
         if not np.any(sel):
             continue
         order = np.argsort(data["frequency"][sel])
-        out.append((suffix, data["frequency"][sel][order], amp[sel][order], data["converged"][sel][order], d))
+        out.append((suffix, data["frequency"][sel][order], amp[sel][order], data["converged"][sel][order], d,
+                    se[sel][order]))
     return out
 
 
@@ -58,20 +63,35 @@ def peak(frequency, amplitude):
     return frequency[k], amplitude[k]
 
 
+def peak_with_error(frequency, amplitude, stderr):
+    """peak() and the standard error of its amplitude, propagated linearly from the points'
+    (independent runs: fresh points share only the settled start bed)."""
+    f0, a0 = peak(frequency, amplitude)
+    var = 0.0
+    for i in range(len(amplitude)):
+        if stderr[i] > 0:
+            h = 1e-6 * max(abs(amplitude[i]), 1e-30)
+            bumped = np.array(amplitude, dtype=float)
+            bumped[i] += h
+            var += ((peak(frequency, bumped)[1] - a0) / h * stderr[i]) ** 2
+    return f0, a0, float(np.sqrt(var))
+
+
 def plot(entries, output, title=None, accel=False):
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for i, (path, label) in enumerate(entries):
         data = read_sweep(path)
-        for suffix, f, a, conv, d in curves(data, accel):
+        for suffix, f, a, conv, d, se in curves(data, accel):
             marker = MARKERS[i % len(MARKERS)]
-            line = ax.plot(f, 1e3 * a, marker=marker, linestyle="-", linewidth=0.8,
-                           markerfacecolor="none" if d < 0 else None, label=label + suffix)[0]
+            line = ax.errorbar(f, 1e3 * a, yerr=None if accel else 2e3 * se, marker=marker, linestyle="-",
+                               linewidth=0.8, elinewidth=0.8, capsize=2,
+                               markerfacecolor="none" if d < 0 else None, label=label + suffix)[0]
             if not np.all(conv):
                 ax.plot(f[conv == 0], 1e3 * a[conv == 0], linestyle="none", marker=marker,
                         markeredgecolor="grey", markerfacecolor="none", markersize=11)
             line.set_markersize(5)
     ax.set_xlabel("frequency [Hz]")
-    ax.set_ylabel(("tip amplitude from acceleration" if accel else "tip displacement amplitude") + " [mm]")
+    ax.set_ylabel(("tip amplitude from acceleration" if accel else "tip displacement amplitude (+-2 s.e.)") + " [mm]")
     ax.grid(True, linewidth=0.3)
     ax.legend(fontsize=8)
     if title:

@@ -36,8 +36,9 @@ namespace pdamp::coupling
     /// how a fresh point starts: `steady` (linear steady state, fill as rigid added mass) or `rest`
     PointStart start = PointStart::steady;
     /// least simulated drive time of a frequency point [s]. 10 s is five decay times
-    /// 1/(zeta omega_1) of the empty beam's start transient (e^-5 < 1 %); earlier, its beat with
-    /// the drive can make two windows agree by chance (measured: 2.9 % error at 6.8 s).
+    /// 1/(zeta omega_1) of the empty beam's start transient from rest (e^-5 < 1 %); from the
+    /// steady start (the default) a structure-only point has no transient and stops at the first
+    /// check after it, and 10 s cost ~0.05 s of wall time.
     double min    = 10.0;
     double max    = 15.0;   ///< most simulated drive time of a frequency point [s] (paper: 15 s)
     /// DEM steps per structure step (multi-rate, the wall force averaged over them); 0:

@@ -32,7 +32,7 @@ def compare(args, case, models, settings, tag, title):
         commands.append(cmd)
         entries.append((output, model))
         data = plot_sweep.read_sweep(output)
-        for suffix, f, a, conv, _ in plot_sweep.curves(data):
+        for suffix, f, a, conv, _, _ in plot_sweep.curves(data):
             fp, ap = plot_sweep.peak(f, a)
             rows.append((model + suffix, fp, ap, len(f), int(conv.sum()), wall))
         print(f"{model:12s} {wall:8.1f} s", flush=True)

@@ -44,7 +44,7 @@ FIGURES = {"fig4": ("200mV", ["undamped", "added_mass", "one_sphere"]),
 # near the added-mass resonance 37.5 Hz, half-power width 0.15 Hz): grids are fine there.
 PROFILES = {"full": {},
             "reduced": {"one_sphere": ("34:36:1, 36.5:37.3:0.2, 37.4:37.8:0.05, 38:38.6:0.2, 39:42:1", 3.0, 12.0),
-                        "spheres64": ("36, 37:38:0.2, 39", 3.0, 8.0),
+                        "spheres64": ("36, 37:38:0.2, 39", 3.0, 10.0),
                         "spheres512": ("36, 37:38:0.2, 39", 2.0, 6.0)},
             "quick": {"one_sphere": ("35, 36.5, 37:38:0.25, 39, 40", 2.0, 6.0),
                       "spheres64": ("36.5, 37.25, 37.5, 37.75, 38.5", 2.0, 4.0),
@@ -57,14 +57,22 @@ PROFILES = {"full": {},
 BAND = (37.0, 38.0)
 
 
-def band_mean(f, a):
+def band_mean(f, a, se=None):
+    """The band mean and its standard error: the trapezoid over linearly interpolated points is
+    linear in the amplitudes, mean = sum w_i a_i, so its variance is sum w_i^2 se_i^2
+    (independent points)."""
     import numpy as np
     lo, hi = BAND
     if f[0] > lo or f[-1] < hi:
-        return float("nan")
+        return float("nan"), float("nan")
     x = np.concatenate(([lo], f[(f > lo) & (f < hi)], [hi]))
-    y = np.interp(x, f, a)
-    return float(np.trapz(y, x) / (hi - lo))
+    weights = np.zeros(len(a))
+    for i in range(len(a)):
+        unit = np.zeros(len(a))
+        unit[i] = 1.0
+        weights[i] = np.trapz(np.interp(x, f, unit), x) / (hi - lo)
+    se = np.zeros(len(a)) if se is None else np.asarray(se)
+    return float(weights @ a), float(np.sqrt(weights ** 2 @ se ** 2))
 
 
 def main(argv):
@@ -120,10 +128,11 @@ def main(argv):
                 commands.append(cmd)
                 print(f"{model:9s} {name:18s} {wall:8.1f} s", flush=True)
                 data = plot_sweep.read_sweep(output)
-                for suffix, f, a, conv, _ in plot_sweep.curves(data):
-                    fp, ap = plot_sweep.peak(f, a)
+                for suffix, f, a, conv, _, se in plot_sweep.curves(data):
+                    fp, ap, ape = plot_sweep.peak_with_error(f, a, se)
+                    band, band_se = band_mean(f, a, se)
                     rows.append(dict(model=model, level=level, case=case, curve=LABELS[case] + suffix, f=fp, a=ap,
-                                     band=band_mean(f, a),
+                                     a_se=ape, band=band, band_se=band_se,
                                      n=len(f), conv=int(conv.sum()), sim=float(data["simulated_time"].mean()),
                                      wall=float(data["wall_time"].sum())))
         for fig, (level, members) in FIGURES.items():
@@ -134,16 +143,16 @@ def main(argv):
                                 f"Olson (2003) {fig.replace('fig', 'Fig. ')} ({level}), pdamp {model}")
 
     with open(os.path.join(args.out, "table.md"), "w") as t:
-        t.write(f"| model | level | curve | resonance [Hz] | peak [mm] | peak attenuation vs undamped | mean "
-                f"{BAND[0]:g}-{BAND[1]:g} Hz [mm] | band-mean attenuation vs added mass | points (steady) "
+        t.write(f"| model | level | curve | resonance [Hz] | peak [mm] +- s.e. | peak attenuation vs undamped | mean "
+                f"{BAND[0]:g}-{BAND[1]:g} Hz [mm] +- s.e. | band-mean attenuation vs added mass | points (steady) "
                 "| simulated s/point | wall s (sum of points) |\n|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             ref = [u for u in rows if u["model"] == r["model"] and u["level"] == r["level"] and u["case"] == "undamped"]
             att = f"{ref[0]['a'] / r['a']:.2f} x ({20 * math.log10(ref[0]['a'] / r['a']):.1f} dB)" if ref else "-"
             mass = [u for u in rows if u["model"] == r["model"] and u["level"] == r["level"] and u["case"] == "added_mass"]
             batt = f"{mass[0]['band'] / r['band']:.2f} x" if mass and r["band"] == r["band"] else "-"
-            t.write(f"| {r['model']} | {r['level']} | {r['curve']} | {r['f']:.2f} | {1e3 * r['a']:.4f} | {att} | "
-                    f"{1e3 * r['band']:.4f} | {batt} | "
+            t.write(f"| {r['model']} | {r['level']} | {r['curve']} | {r['f']:.2f} | {1e3 * r['a']:.4f} +- "
+                    f"{1e3 * r['a_se']:.4f} | {att} | {1e3 * r['band']:.4f} +- {1e3 * r['band_se']:.4f} | {batt} | "
                     f"{r['n']} ({r['conv']}) | {r['sim']:.2f} | {r['wall']:.0f} |\n")
         t.write(f"\nProfile `{args.profile}`, {args.ranks} rank(s). Total wall time {time.time() - total:.0f} s on "
                 f"{os.cpu_count()} cores.\n\nCommands:\n\n")

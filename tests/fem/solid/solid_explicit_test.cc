@@ -1,4 +1,5 @@
 // The full solid stepped explicitly: stable step, refusal above it, energy conservation.
+#include "core/constants.h"
 #include "fem/solid/solid_eigensolver.h"
 #include "fem/solid/solid_factory.h"
 #include "solid_test_support.h"
@@ -7,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -184,4 +186,39 @@ TEST(SolidExplicit, DriftKickIsStep)
   EXPECT_EQ((a.velocity() - b.velocity()).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(a.energies().wrench_work, b.energies().wrench_work);
   EXPECT_THROW(b.kick(), std::logic_error);
+}
+
+// The steady start of the full solid (Woodbury solve of the dynamic stiffness with the low-rank
+// modal damping, solid_explicit_structure.cc) against the receptance, which sums the damped
+// modes' corrections instead: the tip displacement at t = 0 is F Im H and its velocity
+// Omega F Re H, to 1e-4 of F |H| at 38 Hz (near f1) and 200 Hz: the receptance's formula takes
+// the computed modes as exact eigenvectors (they are to SLEPc's tolerance), an error the
+// resonance amplifies by its Q = 250 (measured 1.4e-5 at 38 Hz). Under a held wrench and no drive, the start from rest is the static
+// equilibrium: 200 steps leave the tip where it was to 1e-9 relative.
+TEST(SolidExplicit, SteadyStartIsTheReceptance)
+{
+  const SolidModel&        m     = test::scene_model(0);
+  const SolidExplicitSetup setup = m.explicit_setup(m.modes(SolidMass::lumped, 12));
+  for (const double f : {38.0, 200.0})
+  {
+    SolidExplicitStructure s(setup);
+    const double           F = 1e-3;
+    s.set_drive(HarmonicDrive{F, f});
+    s.start_from_equilibrium(true, 0.0);
+    const std::complex<double> H = s.tip_receptance(f);
+    const Eigen::VectorXd      v = s.velocity();
+    EXPECT_NEAR(s.tip_displacement(), F * H.imag(), 1e-4 * F * std::abs(H)) << f << " Hz";
+    EXPECT_NEAR(v[setup.body_index + 2], 2.0 * pdamp::pi * f * F * H.real(), 2.0 * pdamp::pi * f * 1e-4 * F * std::abs(H))
+      << f << " Hz";
+  }
+  SolidExplicitStructure s(setup);
+  pdamp::CavityWrench    w;
+  w.force_world.z() = -1e-2;
+  s.apply_wrench(w);
+  s.start_from_equilibrium(false, 0.0);
+  const double u0 = s.tip_displacement();
+  ASSERT_LT(u0, 0.0);
+  for (int i = 0; i < 200; ++i)
+    s.step(0.9 * s.stable_step());
+  EXPECT_NEAR(s.tip_displacement(), u0, 1e-9 * std::abs(u0));
 }
