@@ -86,6 +86,9 @@ def main(argv):
     parser.add_argument("--cases", default=",".join(CASES), help="comma-separated subset of the cases")
     parser.add_argument("--out", default=os.path.join(ROOT, "docs", "olson2003"))
     parser.add_argument("--pdamp", default=os.path.join(ROOT, "build", "apps", "pdamp"))
+    parser.add_argument("--before", default="",
+                        help="a directory of earlier sweeps (same layout): also write before_after.md, how far each "
+                             "curve's peak and band mean moved")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="extra pdamp setting for every sweep, after the profile's (e.g. time/max=4)")
     args = parser.parse_args(argv)
@@ -152,14 +155,39 @@ def main(argv):
             mass = [u for u in rows if u["model"] == r["model"] and u["level"] == r["level"] and u["case"] == "added_mass"]
             batt = f"{mass[0]['band'] / r['band']:.2f} x" if mass and r["band"] == r["band"] else "-"
             t.write(f"| {r['model']} | {r['level']} | {r['curve']} | {r['f']:.2f} | {1e3 * r['a']:.4f} +- "
-                    f"{1e3 * r['a_se']:.4f} | {att} | {1e3 * r['band']:.4f} +- {1e3 * r['band_se']:.4f} | {batt} | "
+                    f"{1e3 * r['a_se']:.2g} | {att} | {1e3 * r['band']:.4f} +- {1e3 * r['band_se']:.2g} | {batt} | "
                     f"{r['n']} ({r['conv']}) | {r['sim']:.2f} | {r['wall']:.0f} |\n")
         t.write(f"\nProfile `{args.profile}`, {args.ranks} rank(s). Total wall time {time.time() - total:.0f} s on "
                 f"{os.cpu_count()} cores.\n\nCommands:\n\n")
         for c in commands:
             t.write(f"    {c}\n")
     print(open(os.path.join(args.out, "table.md")).read())
+    if args.before:
+        write_before_after(args, rows)
     return 0
+
+
+def write_before_after(args, rows):
+    """before_after.md: each curve's peak and band mean against the same curve in --before."""
+    with open(os.path.join(args.out, "before_after.md"), "w") as t:
+        t.write(f"| model | level | curve | peak before [mm] | peak now [mm] +- s.e. | moved | band mean before [mm] "
+                f"| band mean now [mm] +- s.e. | moved |\n|---|---|---|---|---|---|---|---|---|\n")
+        for r in rows:
+            path = os.path.join(args.before, r["model"], f"{r['case']}_{r['level']}.h5")
+            if not os.path.isfile(path):
+                continue
+            data = plot_sweep.read_sweep(path)
+            for suffix, f, a, _, _, se in plot_sweep.curves(data):
+                if LABELS[r["case"]] + suffix != r["curve"]:
+                    continue
+                _, ap = plot_sweep.peak(f, a)
+                band, _ = band_mean(f, a, se)
+                moved_band = f"{100 * (r['band'] / band - 1):+.1f} %" if band == band and r["band"] == r["band"] else "-"
+                t.write(f"| {r['model']} | {r['level']} | {r['curve']} | {1e3 * ap:.4f} | {1e3 * r['a']:.4f} +- "
+                        f"{1e3 * r['a_se']:.2g} | {100 * (r['a'] / ap - 1):+.1f} % | {1e3 * band:.4f} | "
+                        f"{1e3 * r['band']:.4f} +- {1e3 * r['band_se']:.2g} | {moved_band} |\n")
+        t.write(f"\nBefore: {args.before}\n")
+    print(open(os.path.join(args.out, "before_after.md")).read())
 
 
 if __name__ == "__main__":

@@ -8,7 +8,10 @@
 
 #include <chrono>
 #include <csignal>
+#include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 using namespace pdamp::testing;
 
@@ -75,6 +78,17 @@ TEST(SweepCommand, BothDirectionsContinueAndAreWritten)
   EXPECT_EQ(sweep.open_dataset("tip_amplitude").get_attribute<std::string>("units"), "m");
   EXPECT_EQ(sweep.open_dataset("direction").read<std::vector<int>>(), (std::vector<int>{1, 1, 1, -1, -1, -1}));
   EXPECT_EQ(sweep.open_dataset("tip_amplitude").read<std::vector<double>>(), amp);
+  // The point runner's statistics and the settled start, each with its unit.
+  for (const auto& [name, unit] : std::vector<std::pair<std::string, std::string>>{
+         {"tip_amplitude_stderr", "m"}, {"n_batches", "1"}, {"averaged_time", "s"}, {"settle_time", "s"},
+         {"settle_kinetic_energy", "J"}})
+    EXPECT_EQ(sweep.open_dataset(name).get_attribute<std::string>("units"), unit) << name;
+  // One settling per case: every point reports the same settled bed.
+  const auto settle = json_array(r.out, "settle_time_s");
+  ASSERT_EQ(settle.size(), 6u);
+  for (const double t : settle)
+    EXPECT_EQ(t, settle[0]);
+  EXPECT_GE(settle[0], 0.02);
 }
 
 // A sweep killed part-way leaves a complete results file with the points it finished (the file
