@@ -148,5 +148,8 @@ INSTANTIATE_TEST_SUITE_P(
     BadInput{"bad_sweep_list", nullptr, "--set sweep/frequencies=30:20:1", "sweep/frequencies = 30:20:1"},
     BadInput{"unknown_option", nullptr, "--bogus", "--bogus"},
     BadInput{"bad_seed", nullptr, "--seed minus", "minus"},
+    BadInput{"continued_start", nullptr, "--set time/start=continued", "time/start = continued"},
+    BadInput{"settle_max_below_settle", nullptr, "--set time/settle=0.5 --set time/settle_max=0.1",
+             "time/settle_max = 0.1"},
     BadInput{"unwritable_output", nullptr, "-o DIR/no/such/dir.h5", "-o"}),
   [](const ::testing::TestParamInfo<BadInput>& param_info) { return std::string(param_info.param.name); });
