@@ -74,15 +74,9 @@ namespace pdamp
                     << settling_.kinetic_limit_j << " J (time/settle_kinetic x m g d)\n";
         settled_ = dem_->clone();
       }
-      else if (setup.start != coupling::PointStart::continued && used_)
-      {
-        fem::StructureInputs c = structure_inputs(p_);
-        if (p_.particles.rigid)
-          c.added_mass = fill_mass(p_);
-        structure_ = make_case_structure(p_, c);
-        if (settled_ != nullptr)
-          dem_ = settled_->clone();
-      }
+      else if (setup.start != coupling::PointStart::continued && used_ && settled_ != nullptr)
+        dem_ = settled_->clone(); // the structure needs no rebuild: a fresh start resets its whole state
+
       used_                   = true;
       coupling::PointResult r = coupling::run_frequency_point(*structure_, dem_.get(), setup);
       r.settle_time_s           = settling_.time_s;

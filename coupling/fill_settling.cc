@@ -17,13 +17,9 @@ namespace pdamp::coupling
     if (!(rules.kinetic_fraction > 0.0) || !std::isfinite(rules.kinetic_fraction))
       reject_parameter("time/settle_kinetic", rules.kinetic_fraction, "must be positive and finite");
 
-    const dem::ParticleView v = fill.view();
-    double                  mass = 0.0, diameter = 0.0;
-    for (std::uint32_t i = 0; i < v.size(); ++i)
-    {
-      mass += v.mass(i);
-      diameter = std::max(diameter, 2.0 * v.radius[i]);
-    }
+    const dem::ParticleView v        = fill.view();
+    const double            mass     = v.total_mass();
+    const double            diameter = v.size() > 0 ? 2.0 * *std::max_element(v.radius.begin(), v.radius.end()) : 0.0;
     constexpr double gravity = 9.81; // [m/s^2], the stepper's default (dem/stepper.h)
 
     SettleReport report;

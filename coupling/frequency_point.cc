@@ -24,17 +24,6 @@ namespace pdamp::coupling
       return d;
     }
 
-    double fill_mass(const dem::DemStepper* particles)
-    {
-      if (particles == nullptr)
-        return 0.0;
-      const dem::ParticleView v = particles->view();
-      double                  m = 0.0;
-      for (std::uint32_t i = 0; i < v.size(); ++i)
-        m += v.mass(i);
-      return m;
-    }
-
     double wrapped(const double phase)
     {
       return std::remainder(phase, two_pi); // (-pi, pi]
@@ -56,7 +45,7 @@ namespace pdamp::coupling
       // point the answer itself: no transient to wait for) or at rest; the fill is carried to
       // the cavity's new state.
       structure.apply_wrench(particles != nullptr ? particles->wrench() : CavityWrench{});
-      structure.start_from_equilibrium(setup.start == PointStart::steady, fill_mass(particles));
+      structure.start_from_equilibrium(setup.start == PointStart::steady, particles != nullptr ? particles->view().total_mass() : 0.0);
       if (particles != nullptr)
         particles->carry_with_cavity(structure.attachment_motion());
     }

@@ -33,6 +33,13 @@ namespace pdamp::dem
       motion_                  = motion;
     }
 
+    /** @brief Put the cavity in a state without a step between (no displacement this step). */
+    void place_at(const pdamp::CavityMotion& motion) noexcept
+    {
+      motion_                  = motion;
+      previous_position_world_ = motion.position_world;
+    }
+
     /** @brief Current state. */
     const pdamp::CavityMotion& motion() const noexcept { return motion_; }
 

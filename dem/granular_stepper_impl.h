@@ -134,8 +134,7 @@ namespace pdamp::dem
     }
     wrench_.force_world  = turn * wrench_.force_world;
     wrench_.moment_world = turn * wrench_.moment_world;
-    cavity_.move_to(to);
-    cavity_.move_to(to); // no step between: the previous pose is this one
+    cavity_.place_at(to);
     lists_.cavity_moved(to);
     rebuild(); // also marks the full-step velocity caches stale
     initial_mechanical_ += ledger().mechanical() - before;

@@ -29,7 +29,7 @@ namespace
   }
 
   // The paper's 6.35 mm steel sphere, the fill of every damper case [kg].
-  constexpr double fill_mass = 7800.0 * 4.0 / 3.0 * 3.14159265358979 * 0.003175 * 0.003175 * 0.003175;
+  constexpr double fill_mass = 7800.0 * 4.0 / 3.0 * pdamp::pi * 0.003175 * 0.003175 * 0.003175;
 
   // The weight of that fill on the cavity floor, with the moment of a fill resting off centre.
   pdamp::CavityWrench fill_weight()
