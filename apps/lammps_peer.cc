@@ -43,9 +43,11 @@ namespace pdamp
     {
       const long nrun = std::lround(s.duration / s.dt);
       // Skin 0.025 d of the fill's spheres: the peers' tuning found it best or within noise.
-      char vars[512];
-      std::snprintf(vars, sizeof vars, "-var data '%s' -var dt %.17g -var skin %.6g -var tsettle %.17g -var nrun %ld",
-                    s.data_file.c_str(), s.dt, 0.025 * s.diameter, s.settle, nrun);
+      char vars[640];
+      std::snprintf(vars, sizeof vars,
+                    "-var data '%s' -var dt %.17g -var skin %.6g -var tsettle %.17g -var nrun %ld -var A %.17g "
+                    "-var T %.17g",
+                    s.data_file.c_str(), s.dt, 0.025 * s.diameter, s.settle, nrun, s.amplitude, 1.0 / s.frequency);
       const std::string cmd = "cd '" + dir + "' && OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 "
                               "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 lmp -in '" + s.deck + "' " + vars + " -var diag " +
                               diag + " -var out power.txt -log log.txt -screen none >/dev/null 2>&1";

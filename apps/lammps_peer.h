@@ -17,6 +17,8 @@ namespace pdamp
     double dt       = 0.0; ///< time step [s]
     double settle   = 0.0; ///< settling time at rest [s]
     double duration = 0.0; ///< shaking time [s]
+    double amplitude = 7.765318840e-4; ///< wall motion A of z = A (1 - cos wt) [m]
+    double frequency = 40.0;           ///< its frequency [Hz]
   };
 
   /** @brief True when `lmp` is on the PATH. */

@@ -4,6 +4,8 @@
  * @brief A contact law as a value type composed of a normal and a tangential part
  * (docs/code-structure.md section 2), with the composed per-contact history.
  */
+#include "dem/contact_chunk.h"
+#include "dem/contact_kernels.h"
 #include "dem/contact_kinematics.h"
 #include "dem/parameters.h"
 
@@ -41,6 +43,26 @@ namespace pdamp::dem
     {
       const NormalForce n = normal_.force(k, h.normal);
       return {n.force, tangential_.force(k, n, h.tangential)};
+    }
+
+    /**
+     * @brief The law over lanes 0..n-1 of a chunk (its kinematics and state in, f_n and f_t out,
+     * state updated): the same arithmetic as force(), vectorised (dem/contact_kernels.h).
+     */
+    void force_chunk(ContactChunk& c, const std::size_t n) const noexcept { chunk_forces(normal_, tangential_, c, n); }
+
+    /** @brief A contact's history into lane k of a chunk. */
+    static void load_state(const History& h, ContactChunk& c, const std::size_t k) noexcept
+    {
+      Normal::load_state(h.normal, c, k);
+      Tangential::load_state(h.tangential, c, k);
+    }
+
+    /** @brief Lane k's updated state back into a contact's history. */
+    static void store_state(History& h, const ContactChunk& c, const std::size_t k) noexcept
+    {
+      Normal::store_state(h.normal, c, k);
+      Tangential::store_state(h.tangential, c, k);
     }
 
     /** @brief Elastic energy of the normal part [J]. */

@@ -51,6 +51,8 @@ namespace pdamp::dem
     std::vector<ContactTrace>  trace;   ///< ledger state
     std::vector<std::uint8_t>  touching; ///< 1: touching at the last force evaluation
     std::vector<double>        reach;    ///< contact distance: R_i + R_j, or R_i for a wall [m]
+    std::vector<double>        r_star;   ///< effective radius R_i R_j/(R_i + R_j), or R_i for a wall (eq. 4) [m]
+    std::vector<double>        m_star;   ///< effective mass 1/(1/m_i + 1/m_j), or m_i for a wall [kg]
 
     /** @brief Number of rows. */
     std::size_t size() const noexcept { return key.size(); }

@@ -38,6 +38,10 @@ namespace pdamp::dem
     double tangential  = 0.0; ///< taken by tangential forces
     double walls_input = 0.0; ///< done by the walls' motion (wall loop only)
 
+    // Vectors come as three doubles: the contact loops keep them in registers, and an
+    // Eigen::Vector3d assembled from scalars and read back as one 16-byte load stalls store
+    // forwarding there (the sums are Eigen's, (x + y) + z, so the bits are too).
+
     /**
      * @brief A contact that opened during the step: the last half of its trapezoid, the force of
      * the previous step over this step's displacement.
@@ -45,10 +49,12 @@ namespace pdamp::dem
      * @param[in] dx  relative contact-point displacement [m]
      * @param[in] dth spin displacement [m]
      */
-    void opened(const ContactTrace& tr, const Eigen::Vector3d& dx, const Eigen::Vector3d& dth) noexcept
+    void opened(const ContactTrace& tr, const double dx[3], const double dth[3]) noexcept
     {
-      const double s_old  = tr.force_prev.dot(dx) - triple(tr.normal_prev, tr.force_prev, dth);
-      const double wn_old = tr.f_n_prev * tr.normal_prev.dot(dx);
+      const double* fp     = tr.force_prev.data();
+      const double* np     = tr.normal_prev.data();
+      const double  s_old  = dot(fp, dx) - triple(np, fp, dth);
+      const double  wn_old = tr.f_n_prev * dot(np, dx);
       normal -= 0.5 * wn_old;
       tangential -= 0.5 * (s_old - wn_old);
     }
@@ -64,14 +70,16 @@ namespace pdamp::dem
      * @param[in] dx   relative contact-point displacement [m]
      * @param[in] dth  spin displacement [m]
      */
-    void closed(const Eigen::Vector3d& f, const Eigen::Vector3d& tq, double wn, bool was_touching,
-                const ContactTrace& tr, const Eigen::Vector3d& dx, const Eigen::Vector3d& dth) noexcept
+    void closed(const double f[3], const double tq[3], double wn, bool was_touching, const ContactTrace& tr,
+                const double dx[3], const double dth[3]) noexcept
     {
-      double s = f.dot(dx) - tq.dot(dth);
+      double s = dot(f, dx) - dot(tq, dth);
       if (was_touching)
       {
-        s += tr.force_prev.dot(dx) - triple(tr.normal_prev, tr.force_prev, dth);
-        wn += tr.f_n_prev * tr.normal_prev.dot(dx);
+        const double* fp = tr.force_prev.data();
+        const double* np = tr.normal_prev.data();
+        s += dot(fp, dx) - triple(np, fp, dth);
+        wn += tr.f_n_prev * dot(np, dx);
       }
       normal -= 0.5 * wn;
       tangential -= 0.5 * (s - wn);
@@ -83,9 +91,16 @@ namespace pdamp::dem
      * @param[in] f_sum previous plus current force on i (a missing one is zero) [N]
      * @param[in] dw    the wall's displacement at the contact point over the step [m]
      */
-    void wall_moved(const Eigen::Vector3d& f_sum, const Eigen::Vector3d& dw) noexcept
+    void wall_moved(const double f_sum[3], const double dw[3]) noexcept { walls_input += 0.5 * dot(f_sum, dw); }
+
+    /** @brief a . b, summed as Eigen sums it. */
+    static double dot(const double a[3], const double b[3]) noexcept { return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]; }
+
+    /** @brief (a x b) . c, as dem::triple. */
+    static double triple(const double a[3], const double b[3], const double c[3]) noexcept
     {
-      walls_input += 0.5 * f_sum.dot(dw);
+      return (a[1] * b[2] - a[2] * b[1]) * c[0] + (a[2] * b[0] - a[0] * b[2]) * c[1] +
+             (a[0] * b[1] - a[1] * b[0]) * c[2];
     }
   };
 } // namespace pdamp::dem

@@ -9,6 +9,7 @@
  * velocities (full_step_velocities.h); it keeps the time loop. Definitions in
  * granular_stepper_impl.h, instantiated for the laws of contact_laws.h in granular_stepper.cc.
  */
+#include "dem/contact_chunk.h"
 #include "dem/contact_laws.h"
 #include "dem/contact_work.h"
 #include "dem/full_step_velocities.h"
@@ -69,6 +70,7 @@ namespace pdamp::dem
     FullStepVelocities     velocities_;
     pdamp::CavityWrench    wrench_;
     ContactWork            work_;
+    ContactChunk           chunk_; // scratch of the contact loops
     double                 time_ = 0.0, initial_mechanical_ = 0.0;
     std::uint64_t          n_steps_ = 0;
   };

@@ -4,6 +4,7 @@
  * @brief Hertz normal force with Tsuji damping from a restitution coefficient, as LAMMPS'
  * `pair granular hertz kn e ... damping tsuji` (the peers' law, peers/README.md).
  */
+#include "dem/contact_chunk.h"
 #include "dem/contact_kinematics.h"
 #include "dem/parameters.h"
 
@@ -49,10 +50,20 @@ namespace pdamp::dem
     /** @brief Normal force and eta_n of this contact (history unused). */
     NormalForce force(const PairKinematics& k, History&) const noexcept
     {
-      const double kn_a = k_n_ * std::sqrt(k.R_star * k.overlap);
-      const double eta  = alpha_ * std::sqrt(k.m_star * kn_a); // damping tsuji
-      return {kn_a * k.overlap - eta * k.v_n, eta};
+      NormalForce n;
+      lane(k.overlap, k.R_star, k.m_star, k.v_n, n.force, n.damping);
+      return n;
     }
+
+    /** @brief Lane k of a chunk: c.f_n and c.eta_n from its kinematics (dem/contact_kernels.h). */
+    void lane(ContactChunk& c, const std::size_t k) const noexcept
+    {
+      lane(c.overlap[k], c.R_star[k], c.m_star[k], c.v_n[k], c.f_n[k], c.eta_n[k]);
+    }
+
+    /** @brief No state to move between a history and a chunk. */
+    static void load_state(const History&, ContactChunk&, std::size_t) noexcept {}
+    static void store_state(History&, const ContactChunk&, std::size_t) noexcept {} ///< @copydoc load_state
 
     /** @brief Hertz elastic energy 8/15 E* sqrt(R*) alpha^(5/2) [J]. */
     double stored_energy(double overlap, double R_star, const History&) const noexcept
@@ -64,6 +75,16 @@ namespace pdamp::dem
     double instantaneous_modulus() const noexcept { return E_star_; }
 
   private:
+    /// The law for one contact, written once for the per-contact and the chunk paths.
+    void lane(const double overlap, const double R_star, const double m_star, const double v_n, double& force,
+              double& damping) const noexcept
+    {
+      const double kn_a = k_n_ * std::sqrt(R_star * overlap);
+      const double eta  = alpha_ * std::sqrt(m_star * kn_a); // damping tsuji
+      force             = kn_a * overlap - eta * v_n;
+      damping           = eta;
+    }
+
     double E_star_, k_n_, alpha_;
   };
 } // namespace pdamp::dem

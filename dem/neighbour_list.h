@@ -156,15 +156,30 @@ namespace pdamp::dem
     grid_.pairs(x, p.radius, p.id, scratch_.key, scratch_.first, scratch_.second);
     scratch_.carry_over_from(pairs_);
     std::swap(pairs_, scratch_);
+    // What each row's contact needs of its two spheres, once per rebuild rather than per step.
     pairs_.reach.resize(pairs_.size());
+    pairs_.r_star.resize(pairs_.size());
+    pairs_.m_star.resize(pairs_.size());
     for (std::size_t r = 0; r < pairs_.size(); ++r)
-      pairs_.reach[r] = p.radius[pairs_.first[r]] + p.radius[pairs_.second[r]];
+    {
+      const std::uint32_t i = pairs_.first[r], j = pairs_.second[r];
+      pairs_.reach[r]       = p.radius[i] + p.radius[j];
+      pairs_.r_star[r]      = p.radius[i] * p.radius[j] / pairs_.reach[r];
+      pairs_.m_star[r]      = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
+    }
     grid_.walls(x, p.radius, p.id, cavity, scratch_.key, scratch_.first, scratch_.second);
     scratch_.carry_over_from(walls_);
     std::swap(walls_, scratch_);
     walls_.reach.resize(walls_.size());
+    walls_.r_star.resize(walls_.size());
+    walls_.m_star.resize(walls_.size());
     for (std::size_t r = 0; r < walls_.size(); ++r)
-      walls_.reach[r] = p.radius[walls_.first[r]];
+    {
+      const std::uint32_t i = walls_.first[r];
+      walls_.reach[r]       = p.radius[i];
+      walls_.r_star[r]      = p.radius[i]; // flat wall: R* = R_i (docs/design.md section 2)
+      walls_.m_star[r]      = 1.0 / p.inv_mass[i];
+    }
     busy_rows_.resize(std::max(pairs_.size(), walls_.size()));
     gap_bins_.sort(p.position_world, pairs_.first, pairs_.second, pairs_.reach, skin_);
     displacement_bound_ = 0.0;

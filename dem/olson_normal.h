@@ -4,6 +4,7 @@
  * @brief Lee-Radok viscoelastic Hertz normal force of Olson (2003), eqs. 6-12, with the tensile
  * clamp of section 2. With E1 = 0 it is incremental elastic Hertz.
  */
+#include "dem/contact_chunk.h"
 #include "dem/contact_kinematics.h"
 #include "dem/parameters.h"
 
@@ -66,15 +67,42 @@ namespace pdamp::dem
      */
     NormalForce force(const PairKinematics& k, History& h) const noexcept
     {
-      // R^(1/2) alpha^(1/2) alpha-dot dt at t+dt/2 of eqs. 11-12 (see the class comment).
-      const double root_R    = std::sqrt(k.R_star);
-      const double increment =
-        exact_ ? 2.0 / 3.0 * root_R * (k.overlap * std::sqrt(k.overlap) - h.alpha_prev * std::sqrt(h.alpha_prev))
-               : root_R * std::sqrt(0.5 * (k.overlap + h.alpha_prev)) * (k.overlap - h.alpha_prev);
-      h.F0 += two_E0_star_ * increment;                                     // eq. 11
-      h.F1  = h.F1 * decay_ + two_E1_star_ * half_decay_ * increment;       // eq. 12
-      h.alpha_prev = k.overlap;
-      return {std::max(0.0, h.F0 + h.F1), 0.0}; // tensile clamp (section 2)
+      double F = 0.0;
+      if (exact_)
+        lane<true>(k.overlap, k.R_star, h.F0, h.F1, h.alpha_prev, F);
+      else
+        lane<false>(k.overlap, k.R_star, h.F0, h.F1, h.alpha_prev, F);
+      return {F, 0.0};
+    }
+
+    /**
+     * @brief Lane k of a chunk: c.f_n (c.eta_n = 0) from its kinematics; F0, F1, alpha_prev in
+     * slots 0-2. Exact: material/olson_increment = exact (the kernels pick it once per chunk).
+     */
+    template <bool Exact>
+    void lane(ContactChunk& c, const std::size_t k) const noexcept
+    {
+      lane<Exact>(c.overlap[k], c.R_star[k], c.state[0][k], c.state[1][k], c.state[2][k], c.f_n[k]);
+      c.eta_n[k] = 0.0;
+    }
+
+    /** @brief Whether the increment is `exact` (else `midpoint`). */
+    bool exact_increment() const noexcept { return exact_; }
+
+    /** @brief F0, F1, alpha_prev into slots 0-2 of lane k. */
+    static void load_state(const History& h, ContactChunk& c, const std::size_t k) noexcept
+    {
+      c.state[0][k] = h.F0;
+      c.state[1][k] = h.F1;
+      c.state[2][k] = h.alpha_prev;
+    }
+
+    /** @brief F0, F1, alpha_prev back from slots 0-2 of lane k. */
+    static void store_state(History& h, const ContactChunk& c, const std::size_t k) noexcept
+    {
+      h.F0         = c.state[0][k];
+      h.F1         = c.state[1][k];
+      h.alpha_prev = c.state[2][k];
     }
 
     /**
@@ -108,6 +136,23 @@ namespace pdamp::dem
     double instantaneous_modulus() const noexcept { return E_inst_star_; }
 
   private:
+    /// Eqs. 11-12 and the clamp for one contact, written once for the per-contact and the chunk
+    /// paths.
+    template <bool Exact>
+    void lane(const double overlap, const double R_star, double& F0, double& F1, double& alpha_prev,
+              double& force) const noexcept
+    {
+      // R^(1/2) alpha^(1/2) alpha-dot dt at t+dt/2 of eqs. 11-12 (see the class comment).
+      const double root_R    = std::sqrt(R_star);
+      const double increment =
+        Exact ? 2.0 / 3.0 * root_R * (overlap * std::sqrt(overlap) - alpha_prev * std::sqrt(alpha_prev))
+              : root_R * std::sqrt(0.5 * (overlap + alpha_prev)) * (overlap - alpha_prev);
+      F0 += two_E0_star_ * increment;                          // eq. 11
+      F1         = F1 * decay_ + two_E1_star_ * half_decay_ * increment; // eq. 12
+      alpha_prev = overlap;
+      force      = std::max(0.0, F0 + F1); // tensile clamp (section 2)
+    }
+
     double two_E0_star_, two_E1_star_, decay_, half_decay_, E0_star_, E_inst_star_;
     bool   exact_;
   };

@@ -82,10 +82,19 @@ namespace pdamp::dem
     // Timing covers the shaking phase only, as LAMMPS' loop time of its shaking run.
     const auto         start     = std::chrono::steady_clock::now();
     const std::clock_t cpu_start = std::clock();
+    // Contacts are counted on every 100th step: a count walks every candidate row, as long as a
+    // step of a gas takes (the mean of a bed's contacts varies slowly).
+    double        contacts_sum = 0.0;
+    std::uint64_t n_counted    = 0;
     for (std::uint64_t k = n_settle + 1; k <= n_total; ++k)
     {
       stepper->step(shake_motion(setup.shake, (static_cast<double>(k) - static_cast<double>(n_settle)) * dt));
       after_step(k);
+      if ((k - n_settle) % 100 == 1)
+      {
+        contacts_sum += static_cast<double>(stepper->n_touching_pairs() + stepper->n_touching_walls());
+        ++n_counted;
+      }
     }
     const auto         stop     = std::chrono::steady_clock::now();
     const std::clock_t cpu_stop = std::clock();
@@ -107,6 +116,7 @@ namespace pdamp::dem
     r.us_per_step = std::chrono::duration<double, std::micro>(stop - start).count() / n_timed;
     r.cpu_us_per_step = 1e6 * static_cast<double>(cpu_stop - cpu_start) / CLOCKS_PER_SEC / n_timed;
     r.n_rebuilds = stepper->n_rebuilds();
+    r.mean_contacts = n_counted > 0 ? contacts_sum / static_cast<double>(n_counted) : 0.0;
     return r;
   }
 } // namespace pdamp::dem

@@ -1,15 +1,8 @@
 #include "dem/step_kernels.h"
+#include "dem/kernel_clones.h"
 
 #include <algorithm>
 #include <cstring>
-
-// GCC on x86-64: a generic and an AVX2 clone of each kernel, chosen at load time. AVX2 here does
-// not imply FMA, so neither clone contracts a*b+c: both give the same bits.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define PDAMP_KERNEL_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define PDAMP_KERNEL_CLONES
-#endif
 
 namespace pdamp::dem::kernels
 {

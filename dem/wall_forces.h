@@ -6,6 +6,7 @@
  * cavity frame, where wall springs are kept (section 3).
  */
 #include "dem/box_cavity.h"
+#include "dem/contact_chunk.h"
 #include "dem/contact_kinematics.h"
 #include "dem/contact_table.h"
 #include "dem/contact_work.h"
@@ -31,11 +32,12 @@ namespace pdamp::dem
    * @param[in]     dt      time step [s]
    * @param[in,out] wrench  force and moment (about the inside centre) on the cavity, summed
    * @param[in,out] work    contact work to add to, or nullptr to book none (the initial forces)
+   * @param[out]    chunk   scratch for the chunked law evaluation
    */
   template <class Law>
   void wall_forces(const Law& law, const BoxCavity& cavity, bool rotated, std::uint32_t* busy,
                    ContactTable<typename Law::History>& table, Particles& p, double dt,
-                   pdamp::CavityWrench& wrench, ContactWork* work)
+                   pdamp::CavityWrench& wrench, ContactWork* work, ContactChunk& chunk)
   {
     using History                     = typename Law::History;
     const Eigen::Vector3d* const X    = p.position_world.data();
@@ -43,7 +45,6 @@ namespace pdamp::dem
     const Eigen::Vector3d* const W    = p.omega_world.data();
     Eigen::Vector3d* const       F    = p.force_world.data();
     Eigen::Vector3d* const       T    = p.torque_world.data();
-    const double* const          IM   = p.inv_mass.data();
     const std::uint32_t* const   I    = table.first.data();
     const std::uint32_t* const   Wl   = table.second.data();
     const double* const          S    = table.reach.data();
@@ -79,67 +80,158 @@ namespace pdamp::dem
       collect([&](std::uint32_t i, int axis) { return X[i][axis] - c[axis]; });
     else
       collect([&](std::uint32_t i, int axis) { return Q.col(axis).dot(X[i] - c); });
-    // Pass 2: forces of the closed contacts, state dropped for those that opened.
-    for (std::size_t b = 0; b < n_busy; ++b)
-    {
-      const std::size_t   r    = busy[b];
-      const std::uint32_t i    = I[r], w = Wl[r];
+    // Pass 2 in chunks of closed contacts (dem/contact_chunk.h): the kinematics in the cavity
+    // frame gathered per contact, the law over the chunk's lanes, then forces, wrench, ledger
+    // work and state in the rows' order. Contacts that opened get no lane. Vectors are three
+    // doubles here (see ContactWorkSum), products summed as Eigen sums them.
+    const double* const MS = table.m_star.data();
+    ContactChunk&       ch = chunk;
+    const double*       w_c = cm.angular_velocity_world.data();
+    auto cross = [](const double* a, const double* b, double* out) {
+      out[0] = a[1] * b[2] - a[2] * b[1];
+      out[1] = a[2] * b[0] - a[0] * b[2];
+      out[2] = a[0] * b[1] - a[1] * b[0];
+    };
+    // The wall's inward normal in the world frame and the contact point relative to the inside
+    // centre, of row r.
+    auto geometry = [&](const std::size_t r, double* n_w, double* arm) {
+      const std::uint32_t w    = Wl[r];
       const int           axis = static_cast<int>(w / 2);
       const double        sign = (w % 2 == 0) ? 1.0 : -1.0; // inward normal = sign * cavity axis
-      const double        Ri   = S[r];
-      // Overlap with the face: only the cavity coordinate along its axis is needed.
-      const double alpha = Ri - (h_c[axis] + sign * Q.col(axis).dot(X[i] - c));
-      if (alpha <= 0.0)
+      const double*       x    = X[I[r]].data();
+      for (int a = 0; a < 3; ++a)
       {
-        // Opened during this step: last half of its trapezoidal work, then drop the state.
+        n_w[a] = sign * Q(a, axis);
+        arm[a] = (x[a] - S[r] * n_w[a]) - c[a];
+      }
+    };
+    // The wall's displacement over the step at the contact point arm, dc + dt w_c x arm.
+    auto wall_displacement = [&](const double* arm, double* dw) {
+      double wxa[3];
+      cross(w_c, arm, wxa);
+      for (int a = 0; a < 3; ++a)
+        dw[a] = dc[a] + dt * wxa[a];
+    };
+    for (std::size_t b = 0; b < n_busy;)
+    {
+      std::size_t n_events = 0, m = 0;
+      for (; b < n_busy && n_events < ContactChunk::N; ++b)
+      {
+        const std::uint32_t r    = busy[b];
+        const std::uint32_t i    = I[r], w = Wl[r];
+        const int           axis = static_cast<int>(w / 2);
+        const double        sign = (w % 2 == 0) ? 1.0 : -1.0;
+        const double        Ri   = S[r];
+        // Overlap with the face: only the cavity coordinate along its axis is needed.
+        const double alpha = Ri - (h_c[axis] + sign * Q.col(axis).dot(X[i] - c));
+        ch.row[n_events]   = r;
+        if (alpha <= 0.0)
+        {
+          ch.lane[n_events++] = -1;
+          continue;
+        }
+        ch.lane[n_events++] = static_cast<std::int32_t>(m);
+        double n_w[3], arm[3], nxw[3], wxa[3], vrel_w[3];
+        geometry(r, n_w, arm);
+        // Contact-point velocity of the sphere minus the wall's material velocity there, then
+        // in the cavity frame.
+        cross(n_w, W[i].data(), nxw);
+        cross(w_c, arm, wxa);
+        for (int a = 0; a < 3; ++a)
+          vrel_w[a] = ((V[i][a] + Ri * nxw[a]) - cm.velocity_world[a]) - wxa[a];
+        // Rotations stay Eigen products: their sums are ordered differently per row.
+        const Eigen::Vector3d vrel_c = Qt * Eigen::Vector3d(vrel_w[0], vrel_w[1], vrel_w[2]);
+        const double v_n = sign * vrel_c[axis];
+        ch.overlap[m]    = alpha;
+        ch.v_n[m]        = v_n;
+        ch.R_star[m]     = Ri; // flat wall: R* = R_i (docs/design.md section 2)
+        ch.m_star[m]     = MS[r];
+        for (int a = 0; a < 3; ++a)
+        {
+          const double n_c = a == axis ? sign : 0.0; // BoxCavity::inward_normal(w)
+          ch.normal[a][m]  = n_c;
+          ch.v_t[a][m]     = vrel_c[a] - v_n * n_c;
+        }
+        Law::load_state(hi[r], ch, m);
+        ++m;
+      }
+      law.force_chunk(ch, m); // cavity frame
+      for (std::size_t e = 0; e < n_events; ++e)
+      {
+        const std::uint32_t r  = ch.row[e];
+        const std::uint32_t i  = I[r];
+        const double        Ri = S[r];
+        const double*       v  = V[i].data();
+        const double*       om = W[i].data();
+        if (ch.lane[e] < 0)
+        {
+          // Opened during this step: last half of its trapezoidal work, then drop the state.
+          if (count)
+          {
+            const double* x  = X[i].data();
+            const double* np = tr[r].normal_prev.data();
+            double        arm[3], dw[3], dx[3], dth[3];
+            for (int a = 0; a < 3; ++a)
+              arm[a] = (x[a] - Ri * np[a]) - c[a];
+            wall_displacement(arm, dw);
+            for (int a = 0; a < 3; ++a)
+            {
+              dx[a]  = dt * v[a] - dw[a];
+              dth[a] = dt * Ri * om[a];
+            }
+            sum_w.opened(tr[r], dx, dth);
+            sum_w.wall_moved(tr[r].force_prev.data(), dw);
+          }
+          tr[r] = ContactTrace{};
+          hi[r] = History{};
+          on[r] = 0;
+          continue;
+        }
+        const auto k = static_cast<std::size_t>(ch.lane[e]);
+        double     n_w[3], arm[3];
+        geometry(r, n_w, arm);
+        // Back to the world frame: f_t = Q f_t,cavity; f = f_n n_w + f_t; tq = n_w x f_t.
+        const double t[3] = {ch.f_t[0][k], ch.f_t[1][k], ch.f_t[2][k]};
+        const double f_n  = ch.f_n[k];
+        const Eigen::Vector3d ft_w = Q * Eigen::Vector3d(t[0], t[1], t[2]);
+        const double          ft[3] = {ft_w[0], ft_w[1], ft_w[2]};
+        double                f[3], tq[3], axf[3];
+        for (int a = 0; a < 3; ++a)
+          f[a] = f_n * n_w[a] + ft[a];
+        cross(n_w, ft, tq);
+        cross(arm, f, axf);
+        double* const Fi = F[i].data();
+        double* const Ti = T[i].data();
+        for (int a = 0; a < 3; ++a)
+        {
+          Fi[a] += f[a];
+          Ti[a] -= Ri * tq[a];
+          force_on_cavity[a] -= f[a];
+          moment_on_cavity[a] -= axf[a];
+        }
         if (count)
         {
-          const Eigen::Vector3d arm = X[i] - Ri * tr[r].normal_prev - c;
-          const Eigen::Vector3d dw  = dc + dt * cross3(cm.angular_velocity_world, arm);
-          sum_w.opened(tr[r], dt * V[i] - dw, dt * Ri * W[i]);
-          sum_w.wall_moved(tr[r].force_prev, dw);
+          // The wall's displacement of the contact point over the step is input; the rest is
+          // contact work.
+          double dw[3], dx[3], dth[3];
+          wall_displacement(arm, dw);
+          for (int a = 0; a < 3; ++a)
+          {
+            dx[a]  = dt * v[a] - dw[a];
+            dth[a] = dt * Ri * om[a];
+          }
+          const bool was_touching = on[r] != 0;
+          sum_w.closed(f, tq, f_n * ContactWorkSum::dot(n_w, dx), was_touching, tr[r], dx, dth);
+          const double* fp      = tr[r].force_prev.data();
+          const double  both[3] = {f[0] + fp[0], f[1] + fp[1], f[2] + fp[2]};
+          sum_w.wall_moved(was_touching ? both : f, dw);
         }
-        tr[r] = ContactTrace{};
-        hi[r] = History{};
-        on[r] = 0;
-        continue;
+        Law::store_state(hi[r], ch, k);
+        tr[r].force_prev  = Eigen::Vector3d(f[0], f[1], f[2]);
+        tr[r].normal_prev = Eigen::Vector3d(n_w[0], n_w[1], n_w[2]);
+        tr[r].f_n_prev    = f_n;
+        on[r]             = 1;
       }
-      const Eigen::Vector3d n_c = BoxCavity::inward_normal(w);
-      const Eigen::Vector3d n_w = sign * Q.col(axis);
-      const Eigen::Vector3d arm = X[i] - Ri * n_w - c; // contact point - inside centre
-      // Contact-point velocity of the sphere minus the wall's material velocity there.
-      const Eigen::Vector3d vrel_w =
-        V[i] + Ri * cross3(n_w, W[i]) - cm.velocity_world - cross3(cm.angular_velocity_world, arm);
-      const Eigen::Vector3d vrel_c = Qt * vrel_w;
-      PairKinematics        k;
-      k.overlap = alpha;
-      k.v_n     = sign * vrel_c[axis];
-      k.R_star  = Ri; // flat wall: R* = R_i (docs/design.md section 2)
-      k.m_star  = 1.0 / IM[i];
-      k.normal  = n_c;
-      k.v_t     = vrel_c - k.v_n * n_c;
-      const ContactForce    cf = law.force(k, hi[r]); // cavity frame
-      const Eigen::Vector3d ft = Q * cf.tangential;
-      const Eigen::Vector3d f  = cf.normal * n_w + ft;
-      const Eigen::Vector3d tq = cross3(n_w, ft);
-      F[i] += f;
-      T[i] -= Ri * tq;
-      force_on_cavity -= f;
-      moment_on_cavity -= cross3(arm, f);
-      if (count)
-      {
-        // The wall's displacement of the contact point over the step is input; the rest is
-        // contact work.
-        const Eigen::Vector3d dw = dc + dt * cross3(cm.angular_velocity_world, arm);
-        const Eigen::Vector3d dx = dt * V[i] - dw;
-        const bool            was_touching = on[r] != 0;
-        sum_w.closed(f, tq, cf.normal * n_w.dot(dx), was_touching, tr[r], dx, dt * Ri * W[i]);
-        sum_w.wall_moved(was_touching ? Eigen::Vector3d(f + tr[r].force_prev) : f, dw);
-      }
-      tr[r].force_prev  = f;
-      tr[r].normal_prev = n_w;
-      tr[r].f_n_prev    = cf.normal;
-      on[r]             = 1;
     }
     wrench.force_world += force_on_cavity;
     wrench.moment_world += moment_on_cavity;

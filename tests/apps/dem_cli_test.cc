@@ -21,6 +21,13 @@ namespace
         return false;
     return true;
   }
+
+  /// The first number under `key` after the first occurrence of `prefix` (NaN if absent).
+  double json_number_after(const std::string& json, const std::string& prefix, const std::string& key)
+  {
+    const auto at = json.find(prefix);
+    return at == std::string::npos ? NAN : json_number(json.substr(at), key);
+  }
 } // namespace
 
 TEST(ImpactCommand, JsonHasTheIssueKeys)
@@ -87,8 +94,27 @@ TEST(ShakeCommand, TooManySpheresIsBadInput)
 
 TEST(BenchCommand, RunsWithoutThePeer)
 {
-  const auto r = run_pdamp("bench --json --no-lammps --fills 1 64 --duration 0.001");
+  const auto r = run_pdamp("bench --json --no-lammps --scene gas dense --fills 1 64 --duration 0.001 --repeat 1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("\"fills\":{\"1\":{"), std::string::npos) << r.out;
-  EXPECT_TRUE(has_keys(r.out, {"us_per_step", "power_w", "olson_us_per_step", "lammps"})) << r.out;
+  EXPECT_NE(r.out.find("\"scenes\":{\"gas\":{\"fills\":{\"1\":{"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"dense\":{\"fills\":{\"64\":{"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("\"ride\""), std::string::npos) << "a scene not asked for ran: " << r.out;
+  EXPECT_TRUE(has_keys(r.out, {"us_per_step", "olson_us_per_step", "contacts_per_step", "ns_per_contact",
+                               "power_w", "lammps"}))
+    << r.out;
+  // A settled 64-sphere bed rests on ~2 contacts per sphere; the gas at its start far fewer.
+  const double contacts = json_number_after(r.out, "\"dense\":{\"fills\":{\"64\":{", "contacts_per_step");
+  EXPECT_GT(contacts, 100.0);
+  EXPECT_LT(contacts, 200.0);
+}
+
+TEST(BenchCommand, CoupledOverheadAgainstTheSameDemSteps)
+{
+  // The replayed DEM steps must be the coupled run's own (the command checks the ledgers and
+  // fails otherwise), so a run that finishes has compared the same work.
+  const auto r = run_pdamp("bench --json --scene coupled --fills 64 --coupled-duration 0.01 --repeat 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"coupled\":{\"fills\":{\"64\":{"), std::string::npos) << r.out;
+  EXPECT_TRUE(has_keys(r.out, {"dem_only_us_per_step", "overhead"})) << r.out;
+  EXPECT_GT(json_number_after(r.out, "\"coupled\":{", "steps"), 19000.0); // 0.01 s at 0.5 us
 }

@@ -12,6 +12,7 @@ pdamp_add_test(test_dem
           fill_test.cc
           cavity_motion_test.cc
           step_kernels_test.cc
+          contact_kernels_test.cc
   LIBS pd::dem)
 
 # Long studies (ctest -L long): the 512-sphere bed at 10 g, 10^5 spheres.
