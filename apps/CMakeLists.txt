@@ -37,6 +37,7 @@ add_library(pdamp_app STATIC
   run_context.cc
   uff.cc
   uff_export.cc
+  work_queue.cc
   ${PDAMP_BUILD_INFO}
 )
 add_dependencies(pdamp_app pdamp_build_info)
