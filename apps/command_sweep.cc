@@ -1,8 +1,10 @@
 // `pdamp sweep`: stepped sine over sweep/frequencies (coupling/sweep_plan.h). Fresh points (the
 // paper) or continuation up / down / both (the test's increasing and decreasing sweeps). Under
-// `mpirun -np N` the branches are shared round-robin among the ranks; the results are merged
-// after every round and rank 0 rewrites the results file, so an interrupted sweep keeps every
-// round it finished.
+// `mpirun -np N` the branches (a fresh point, or a whole up or down run) are a work queue
+// (apps/work_queue.h): whichever rank is free takes the next branch, rank 0 included. Each rank
+// builds its structure + fill once and sends each point it finishes to rank 0, which rewrites the
+// results file whenever it has new points, so an interrupted sweep keeps every point finished. A
+// rank with nothing left to do waits by polling and sleeping, not in a spinning MPI call.
 #include "apps/commands.h"
 #include "apps/damped_structure.h"
 #include "apps/mpi_session.h"
@@ -10,10 +12,14 @@
 #include "apps/run_context.h"
 #include "apps/sweep_results.h"
 #include "apps/uff_export.h"
+#include "apps/work_queue.h"
 
 #include <CLI/CLI.hpp>
 
-#include <algorithm>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <exception>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -22,35 +28,32 @@ namespace pdamp
 {
   namespace
   {
-    /** @brief This rank's points, with one structure + fill per branch. */
-    class RankWork
+    using Clock = std::chrono::steady_clock;
+
+    double seconds_since(const Clock::time_point start)
     {
-    public:
-      RankWork(const CaseParameters& p, const std::vector<coupling::SweepPoint>& plan,
-               std::vector<std::size_t> mine)
-        : p_(p)
-        , plan_(plan)
-        , mine_(std::move(mine))
-      {}
+      return std::chrono::duration<double>(Clock::now() - start).count();
+    }
 
-      std::size_t size() const { return mine_.size(); }
-      std::size_t point(const std::size_t i) const { return mine_[i]; }
+    /** @brief User + system CPU time of this process so far [s]. */
+    double process_cpu_seconds()
+    {
+      rusage usage{};
+      getrusage(RUSAGE_SELF, &usage);
+      const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+      return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+    }
 
-      coupling::PointResult run(const std::size_t i, const std::function<void(double)>& progress)
-      {
-        const coupling::SweepPoint& s = plan_[mine_[i]];
-        // One case per rank: the fill settles once and every fresh point copies the settled bed.
-        if (!case_)
-          case_.emplace(p_);
-        return case_->run(s.frequency, s.fresh_start, progress);
-      }
-
-    private:
-      const CaseParameters&                   p_;
-      const std::vector<coupling::SweepPoint>& plan_;
-      std::vector<std::size_t>                mine_;
-      std::optional<DampedStructure>              case_;
+    /** @brief How a rank's share of the sweep ended, ordered so that the worst wins a max over ranks. */
+    enum class Ending : int
+    {
+      done     = 0,
+      unstable = 1, ///< a point threw RunFailure
+      error    = 2, ///< anything else (a results file that cannot be written, bad input)
     };
+
+    /** @brief What each rank reports for the summary, in the order of the gathered numbers. */
+    constexpr std::size_t n_account_fields = 4; // points, busy, cpu, wall
   } // namespace
 
   void register_sweep_command(CLI::App& app, const std::string& command_line)
@@ -61,6 +64,10 @@ namespace pdamp
     auto uff = std::make_shared<std::string>();
     add_uff_option(*command, *uff);
     command->callback([options, command_line, uff] {
+      // The rank's accounts cover the command, from here: the CPU the program spent loading its
+      // libraries before (~0.4 s) is not the sweep's.
+      const Clock::time_point started      = Clock::now();
+      const double            cpu_at_start = process_cpu_seconds();
       if (launched_as_several_ranks())
         require_mpi();
       const unsigned int rank = mpi_rank(), n_ranks = mpi_size();
@@ -70,63 +77,157 @@ namespace pdamp
       RunContext            run(mine, "sweep", command_line);
       const CaseParameters& p = run.parameters();
 
-      SweepResults results(coupling::plan_sweep(p.sweep.frequency_list(), p.sweep.mode));
-      RankWork     work(p, results.plan(), coupling::points_of_rank(results.plan(), rank, n_ranks));
-      // Built once up front so that a bad case fails before any point runs.
-      const DampedStructure probe(p);
-      const double      tip_force = probe.tip_force();
-
-      std::size_t rounds = work.size();
-      {
-        // The longest list sets the number of rounds (a sum of one-hot slots gives the max).
-        std::vector<double> sizes(n_ranks, 0.0);
-        sizes[rank] = static_cast<double>(work.size());
-        sum_over_ranks(sizes);
-        rounds = static_cast<std::size_t>(*std::max_element(sizes.begin(), sizes.end()));
-      }
+      SweepResults                                results(coupling::plan_sweep(p.sweep.frequency_list(), p.sweep.mode));
+      const std::vector<std::vector<std::size_t>> branches = coupling::points_by_branch(results.plan());
+      // One structure + fill per rank for the whole sweep (for the solid, its modes are ~2 s), built
+      // before any point so that a bad case fails at once, on every rank alike. A fresh point
+      // resets its whole state, so the branches a rank takes do not see each other.
+      DampedStructure       structure(p);
+      const double          tip_force   = structure.tip_force();
+      const Eigen::Vector3d cavity_rest = structure.structure().attachment_motion().position_world;
 
       Progress progress("sweep " + p.structure.model + " (" + std::to_string(results.plan().size()) + " points" +
                           (n_ranks > 1 ? ", " + std::to_string(n_ranks) + " ranks" : "") + ")",
                         run.quiet() || run.json() || rank != 0);
-      std::string failure;
-      for (std::size_t round = 0; round < rounds && failure.empty(); ++round)
+
+      // Rank 0's file: rewritten whenever it holds points it has not written yet.
+      std::size_t n_written     = 0;
+      const auto  write_results = [&] {
+        if (rank != 0 || run.output_path().empty() || results.n_done() == n_written)
+          return;
+        results.write(run.output_path(), run.record(), p.structure.model, tip_force);
+        n_written = results.n_done();
+      };
+
+      std::string        failure; // this rank's RunFailure
+      std::exception_ptr error;   // this rank's other error, rethrown once the ranks have stopped
+      Ending             ending = Ending::done;
+      std::size_t        n_mine = 0; // points this rank computed
+      double             busy_s = 0.0;
+      std::vector<double> accounts; // every rank's n_account_fields numbers, rank by rank
       {
-        // A rank whose point fails says so in the merge, so that every rank stops together.
-        std::vector<double> failed = {0.0};
-        if (round < work.size())
-        {
+        WorkQueue      queue(branches.size());
+        MessagesToRoot messages;
+        std::vector<std::size_t> received(n_ranks, 0); // rank 0: points that came from each rank
+
+        const auto receive_points = [&] {
+          messages.receive([&](const unsigned int source, std::vector<double>&& numbers) {
+            (void)results.set_packed(numbers);
+            ++received[source];
+          });
+        };
+        // What rank 0 does while it waits: take in the others' points and keep the file current.
+        // An error here (the file) must not leave the wait, or the others would wait for ever.
+        const auto while_waiting = [&] {
+          if (rank != 0)
+            return;
           try
           {
-            const auto r = work.run(round, [&](const double f) {
-              progress.update((static_cast<double>(round) + f) / static_cast<double>(rounds));
-            });
-            results.set(work.point(round), r);
+            receive_points();
+            write_results();
           }
-          catch (const RunFailure& e)
+          catch (...)
           {
-            failure   = e.what();
-            failed[0] = 1.0;
+            if (!error && failure.empty())
+            {
+              error  = std::current_exception();
+              ending = Ending::error;
+            }
           }
+        };
+        const auto on_progress = [&](const double f) {
+          // Rank 0 receives during its own points too, so that the others' sends and their
+          // atomics on rank 0's counter always make progress; it writes after the point.
+          if (rank == 0)
+            receive_points();
+          progress.update((static_cast<double>(results.n_done()) + f) / static_cast<double>(results.plan().size()));
+        };
+
+        std::optional<Clock::time_point> point_started;
+        try
+        {
+          while (const std::optional<std::size_t> branch = queue.take())
+            for (const std::size_t k : branches[*branch])
+            {
+              point_started = Clock::now();
+              const coupling::SweepPoint& s = results.plan()[k];
+              const coupling::PointResult r = structure.run(s.frequency, s.fresh_start, on_progress);
+              busy_s += seconds_since(*point_started);
+              point_started.reset();
+              results.set(k, r);
+              if (rank == 0)
+              {
+                receive_points();
+                write_results();
+              }
+              else
+                messages.send(results.packed(k));
+              ++n_mine; // counted once sent: rank 0 waits for this many of this rank's points
+            }
         }
-        sum_over_ranks(failed);
-        results.merge_over_ranks();
-        if (rank == 0 && !run.output_path().empty() && results.n_done() > 0)
-          results.write(run.output_path(), run.record(), p.structure.model, tip_force);
-        if (failed[0] > 0.0 && failure.empty())
-          failure = "another rank's point went unstable";
+        catch (const RunFailure& e)
+        {
+          failure = e.what();
+          ending  = Ending::unstable;
+        }
+        catch (...)
+        {
+          error  = std::current_exception();
+          ending = Ending::error;
+        }
+        if (point_started)
+          busy_s += seconds_since(*point_started);
+        if (ending != Ending::done)
+          queue.close(); // the others take no more work
+
+        // Every rank has stopped taking work once this returns (it is the end of the slowest).
+        const auto worst = static_cast<Ending>(max_over_ranks_idly(static_cast<int>(ending), while_waiting));
+        if (ending == Ending::done && worst != Ending::done)
+          failure = worst == Ending::unstable ? "another rank's point went unstable" : "another rank stopped with an error";
+        accounts = gather_from_ranks_idly(
+          {static_cast<double>(n_mine), busy_s, process_cpu_seconds() - cpu_at_start, seconds_since(started)}, while_waiting);
+        if (rank == 0)
+          wait_idly(
+            [&] {
+              while_waiting();
+              for (unsigned int r = 1; r < n_ranks; ++r)
+                if (static_cast<double>(received[r]) < accounts[r * n_account_fields])
+                  return false;
+              return true;
+            },
+            {});
+        else
+          wait_idly([&] { return messages.all_sent(); });
+        barrier_idly(); // so that freeing the queue's window (collective) finds everyone there
       }
+      write_results();
       progress.finish();
+
+      std::size_t n_done = 0;
+      for (unsigned int r = 0; r < n_ranks; ++r)
+        n_done += static_cast<std::size_t>(accounts[r * n_account_fields]);
       if (rank == 0)
-        write_sweep_uff(*uff, results, probe, p.structure.model);
+        write_sweep_uff(*uff, results, tip_force, cavity_rest, p.structure.model);
+      if (error)
+        std::rethrow_exception(error);
       if (!failure.empty())
-        throw RunFailure(failure + " (the results file keeps the " + std::to_string(results.n_done()) +
-                         " points finished)");
+        throw RunFailure(failure + " (the results file keeps the " + std::to_string(n_done) + " points finished)");
 
       JsonObject summary = results.summary();
       summary.add("model", p.structure.model)
         .add("mode", p.sweep.mode)
         .add("tip_force_n", tip_force)
         .add("ranks", static_cast<unsigned long long>(n_ranks));
+      // Each rank's share: points computed, seconds in them, and the process's CPU seconds and
+      // the wall seconds of the command (both up to the end of its wait for the others' work).
+      const char* account_keys[n_account_fields] = {"rank_points", "rank_busy_s", "rank_cpu_s", "rank_wall_s"};
+      for (std::size_t field = 0; field < n_account_fields; ++field)
+      {
+        std::vector<double> per_rank(n_ranks);
+        for (unsigned int r = 0; r < n_ranks; ++r)
+          per_rank[r] = accounts[r * n_account_fields + field];
+        summary.add(account_keys[field], per_rank);
+      }
       if (rank == 0)
         run.print_summary(summary);
       if (rank == 0 && !run.json() && !run.quiet())

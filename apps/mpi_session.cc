@@ -38,10 +38,4 @@ namespace pdamp
         return true;
     return false;
   }
-
-  void sum_over_ranks(std::vector<double>& values)
-  {
-    if (mpi_size() > 1)
-      dealii::Utilities::MPI::sum(values, MPI_COMM_WORLD, values);
-  }
 } // namespace pdamp

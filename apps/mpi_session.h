@@ -4,8 +4,6 @@
  * @brief MPI (and with it PETSc and SLEPc) is started only by the subcommands that need it (the
  * solid model, parallel sweeps): starting it costs ~0.45 s, more than most small runs take.
  */
-#include <vector>
-
 namespace pdamp
 {
   /** @brief Keep main()'s arguments for a later MPI start (call first thing in main). */
@@ -23,7 +21,4 @@ namespace pdamp
 
   /** @brief True when mpirun (OpenMPI, MPICH or PMIx) started this process as one of several ranks. */
   bool launched_as_several_ranks();
-
-  /** @brief Element-wise sum over all ranks, result on every rank (no-op with one rank). */
-  void sum_over_ranks(std::vector<double>& values);
 } // namespace pdamp

@@ -1,17 +1,17 @@
 #include "apps/sweep_results.h"
 
-#include "apps/mpi_session.h"
 #include "apps/point_summary.h"
 
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 
 namespace pdamp
 {
   namespace
   {
-    // The numbers of a PointResult in a fixed order; slot 0 is 1 for a finished point, so a
-    // point nobody finished sums to all zeros.
+    // The numbers of a PointResult in a fixed order; slot 0 is 1, a mark that the numbers are a
+    // packed point.
     constexpr std::size_t n_energy_fields = 8;
     constexpr std::size_t n_head          = 18; // slots before the energies
     constexpr std::size_t n_fields        = n_head + 2 * n_energy_fields;
@@ -147,29 +147,26 @@ namespace pdamp
 
   void SweepResults::set(const std::size_t k, const coupling::PointResult& r) { done_.at(k) = r; }
 
-  void SweepResults::merge_over_ranks()
+  std::vector<double> SweepResults::packed(const std::size_t k) const
   {
-    if (mpi_size() == 1)
-      return;
-    // Only the points this rank finished are packed; the others' slots stay zero.
-    std::vector<double> packed(plan_.size() * n_fields, 0.0);
-    for (std::size_t k = 0; k < plan_.size(); ++k)
-      if (done_[k])
-        pack(*done_[k], &packed[k * n_fields]);
-    // A point every rank already holds (merged before) is left out, so that no point is summed
-    // twice: one rank finished each of the others.
-    std::vector<double> known(plan_.size(), 0.0);
-    for (std::size_t k = 0; k < plan_.size(); ++k)
-      known[k] = done_[k] ? 1.0 : 0.0;
-    sum_over_ranks(known);
-    const double n_ranks = mpi_size();
-    for (std::size_t k = 0; k < plan_.size(); ++k)
-      if (known[k] == n_ranks)
-        std::fill(&packed[k * n_fields], &packed[(k + 1) * n_fields], 0.0);
-    sum_over_ranks(packed);
-    for (std::size_t k = 0; k < plan_.size(); ++k)
-      if (packed[k * n_fields] > 0.5)
-        done_[k] = unpack(&packed[k * n_fields]);
+    const auto& r = done_.at(k);
+    if (!r)
+      throw std::logic_error("SweepResults::packed: point " + std::to_string(k) + " has not finished");
+    std::vector<double> numbers(1 + n_fields);
+    numbers[0] = static_cast<double>(k); // exact: a plan is far shorter than 2^53
+    pack(*r, &numbers[1]);
+    return numbers;
+  }
+
+  std::size_t SweepResults::set_packed(const std::vector<double>& numbers)
+  {
+    if (numbers.size() != 1 + n_fields || numbers[1] != 1.0 || !(numbers[0] >= 0.0) ||
+        numbers[0] >= static_cast<double>(plan_.size()))
+      throw std::invalid_argument("a packed sweep point of " + std::to_string(numbers.size()) +
+                                  " numbers does not fit this sweep's plan");
+    const auto k = static_cast<std::size_t>(numbers[0]);
+    done_[k]     = unpack(&numbers[1]);
+    return k;
   }
 
   void SweepResults::write(const std::string& path, const RunRecord& record, const std::string& model,

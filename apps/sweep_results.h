@@ -1,9 +1,9 @@
 #pragma once
 /**
  * @file sweep_results.h
- * @brief The points of a sweep as they finish: packed into numbers for the sum over MPI ranks,
- * written to the results file after every round (so an interrupted sweep keeps what it
- * finished), and summarised as JSON.
+ * @brief The points of a sweep as they finish: packed into numbers for a message from the rank
+ * that computed one to rank 0, written to the results file as they arrive (so an interrupted
+ * sweep keeps what it finished), and summarised as JSON.
  */
 #include "apps/json.h"
 #include "apps/results_file.h"
@@ -31,11 +31,15 @@ namespace pdamp
     /** @brief Record point k (by this rank). */
     void set(std::size_t k, const coupling::PointResult& r);
 
+    /** @brief Point k's index and result as numbers (k must have finished), for set_packed(). */
+    std::vector<double> packed(std::size_t k) const;
+
     /**
-     * @brief Merge what every rank finished since the last merge (collective over MPI ranks:
-     * each point is computed by exactly one rank, so a sum of the packed numbers merges them).
+     * @brief Record the point packed() packed (computed on another rank).
+     * @return its index in the plan
+     * @throws std::invalid_argument for numbers packed() did not make for this plan
      */
-    void merge_over_ranks();
+    std::size_t set_packed(const std::vector<double>& numbers);
 
     /**
      * @brief Write the finished points, in plan order, as datasets `sweep/...` with units, to

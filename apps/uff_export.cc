@@ -1,7 +1,6 @@
 #include "apps/uff_export.h"
 
 #include "core/constants.h"
-#include "apps/damped_structure.h"
 #include "apps/run_context.h"
 #include "apps/uff.h"
 
@@ -120,15 +119,14 @@ namespace pdamp
     write_text(path, out.str());
   }
 
-  void write_sweep_uff(const std::string& path, const SweepResults& results, const DampedStructure& coupled,
-                       const std::string& model)
+  void write_sweep_uff(const std::string& path, const SweepResults& results, const double tip_force,
+                       const Eigen::Vector3d& cavity_rest, const std::string& model)
   {
     if (path.empty() || results.n_done() == 0)
       return;
-    const double       force = coupled.tip_force();
     std::ostringstream out;
     uff::write_units_si(out);
-    uff::write_nodes(out, {cavity_node(coupled.structure().attachment_motion().position_world)});
+    uff::write_nodes(out, {cavity_node(cavity_rest)});
     const std::string date = date_line();
     int               id   = 0;
     for (const int direction : {0, 1, -1})
@@ -145,7 +143,7 @@ namespace pdamp
       uff::Function f;
       const std::string name = direction == 0 ? "fresh" : (direction > 0 ? "up" : "down");
       f.id = {"pdamp sweep: tip receptance H = amplitude/F exp(i phase), " + name + " sweep",
-              "F = tip-equivalent drive amplitude " + JsonObject::number(force) + " N", date, model_line(model),
+              "F = tip-equivalent drive amplitude " + JsonObject::number(tip_force) + " N", date, model_line(model),
               "response and reference: node 1001 (cavity inside centre) +Z"};
       f.function_type       = 4;
       f.function_id         = ++id;
@@ -162,7 +160,7 @@ namespace pdamp
       for (const std::size_t k : points)
       {
         const coupling::PointResult& r = *results.result(k);
-        const std::complex<double>   h = std::polar(r.tip_amplitude_m / force, r.tip_phase_rad);
+        const std::complex<double>   h = std::polar(r.tip_amplitude_m / tip_force, r.tip_phase_rad);
         f.x.push_back(r.frequency_hz);
         f.real.push_back(h.real());
         f.imag.push_back(h.imag());

@@ -35,8 +35,6 @@ namespace CLI
 
 namespace pdamp
 {
-  class DampedStructure;
-
   /** @brief The UFF node label of the cavity's inside centre. */
   constexpr int uff_cavity_node = 1001;
 
@@ -49,9 +47,13 @@ namespace pdamp
   /** @brief Nodes and one dataset 55 per mode (throws UsageError when the file cannot be written). */
   void write_modes_uff(const std::string& path, const fem::ModesReport& report);
 
-  /** @brief The sweep's FRFs; nothing when path is empty or no point finished. */
-  void write_sweep_uff(const std::string& path, const SweepResults& results, const DampedStructure& coupled,
-                       const std::string& model);
+  /**
+   * @brief The sweep's FRFs; nothing when path is empty or no point finished.
+   * @param[in] tip_force   the drive's tip-equivalent force amplitude F [N]
+   * @param[in] cavity_rest the cavity's inside centre with the structure at rest [m]
+   */
+  void write_sweep_uff(const std::string& path, const SweepResults& results, double tip_force,
+                       const Eigen::Vector3d& cavity_rest, const std::string& model);
 
   /** @brief The run's time series (tip position at rest: `tip_rest` [m]). */
   void write_run_uff(const std::string& path, const RunSeries& series, const Eigen::Vector3d& tip_rest,

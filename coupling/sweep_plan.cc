@@ -37,13 +37,15 @@ namespace pdamp::coupling
     return plan;
   }
 
-  std::vector<std::size_t> points_of_rank(const std::vector<SweepPoint>& plan, const unsigned int rank,
-                                          const unsigned int n_ranks)
+  std::vector<std::vector<std::size_t>> points_by_branch(const std::vector<SweepPoint>& plan)
   {
-    std::vector<std::size_t> mine;
+    std::vector<std::vector<std::size_t>> branches;
     for (std::size_t k = 0; k < plan.size(); ++k)
-      if (plan[k].branch % n_ranks == rank)
-        mine.push_back(k);
-    return mine;
+    {
+      if (plan[k].branch >= branches.size())
+        branches.resize(plan[k].branch + 1);
+      branches[plan[k].branch].push_back(k);
+    }
+    return branches;
   }
 } // namespace pdamp::coupling

@@ -1,15 +1,15 @@
 #pragma once
 /**
  * @file sweep_plan.h
- * @brief The stepped-sine sweep of docs/design.md section 5 as a list of points and branches, and
- * how they are shared among MPI ranks.
+ * @brief The stepped-sine sweep of docs/design.md section 5 as a list of points and branches.
  *
  * A branch is a run of points that must be computed in order on one structure + fill, each
  * starting from the state the previous one left (continuation): `up` is one ascending branch,
  * `down` one descending branch, `both` the two. `fresh` (the paper: a new settled fill at every
  * frequency) makes each point its own branch, so its points are independent and their order
- * does not matter. Branches go round-robin to the ranks, so a rank's work is whole branches and
- * every point is computed exactly as a serial run computes it.
+ * does not matter. Under MPI a branch is the unit of work a rank takes from the sweep's queue
+ * (apps/work_queue.h), so a rank's work is whole branches and every point is computed exactly as
+ * a serial run computes it.
  */
 #include <string>
 #include <vector>
@@ -33,7 +33,9 @@ namespace pdamp::coupling
    */
   std::vector<SweepPoint> plan_sweep(const std::vector<double>& frequencies, const std::string& mode);
 
-  /** @brief Indices into the plan of the points rank `rank` of `n_ranks` computes, in order. */
-  std::vector<std::size_t> points_of_rank(const std::vector<SweepPoint>& plan, unsigned int rank,
-                                          unsigned int n_ranks);
+  /**
+   * @brief Indices into the plan of each branch's points, branch by branch, each branch's points
+   * in the order they must be computed.
+   */
+  std::vector<std::vector<std::size_t>> points_by_branch(const std::vector<SweepPoint>& plan);
 } // namespace pdamp::coupling

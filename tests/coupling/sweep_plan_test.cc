@@ -1,4 +1,4 @@
-// The sweep's points, branches and their distribution over ranks (coupling/sweep_plan.h).
+// The sweep's points and branches (coupling/sweep_plan.h).
 #include "coupling/sweep_plan.h"
 
 #include <gtest/gtest.h>
@@ -34,22 +34,14 @@ TEST(SweepPlan, BothIsAnIncreasingThenADecreasingContinuation)
   }
 }
 
-TEST(SweepPlan, RanksShareWholeBranchesAndEveryPointOnce)
+// The units of work of a parallel sweep: every point in exactly one branch, in plan order.
+TEST(SweepPlan, BranchesHoldEveryPointOnceInOrder)
 {
-  const auto plan = plan_sweep({30, 31, 32, 33, 34}, "fresh");
-  std::vector<int> seen(plan.size(), 0);
-  for (unsigned int r = 0; r < 2; ++r)
-    for (const auto k : points_of_rank(plan, r, 2))
-    {
-      ++seen[k];
-      EXPECT_EQ(plan[k].branch % 2, r);
-    }
-  for (const int s : seen)
-    EXPECT_EQ(s, 1);
-  const auto up_down = plan_sweep({30, 31, 32}, "both");
-  EXPECT_EQ(points_of_rank(up_down, 0, 2), (std::vector<std::size_t>{0, 1, 2}));
-  EXPECT_EQ(points_of_rank(up_down, 1, 2), (std::vector<std::size_t>{3, 4, 5}));
-  EXPECT_EQ(points_of_rank(up_down, 0, 1).size(), 6u);
+  const auto fresh = points_by_branch(plan_sweep({30, 31, 32}, "fresh"));
+  EXPECT_EQ(fresh, (std::vector<std::vector<std::size_t>>{{0}, {1}, {2}}));
+  const auto up_down = points_by_branch(plan_sweep({30, 31, 32}, "both"));
+  EXPECT_EQ(up_down, (std::vector<std::vector<std::size_t>>{{0, 1, 2}, {3, 4, 5}}));
+  EXPECT_EQ(points_by_branch(plan_sweep({32, 30, 31}, "down")), (std::vector<std::vector<std::size_t>>{{0, 1, 2}}));
 }
 
 TEST(SweepPlan, UnknownModeNamesTheParameter)
