@@ -1,5 +1,6 @@
 // `pdamp sweep` as a user runs it: fresh and continued sweeps, MPI ranks against a serial run,
-// order independence of fresh points, an interrupted sweep's results file, bad input.
+// the work queue's share over ranks and its idle ranks, order independence of fresh points, an
+// interrupted sweep's results file, bad input.
 #include "tests/apps/run_pdamp.h"
 
 #include <deal.II/base/hdf5.h>
@@ -7,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <string>
 #include <thread>
@@ -39,6 +41,107 @@ TEST(SweepCommand, TwoRanksEqualSerial)
     EXPECT_EQ(json_array_text(mpi.out, key), json_array_text(serial.out, key)) << key;
     EXPECT_EQ(json_array(serial.out, key).size(), 4u) << key;
   }
+}
+
+// `both` on 2 ranks: each branch stays on one rank and runs in order from its own settled fill,
+// as the serial run computes it, so the continued points are identical too.
+TEST(SweepCommand, TwoRanksContinueAsSerial)
+{
+  const std::string args   = "sweep --json " + one_sphere + " --set sweep/frequencies=36:38:1 --set sweep/mode=both";
+  const auto        serial = run_pdamp(args);
+  ASSERT_EQ(serial.exit_code, 0) << serial.err;
+  const auto mpi = run_pdamp_mpi(2, args);
+  ASSERT_EQ(mpi.exit_code, 0) << mpi.err;
+  for (const char* key : {"frequency_hz", "direction", "tip_amplitude_m", "tip_phase_rad", "converged", "simulated_time_s"})
+  {
+    EXPECT_EQ(json_array_text(mpi.out, key), json_array_text(serial.out, key)) << key;
+    EXPECT_EQ(json_array(serial.out, key).size(), 6u) << key;
+  }
+  // Whole branches: 3 points each, whichever rank took which.
+  const auto points = json_array(mpi.out, "rank_points");
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[0] + points[1], 6.0);
+  EXPECT_EQ(std::fmod(points[0], 3.0), 0.0);
+}
+
+// 3 fresh points on 2 ranks: the queue gives every point to exactly one rank, both ranks take
+// work (each takes a point at the start), and rank 0 writes all of them.
+TEST(SweepCommand, TwoRanksShareThreeFreshPoints)
+{
+  const std::string dir = scratch_dir("sweep_queue");
+  const auto        r   = run_pdamp_mpi(2, "sweep --json " + one_sphere + " --set 'sweep/frequencies=36, 37, 38' -o '" +
+                                      dir + "/s.h5'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json_array(r.out, "frequency_hz"), (std::vector<double>{36, 37, 38}));
+  const auto points = json_array(r.out, "rank_points");
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[0] + points[1], 3.0);
+  EXPECT_GE(points[0], 1.0);
+  EXPECT_GE(points[1], 1.0);
+  for (const char* key : {"rank_busy_s", "rank_cpu_s", "rank_wall_s"})
+    EXPECT_EQ(json_array(r.out, key).size(), 2u) << key;
+
+  dealii::HDF5::File f(dir + "/s.h5", dealii::HDF5::File::FileAccessMode::open);
+  auto               sweep = f.open_group("sweep");
+  EXPECT_EQ(sweep.open_dataset("frequency").read<std::vector<double>>(), (std::vector<double>{36, 37, 38}));
+  EXPECT_EQ(sweep.get_attribute<std::string>("points_done"), "3");
+}
+
+// A rank with no work left waits without spinning a core. `up` is one branch, so on 2 ranks one
+// rank computes all 3 points and the other has nothing to do but wait for it (rank 0 waiting
+// takes in the points, another rank waits for the end): its idle time is the whole sweep.
+TEST(SweepCommand, IdleRankDoesNotSpin)
+{
+  const auto r = run_pdamp_mpi(2, "sweep --json " + one_sphere +
+                                    " --set time/min=1.2 --set time/max=1.2 --set sweep/frequencies=36:38:1 "
+                                    "--set sweep/mode=up");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto points = json_array(r.out, "rank_points"), busy = json_array(r.out, "rank_busy_s"),
+             cpu = json_array(r.out, "rank_cpu_s"), wall = json_array(r.out, "rank_wall_s");
+  ASSERT_EQ(points.size(), 2u);
+  ASSERT_EQ(busy.size(), 2u);
+  ASSERT_EQ(cpu.size(), 2u);
+  ASSERT_EQ(wall.size(), 2u);
+  const std::size_t idle_rank = points[0] == 0.0 ? 0 : 1;
+  EXPECT_EQ(points[idle_rank], 0.0);
+  EXPECT_EQ(points[1 - idle_rank], 3.0);
+  // Outside its points a rank spends CPU on its start-up within the command (MPI and PETSc,
+  // parsing, building the structure: 0.15-0.2 s measured) and on polling every 5 ms (~0.1 % of a
+  // core); a spinning wait would spend all of its idle time. Half the idle time plus 0.3 s for
+  // the start-up tells the two apart once a rank idles more than 2 x 0.3 s: the idle rank waits
+  // for 3.6 s of simulated time (~1.8 s here), so require more than 1 s.
+  constexpr double startup_s = 0.3;
+  EXPECT_GT(wall[idle_rank] - busy[idle_rank], 1.0) << r.out;
+  for (std::size_t rank = 0; rank < 2; ++rank)
+  {
+    const double idle_s = wall[rank] - busy[rank];
+    EXPECT_LT(cpu[rank] - busy[rank], 0.5 * idle_s + startup_s) << "rank " << rank << ": " << r.out;
+  }
+}
+
+// A point that fails on one rank (1 MHz: too few samples per cycle for the harmonic fit) closes
+// the queue: the other rank takes no more work and says why it stops, the failing one names its
+// error, and the results file keeps the points finished, without the failed one.
+TEST(SweepCommand, FailedPointStopsTheOtherRanks)
+{
+  const std::string dir = scratch_dir("sweep_failed");
+  const auto        r   = run_pdamp_mpi(2, "sweep --json " + one_sphere +
+                                      " --set 'sweep/frequencies=36, 1000000, 37, 38, 39, 40' -o '" + dir + "/s.h5'");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("harmonic fit: too few samples over the cycle"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("another rank's point went unstable"), std::string::npos) << r.err;
+
+  dealii::HDF5::File f(dir + "/s.h5", dealii::HDF5::File::FileAccessMode::open);
+  auto               sweep = f.open_group("sweep");
+  const auto         freq  = sweep.open_dataset("frequency").read<std::vector<double>>();
+  ASSERT_GE(freq.size(), 1u);
+  EXPECT_LT(freq.size(), 5u) << "the sweep went on after the failure";
+  EXPECT_EQ(freq[0], 36.0);
+  for (const double hz : freq)
+    EXPECT_NE(hz, 1e6);
+  EXPECT_NE(r.err.find("the results file keeps the " + std::to_string(freq.size()) + " points finished"),
+            std::string::npos)
+    << r.err;
 }
 
 // Fresh points do not depend on which other points ran before them, or in which order.
