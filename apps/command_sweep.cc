@@ -40,7 +40,9 @@ namespace pdamp
     {
       rusage usage{};
       getrusage(RUSAGE_SELF, &usage);
-      const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+      const auto seconds = [](const timeval& t) {
+        return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+      };
       return seconds(usage.ru_utime) + seconds(usage.ru_stime);
     }
 
@@ -183,9 +185,11 @@ namespace pdamp
         // Every rank has stopped taking work once this returns (it is the end of the slowest).
         const auto worst = static_cast<Ending>(max_over_ranks_idly(static_cast<int>(ending), while_waiting));
         if (ending == Ending::done && worst != Ending::done)
-          failure = worst == Ending::unstable ? "another rank's point went unstable" : "another rank stopped with an error";
+          failure =
+            worst == Ending::unstable ? "another rank's point went unstable" : "another rank stopped with an error";
         accounts = gather_from_ranks_idly(
-          {static_cast<double>(n_mine), busy_s, process_cpu_seconds() - cpu_at_start, seconds_since(started)}, while_waiting);
+          {static_cast<double>(n_mine), busy_s, process_cpu_seconds() - cpu_at_start, seconds_since(started)},
+          while_waiting);
         if (rank == 0)
           wait_idly(
             [&] {

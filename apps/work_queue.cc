@@ -204,7 +204,8 @@ namespace pdamp
     return result;
   }
 
-  std::vector<double> gather_from_ranks_idly(const std::vector<double>& mine, const std::function<void()>& while_waiting)
+  std::vector<double> gather_from_ranks_idly(const std::vector<double>&  mine,
+                                             const std::function<void()>& while_waiting)
   {
     if (!several_ranks())
       return mine;

@@ -52,7 +52,8 @@ TEST(SweepCommand, TwoRanksContinueAsSerial)
   ASSERT_EQ(serial.exit_code, 0) << serial.err;
   const auto mpi = run_pdamp_mpi(2, args);
   ASSERT_EQ(mpi.exit_code, 0) << mpi.err;
-  for (const char* key : {"frequency_hz", "direction", "tip_amplitude_m", "tip_phase_rad", "converged", "simulated_time_s"})
+  for (const char* key :
+       {"frequency_hz", "direction", "tip_amplitude_m", "tip_phase_rad", "converged", "simulated_time_s"})
   {
     EXPECT_EQ(json_array_text(mpi.out, key), json_array_text(serial.out, key)) << key;
     EXPECT_EQ(json_array(serial.out, key).size(), 6u) << key;
