@@ -7,8 +7,10 @@
  *
  * OpenMPI waits in a blocking call by polling at full speed, so a rank with no work left would
  * burn a core until the slowest rank finished. Every wait here is a non-blocking operation tested
- * every `idle_poll` with a sleep in between. With one rank (no mpirun) nothing here calls MPI:
- * the queue is a plain counter and the collectives return their input.
+ * every `idle_poll` with a sleep in between; only creating and freeing a queue block, and the
+ * sweep does both where the ranks arrive together (after building the same structure, after a
+ * barrier_idly()). With one rank (no mpirun) nothing here calls MPI: the queue is a plain
+ * counter and the collectives return their input.
  */
 #include <chrono>
 #include <cstddef>
