@@ -31,6 +31,42 @@ namespace pdamp::dem
     }
   }
 
+  PDAMP_KERNEL_CLONES
+  void pair_results(ContactChunk& c, const std::size_t n, const double dt) noexcept
+  {
+    // ContactWorkSum::closed's arithmetic, lane by lane (its dot and triple products in the same
+    // order); the previous force's half enters by a select, as the branch added it.
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const double nx = c.normal[0][k], ny = c.normal[1][k], nz = c.normal[2][k];
+      const double tx = c.f_t[0][k], ty = c.f_t[1][k], tz = c.f_t[2][k];
+      const double f_n = c.f_n[k];
+      const double fx = f_n * nx + tx, fy = f_n * ny + ty, fz = f_n * nz + tz;
+      const double qx = ny * tz - nz * ty, qy = nz * tx - nx * tz, qz = nx * ty - ny * tx;
+      const double dx = dt * c.v_rel[0][k], dy = dt * c.v_rel[1][k], dz = dt * c.v_rel[2][k];
+      const double ax = dt * c.spin[0][k], ay = dt * c.spin[1][k], az = dt * c.spin[2][k];
+      const double px = c.prev_force[0][k], py = c.prev_force[1][k], pz = c.prev_force[2][k];
+      const double mx = c.prev_normal[0][k], my = c.prev_normal[1][k], mz = c.prev_normal[2][k];
+      const double s_new  = ((fx * dx + fy * dy) + fz * dz) - ((qx * ax + qy * ay) + qz * az);
+      const double wn_new = f_n * c.v_n[k] * dt;
+      const double s_old  = ((px * dx + py * dy) + pz * dz) -
+                           (((my * pz - mz * py) * ax + (mz * px - mx * pz) * ay) + (mx * py - my * px) * az);
+      const double wn_old = c.prev_f_n[k] * ((mx * dx + my * dy) + mz * dz);
+      const bool   was    = c.was_touching[k] != 0.0;
+      const double s_both = s_new + s_old, wn_both = wn_new + wn_old;
+      const double s      = was ? s_both : s_new;
+      const double wn     = was ? wn_both : wn_new;
+      c.force[0][k]       = fx;
+      c.force[1][k]       = fy;
+      c.force[2][k]       = fz;
+      c.n_cross_f_t[0][k] = qx;
+      c.n_cross_f_t[1][k] = qy;
+      c.n_cross_f_t[2][k] = qz;
+      c.work_normal[k]     = 0.5 * wn;
+      c.work_tangential[k] = 0.5 * (s - wn);
+    }
+  }
+
   // The laws are copied into locals: their constants are then visibly loop-invariant (a store
   // into the chunk's doubles could otherwise alias a member of a law held by reference).
   PDAMP_KERNEL_CLONES

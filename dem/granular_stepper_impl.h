@@ -71,8 +71,8 @@ namespace pdamp::dem
   template <class Law>
   inline void GranularStepper<Law>::contact_forces(ContactWork* work)
   {
-    pair_forces(pair_law_, lists_.pair_scan_order(), lists_.n_pair_rows_to_scan(), lists_.busy_rows(),
-                lists_.pairs(), p_, dt_, work, chunk_);
+    pair_forces(pair_law_, lists_.pair_scan_order(), lists_.n_pair_rows_to_scan(), lists_.pairs(), p_, dt_, work,
+                chunk_);
     wall_forces(wall_law_, cavity_, lists_.rotated(), lists_.busy_rows(), lists_.walls(), p_, dt_, wrench_, work,
                 chunk_);
   }
