@@ -35,6 +35,7 @@ one shake_peers512_dense_olson shake apps/cases/peers/shake_fill512.prm --set ma
 one shake_peers512_dense_hm shake apps/cases/peers/shake_fill512.prm --set time/settle=0.03 \
     --set shake/amplitude=1e-9 --set shake/duration=0.01 --set shake/window=0.01
 one run_lumped run $c64 $short --set structure/model=lumped
+one run_lumped_1sphere run apps/cases/olson2003/one_sphere_400mV.prm $short --set structure/model=lumped
 one run_eb run $c64 $short --set structure/model=eb
 one run_eb_modal run $c64 $short --set structure/model=eb-modal --set structure/modes=4
 one run_solid_modal run $c64 $short --set structure/model=solid-modal --set structure/modes=4
