@@ -105,12 +105,17 @@ namespace pdamp::dem
         arm[a] = (x[a] - S[r] * n_w[a]) - c[a];
       }
     };
+    // A cavity that only translates (the lumped model, a shaken box): its axes are the world's
+    // and it does not spin, so the frame changes and the spin terms below are identities (they
+    // would only change the sign of an exact zero) and are skipped.
+    const bool still = !rotated && cm.angular_velocity_world == Eigen::Vector3d::Zero();
     // The wall's displacement over the step at the contact point arm, dc + dt w_c x arm.
     auto wall_displacement = [&](const double* arm, double* dw) {
-      double wxa[3];
-      cross(w_c, arm, wxa);
+      double wxa[3] = {0.0, 0.0, 0.0};
+      if (!still)
+        cross(w_c, arm, wxa);
       for (int a = 0; a < 3; ++a)
-        dw[a] = dc[a] + dt * wxa[a];
+        dw[a] = still ? dc[a] : dc[a] + dt * wxa[a];
     };
     for (std::size_t b = 0; b < n_busy;)
     {
@@ -131,16 +136,18 @@ namespace pdamp::dem
           continue;
         }
         ch.lane[n_events++] = static_cast<std::int32_t>(m);
-        double n_w[3], arm[3], nxw[3], wxa[3], vrel_w[3];
+        double n_w[3], arm[3], nxw[3], wxa[3] = {0.0, 0.0, 0.0}, vrel_w[3];
         geometry(r, n_w, arm);
         // Contact-point velocity of the sphere minus the wall's material velocity there, then
         // in the cavity frame.
         cross(n_w, W[i].data(), nxw);
-        cross(w_c, arm, wxa);
+        if (!still)
+          cross(w_c, arm, wxa);
         for (int a = 0; a < 3; ++a)
           vrel_w[a] = ((V[i][a] + Ri * nxw[a]) - cm.velocity_world[a]) - wxa[a];
         // Rotations stay Eigen products: their sums are ordered differently per row.
-        const Eigen::Vector3d vrel_c = Qt * Eigen::Vector3d(vrel_w[0], vrel_w[1], vrel_w[2]);
+        const Eigen::Vector3d vrel_c = still ? Eigen::Vector3d(vrel_w[0], vrel_w[1], vrel_w[2])
+                                             : Eigen::Vector3d(Qt * Eigen::Vector3d(vrel_w[0], vrel_w[1], vrel_w[2]));
         const double v_n = sign * vrel_c[axis];
         ch.overlap[m]    = alpha;
         ch.v_n[m]        = v_n;
@@ -193,7 +200,8 @@ namespace pdamp::dem
         // Back to the world frame: f_t = Q f_t,cavity; f = f_n n_w + f_t; tq = n_w x f_t.
         const double t[3] = {ch.f_t[0][k], ch.f_t[1][k], ch.f_t[2][k]};
         const double f_n  = ch.f_n[k];
-        const Eigen::Vector3d ft_w = Q * Eigen::Vector3d(t[0], t[1], t[2]);
+        const Eigen::Vector3d ft_w =
+          still ? Eigen::Vector3d(t[0], t[1], t[2]) : Eigen::Vector3d(Q * Eigen::Vector3d(t[0], t[1], t[2]));
         const double          ft[3] = {ft_w[0], ft_w[1], ft_w[2]};
         double                f[3], tq[3], axf[3];
         for (int a = 0; a < 3; ++a)
