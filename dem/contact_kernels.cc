@@ -2,6 +2,7 @@
 
 #include "dem/contact_chunk.h"
 #include "dem/contact_laws.h"
+#include "dem/contact_work.h"
 #include "dem/kernel_clones.h"
 
 #include <cmath>
@@ -34,36 +35,25 @@ namespace pdamp::dem
   PDAMP_KERNEL_CLONES
   void pair_results(ContactChunk& c, const std::size_t n, const double dt) noexcept
   {
-    // ContactWorkSum::closed's arithmetic, lane by lane (its dot and triple products in the same
-    // order); the previous force's half enters by a select, as the branch added it.
+    // The pair loop's ContactWorkSum::closed, lane by lane (its closed_halves).
     for (std::size_t k = 0; k < n; ++k)
     {
-      const double nx = c.normal[0][k], ny = c.normal[1][k], nz = c.normal[2][k];
-      const double tx = c.f_t[0][k], ty = c.f_t[1][k], tz = c.f_t[2][k];
-      const double f_n = c.f_n[k];
-      const double fx = f_n * nx + tx, fy = f_n * ny + ty, fz = f_n * nz + tz;
-      const double qx = ny * tz - nz * ty, qy = nz * tx - nx * tz, qz = nx * ty - ny * tx;
-      const double dx = dt * c.v_rel[0][k], dy = dt * c.v_rel[1][k], dz = dt * c.v_rel[2][k];
-      const double ax = dt * c.spin[0][k], ay = dt * c.spin[1][k], az = dt * c.spin[2][k];
-      const double px = c.prev_force[0][k], py = c.prev_force[1][k], pz = c.prev_force[2][k];
-      const double mx = c.prev_normal[0][k], my = c.prev_normal[1][k], mz = c.prev_normal[2][k];
-      const double s_new  = ((fx * dx + fy * dy) + fz * dz) - ((qx * ax + qy * ay) + qz * az);
-      const double wn_new = f_n * c.v_n[k] * dt;
-      const double s_old  = ((px * dx + py * dy) + pz * dz) -
-                           (((my * pz - mz * py) * ax + (mz * px - mx * pz) * ay) + (mx * py - my * px) * az);
-      const double wn_old = c.prev_f_n[k] * ((mx * dx + my * dy) + mz * dz);
-      const bool   was    = c.was_touching[k] != 0.0;
-      const double s_both = s_new + s_old, wn_both = wn_new + wn_old;
-      const double s      = was ? s_both : s_new;
-      const double wn     = was ? wn_both : wn_new;
-      c.force[0][k]       = fx;
-      c.force[1][k]       = fy;
-      c.force[2][k]       = fz;
-      c.n_cross_f_t[0][k] = qx;
-      c.n_cross_f_t[1][k] = qy;
-      c.n_cross_f_t[2][k] = qz;
-      c.work_normal[k]     = 0.5 * wn;
-      c.work_tangential[k] = 0.5 * (s - wn);
+      const double nv[3] = {c.normal[0][k], c.normal[1][k], c.normal[2][k]};
+      const double t[3]  = {c.f_t[0][k], c.f_t[1][k], c.f_t[2][k]};
+      const double f_n   = c.f_n[k];
+      const double f[3]  = {f_n * nv[0] + t[0], f_n * nv[1] + t[1], f_n * nv[2] + t[2]};
+      const double tq[3] = {nv[1] * t[2] - nv[2] * t[1], nv[2] * t[0] - nv[0] * t[2], nv[0] * t[1] - nv[1] * t[0]};
+      const double dx[3]  = {dt * c.v_rel[0][k], dt * c.v_rel[1][k], dt * c.v_rel[2][k]};
+      const double dth[3] = {dt * c.spin[0][k], dt * c.spin[1][k], dt * c.spin[2][k]};
+      const double fp[3]  = {c.prev_force[0][k], c.prev_force[1][k], c.prev_force[2][k]};
+      const double np[3]  = {c.prev_normal[0][k], c.prev_normal[1][k], c.prev_normal[2][k]};
+      ContactWorkSum::closed_halves(f, tq, f_n * c.v_n[k] * dt, c.was_touching[k] != 0.0, fp, np, c.prev_f_n[k], dx,
+                                    dth, c.work_normal[k], c.work_tangential[k]);
+      for (int a = 0; a < 3; ++a)
+      {
+        c.force[a][k]       = f[a];
+        c.n_cross_f_t[a][k] = tq[a];
+      }
     }
   }
 

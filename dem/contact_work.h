@@ -73,16 +73,31 @@ namespace pdamp::dem
     void closed(const double f[3], const double tq[3], double wn, bool was_touching, const ContactTrace& tr,
                 const double dx[3], const double dth[3]) noexcept
     {
-      double s = dot(f, dx) - dot(tq, dth);
-      if (was_touching)
-      {
-        const double* fp = tr.force_prev.data();
-        const double* np = tr.normal_prev.data();
-        s += dot(fp, dx) - triple(np, fp, dth);
-        wn += tr.f_n_prev * dot(np, dx);
-      }
-      normal -= 0.5 * wn;
-      tangential -= 0.5 * (s - wn);
+      double normal_half = 0.0, tangential_half = 0.0;
+      closed_halves(f, tq, wn, was_touching, tr.force_prev.data(), tr.normal_prev.data(), tr.f_n_prev, dx, dth,
+                    normal_half, tangential_half);
+      normal -= normal_half;
+      tangential -= tangential_half;
+    }
+
+    /**
+     * @brief What closed() books, as two numbers (also the lanes of the pair kernel,
+     * dem/contact_kernels.cc): half the trapezoid's normal and tangential work. Branch-free: the
+     * previous force's half is selected in (fp, np, fnp: the trace, zero while open), which gives
+     * the bits the branch gave.
+     */
+    static void closed_halves(const double f[3], const double tq[3], const double wn, const bool was_touching,
+                              const double fp[3], const double np[3], const double fnp, const double dx[3],
+                              const double dth[3], double& normal_half, double& tangential_half) noexcept
+    {
+      const double s_new  = dot(f, dx) - dot(tq, dth);
+      const double s_old  = dot(fp, dx) - triple(np, fp, dth);
+      const double wn_old = fnp * dot(np, dx);
+      const double s_both = s_new + s_old, wn_both = wn + wn_old;
+      const double s      = was_touching ? s_both : s_new;
+      const double w      = was_touching ? wn_both : wn;
+      normal_half         = 0.5 * w;
+      tangential_half     = 0.5 * (s - w);
     }
 
     /**

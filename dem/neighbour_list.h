@@ -102,7 +102,8 @@ namespace pdamp::dem
       return rotated_ ? pairs_.size() : gap_bins_.n_rows_within(displacement_bound_, skin_);
     }
 
-    /** @brief Scratch of max(pair, wall) rows for a contact loop's rows in contact. */
+    /** @brief Scratch of the wall rows for the wall loop's rows in contact (the pair loop scans
+     *  its rows directly). */
     std::uint32_t* busy_rows() noexcept { return busy_rows_.data(); }
 
     /** @brief Whether the cavity's axes may differ from the world's: it was tilted at the
@@ -180,7 +181,7 @@ namespace pdamp::dem
       walls_.r_star[r]      = p.radius[i]; // flat wall: R* = R_i (docs/design.md section 2)
       walls_.m_star[r]      = 1.0 / p.inv_mass[i];
     }
-    busy_rows_.resize(std::max(pairs_.size(), walls_.size()));
+    busy_rows_.resize(walls_.size());
     gap_bins_.sort(p.position_world, pairs_.first, pairs_.second, pairs_.reach, skin_);
     displacement_bound_ = 0.0;
     // A rebuild in a tilted cavity leaves its axes tilted: the wall pass and the rebuild check

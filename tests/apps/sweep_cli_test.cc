@@ -25,41 +25,47 @@ namespace
                                  "--set time/min=0.3 --set time/max=0.3 --quiet";
 } // namespace
 
+namespace
+{
+  /// The sweep `args` serially and on 2 ranks: each key's array must be the same text in both
+  /// and hold `n_points` values. Returns the 2-rank run's output ("" if either run failed).
+  std::string expect_two_ranks_equal_serial(const std::string& args, std::initializer_list<const char*> keys,
+                                            const std::size_t n_points)
+  {
+    const auto serial = run_pdamp(args);
+    const auto mpi    = run_pdamp_mpi(2, args);
+    EXPECT_EQ(serial.exit_code, 0) << serial.err;
+    EXPECT_EQ(mpi.exit_code, 0) << mpi.err;
+    if (serial.exit_code != 0 || mpi.exit_code != 0)
+      return "";
+    for (const char* key : keys)
+    {
+      EXPECT_EQ(json_array_text(mpi.out, key), json_array_text(serial.out, key)) << key;
+      EXPECT_EQ(json_array(serial.out, key).size(), n_points) << key;
+    }
+    return mpi.out;
+  }
+} // namespace
+
 // The same fresh sweep on 2 MPI ranks and on one: each point is computed whole by one rank
 // from the same seeded fill, so every number must be identical, to the last printed digit.
 TEST(SweepCommand, TwoRanksEqualSerial)
 {
-  const std::string args   = "sweep --json " + one_sphere + " --set sweep/frequencies=36:39:1";
-  const auto        serial = run_pdamp(args);
-  ASSERT_EQ(serial.exit_code, 0) << serial.err;
-  const auto mpi = run_pdamp_mpi(2, args);
-  ASSERT_EQ(mpi.exit_code, 0) << mpi.err;
-  EXPECT_NE(mpi.out.find("\"ranks\":2"), std::string::npos) << mpi.out;
-  for (const char* key : {"frequency_hz", "tip_amplitude_m", "tip_phase_rad", "tip_amplitude_accel_m", "converged",
-                          "simulated_time_s"})
-  {
-    EXPECT_EQ(json_array_text(mpi.out, key), json_array_text(serial.out, key)) << key;
-    EXPECT_EQ(json_array(serial.out, key).size(), 4u) << key;
-  }
+  const std::string out = expect_two_ranks_equal_serial(
+    "sweep --json " + one_sphere + " --set sweep/frequencies=36:39:1",
+    {"frequency_hz", "tip_amplitude_m", "tip_phase_rad", "tip_amplitude_accel_m", "converged", "simulated_time_s"}, 4);
+  EXPECT_NE(out.find("\"ranks\":2"), std::string::npos) << out;
 }
 
 // `both` on 2 ranks: each branch stays on one rank and runs in order from its own settled fill,
 // as the serial run computes it, so the continued points are identical too.
 TEST(SweepCommand, TwoRanksContinueAsSerial)
 {
-  const std::string args   = "sweep --json " + one_sphere + " --set sweep/frequencies=36:38:1 --set sweep/mode=both";
-  const auto        serial = run_pdamp(args);
-  ASSERT_EQ(serial.exit_code, 0) << serial.err;
-  const auto mpi = run_pdamp_mpi(2, args);
-  ASSERT_EQ(mpi.exit_code, 0) << mpi.err;
-  for (const char* key :
-       {"frequency_hz", "direction", "tip_amplitude_m", "tip_phase_rad", "converged", "simulated_time_s"})
-  {
-    EXPECT_EQ(json_array_text(mpi.out, key), json_array_text(serial.out, key)) << key;
-    EXPECT_EQ(json_array(serial.out, key).size(), 6u) << key;
-  }
+  const std::string out = expect_two_ranks_equal_serial(
+    "sweep --json " + one_sphere + " --set sweep/frequencies=36:38:1 --set sweep/mode=both",
+    {"frequency_hz", "direction", "tip_amplitude_m", "tip_phase_rad", "converged", "simulated_time_s"}, 6);
   // Whole branches: 3 points each, whichever rank took which.
-  const auto points = json_array(mpi.out, "rank_points");
+  const auto points = json_array(out, "rank_points");
   ASSERT_EQ(points.size(), 2u);
   EXPECT_EQ(points[0] + points[1], 6.0);
   EXPECT_EQ(std::fmod(points[0], 3.0), 0.0);
