@@ -91,9 +91,15 @@ namespace pdamp::coupling
       structure_.step(h);
       return;
     }
-    const CavityMotion before = structure_.attachment_motion();
+    // With one DEM step per structure step only the poses are used (the velocities are formed
+    // from them below), and a step starts at the pose the last one drifted to (the kick does not
+    // move the structure); the sub-steps' interpolation needs the velocities too.
+    const bool         poses  = n_sub_ == 1;
+    const CavityMotion before = !poses                           ? structure_.attachment_motion()
+                                : structure_.time() == pose_time_ ? pose_after_
+                                                                  : structure_.attachment_pose();
     structure_.drift(h);
-    const CavityMotion after = structure_.attachment_motion();
+    const CavityMotion after = poses ? structure_.attachment_pose() : structure_.attachment_motion();
     CavityWrench       mean;
     // The walls move with each DEM step's mean velocity (c_{k+1} - c_k) / dt, the half-step
     // velocity the particles have in that step's contacts (velocity Verlet) and the one the
@@ -119,6 +125,11 @@ namespace pdamp::coupling
     impulse_ += h * mean.force_world;
     structure_.apply_wrench(mean);
     structure_.kick();
+    if (poses)
+    {
+      pose_after_ = after;
+      pose_time_  = structure_.time();
+    }
   }
 
   CoupledEnergies CoupledStepper::energies() const

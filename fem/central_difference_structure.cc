@@ -155,14 +155,20 @@ namespace pdamp::fem
 
   CavityMotion CentralDifferenceStructure::attachment_motion() const
   {
-    const Vector6d x = attachment_of(u_);
+    CavityMotion motion = attachment_pose();
     // Between drift() and kick() v_ is the half-step velocity: predict v_{n+1} = v* + dt/2 a_n.
     const Vector6d w = pending_dt_ == 0.0 ? attachment_of(v_)
                                           : attachment_of(v_ + (0.5 * pending_dt_) * a_);
-    CavityMotion motion;
-    motion.position_world         = attachment_rest_world() + x.head<3>();
     motion.velocity_world         = w.head<3>();
     motion.angular_velocity_world = w.tail<3>();
+    return motion;
+  }
+
+  CavityMotion CentralDifferenceStructure::attachment_pose() const
+  {
+    const Vector6d x = attachment_of(u_);
+    CavityMotion   motion;
+    motion.position_world = attachment_rest_world() + x.head<3>();
     // The models are linear (small rotations); the rotation vector is turned into a proper
     // rotation so that the DEM walls stay orthonormal. The difference is O(theta^2).
     const Eigen::Vector3d rotation = x.tail<3>();

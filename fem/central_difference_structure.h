@@ -40,6 +40,7 @@ namespace pdamp::fem
     void              drift(double dt) override;
     void              kick() override;
     CavityMotion      attachment_motion() const override;
+    CavityMotion      attachment_pose() const override;
     void              apply_wrench(const CavityWrench& wrench) override;
     void              set_drive(const HarmonicDrive& drive) override;
     double            drive_phase() const override { return phase_at(time_); }

@@ -17,9 +17,43 @@ namespace pdamp::fem
       reject_parameter("drive/frequency", frequency, "must be positive for a harmonic fit");
   }
 
+  void HarmonicFit::basis(const double t, double& c, double& s)
+  {
+    const double h = t - t_last_;
+    // The same spacing to 1e-6 relative: the times' round-off (a few ulp of t, 2e-13 s at
+    // t = 1000 s) against a step of 1e-7 s or more.
+    const bool same_spacing = n_seen_ >= 2 && std::abs(h - h_) <= 1e-6 * h_;
+    if (same_spacing && since_sync_ < sync_every)
+    {
+      c = c_last_ * c_h_ - s_last_ * s_h_;
+      s = s_last_ * c_h_ + c_last_ * s_h_;
+      ++since_sync_;
+    }
+    else
+    {
+      c = std::cos(omega_ * t);
+      s = std::sin(omega_ * t);
+      // A new spacing is taken from this interval: near the start of a run (where the fits'
+      // times begin) it is the step to the last bit.
+      if (n_seen_ >= 1 && !same_spacing && h > 0.0)
+      {
+        h_   = h;
+        c_h_ = std::cos(omega_ * h);
+        s_h_ = std::sin(omega_ * h);
+      }
+      since_sync_ = 0;
+    }
+    n_seen_ = n_seen_ < 2 ? n_seen_ + 1 : 2;
+    t_last_ = t;
+    c_last_ = c;
+    s_last_ = s;
+  }
+
   void HarmonicFit::add(const double t, const double x)
   {
-    const Eigen::Vector3d g(1.0, std::cos(omega_ * t), std::sin(omega_ * t));
+    double c, s;
+    basis(t, c, s);
+    const Eigen::Vector3d g(1.0, c, s);
     normal_.noalias() += g * g.transpose();
     rhs_.noalias() += g * x;
     ++n_;

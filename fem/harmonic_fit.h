@@ -42,7 +42,22 @@ namespace pdamp::fem
     HarmonicEstimate estimate() const;
 
   private:
-    double          omega_;
+    /// cos and sin of omega t: by the angle-addition recurrence while the samples come at one
+    /// spacing h, exact (std::cos, std::sin) at the first samples, at every sync_every-th and
+    /// whenever the spacing changes. A coupled run adds one sample per step, and the two library
+    /// calls were a tenth of the lumped model's coupled step. The recurrence's angle differs from
+    /// omega t by omega times the times' own round-off (a run's times are compensated sums, equal
+    /// to t_sync + k h within a few ulp of t) plus ~1e-16 per sample since the sync: the size of
+    /// the round-off of omega t itself, ~1e-15 relative in the estimate.
+    void basis(double t, double& c, double& s);
+
+    static constexpr unsigned sync_every = 32;
+
+    double   omega_;
+    unsigned n_seen_ = 0;                            ///< samples seen (0, 1 or 2: more not counted)
+    double   t_last_ = 0.0, c_last_ = 1.0, s_last_ = 0.0; ///< the last sample's t, cos and sin
+    double   h_ = 0.0, c_h_ = 1.0, s_h_ = 0.0;           ///< spacing of the recurrence, cos and sin of omega h
+    unsigned since_sync_ = 0;                             ///< samples by recurrence since the last exact one
     Eigen::Matrix3d normal_ = Eigen::Matrix3d::Zero(); ///< sum of g g^T, g = (1, cos, sin)
     Eigen::Vector3d rhs_    = Eigen::Vector3d::Zero(); ///< sum of g x
     unsigned long   n_      = 0;

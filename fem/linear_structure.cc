@@ -30,12 +30,19 @@ namespace pdamp::fem
       throw std::invalid_argument("structure system of model '" + system_.model +
                                   "': stiffness matrix not positive definite");
     damping_force_.resize(system_.mass.rows());
+    small_ = system_.mass.rows() <= small_size;
     start(system_.mass.rows(), std::sqrt(lambda_max), "");
   }
 
   void LinearStructure::subtract_internal_force(const Eigen::VectorXd& u, const Eigen::VectorXd& v,
                                                 Eigen::VectorXd& r) const
   {
+    if (small_)
+    {
+      r.noalias() -= system_.stiffness.lazyProduct(u);
+      r.noalias() -= system_.damping.lazyProduct(v);
+      return;
+    }
     r.noalias() -= system_.stiffness * u;
     r.noalias() -= system_.damping * v;
   }
@@ -55,12 +62,18 @@ namespace pdamp::fem
       step_inverse_ = lhs.llt().solve(Eigen::MatrixXd::Identity(lhs.rows(), lhs.cols()));
       factor_dt_    = dt;
     }
-    a.noalias() = step_inverse_ * r;
+    if (small_)
+      a.noalias() = step_inverse_.lazyProduct(r);
+    else
+      a.noalias() = step_inverse_ * r;
   }
 
   double LinearStructure::damping_power(const Eigen::VectorXd& v) const
   {
-    damping_force_.noalias() = system_.damping * v;
+    if (small_)
+      damping_force_.noalias() = system_.damping.lazyProduct(v);
+    else
+      damping_force_.noalias() = system_.damping * v;
     return v.dot(damping_force_);
   }
 
@@ -77,7 +90,17 @@ namespace pdamp::fem
   void LinearStructure::wrench_load(const Vector6d& wrench, Eigen::VectorXd& load) const
   {
     // Virtual work: delta W = w . (A delta q), so the generalised load is A^T w.
-    load.noalias() = system_.attachment.transpose() * wrench;
+    if (small_)
+      load.noalias() = system_.attachment.transpose().lazyProduct(wrench);
+    else
+      load.noalias() = system_.attachment.transpose() * wrench;
+  }
+
+  Vector6d LinearStructure::attachment_of(const Eigen::VectorXd& q) const
+  {
+    if (small_)
+      return system_.attachment.lazyProduct(q);
+    return system_.attachment * q;
   }
 
   double LinearStructure::tip_component(const Eigen::VectorXd& q) const

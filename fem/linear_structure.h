@@ -42,7 +42,7 @@ namespace pdamp::fem
     double strain_energy(const Eigen::VectorXd& u) const override;
     const Eigen::VectorXd& drive_vector() const override { return system_.drive; }
     void     wrench_load(const Vector6d& wrench, Eigen::VectorXd& load) const override;
-    Vector6d attachment_of(const Eigen::VectorXd& q) const override { return system_.attachment * q; }
+    Vector6d attachment_of(const Eigen::VectorXd& q) const override;
     double   tip_component(const Eigen::VectorXd& q) const override;
     Eigen::Vector3d attachment_rest_world() const override { return system_.attachment_rest_world; }
 
@@ -50,5 +50,11 @@ namespace pdamp::fem
     double                  factor_dt_ = 0.0; ///< step the inverse below belongs to
     Eigen::MatrixXd         step_inverse_;    ///< (M + dt/2 C)^{-1}
     mutable Eigen::VectorXd damping_force_;   ///< work vector of damping_power()
+    /// At most small_size unknowns: the products of a step are formed coefficient by coefficient
+    /// (lazyProduct) rather than by Eigen's general matrix-vector kernel, whose dispatch costs
+    /// more than the arithmetic there: with the lumped model's 1 x 1 matrices the products were
+    /// most of the structure's share of a coupled step (README, "Where the time goes").
+    static constexpr Eigen::Index small_size = 8;
+    bool                          small_     = false;
   };
 } // namespace pdamp::fem

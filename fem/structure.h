@@ -102,6 +102,19 @@ namespace pdamp::fem
     virtual CavityMotion attachment_motion() const = 0;
 
     /**
+     * @brief Position and rotation of attachment_motion() alone, velocities left zero: what a
+     * coupled step with one DEM step per structure step needs (it forms the walls' velocities
+     * from the positions), without the cost of the velocities.
+     */
+    virtual CavityMotion attachment_pose() const
+    {
+      CavityMotion m           = attachment_motion();
+      m.velocity_world         = Eigen::Vector3d::Zero();
+      m.angular_velocity_world = Eigen::Vector3d::Zero();
+      return m;
+    }
+
+    /**
      * @brief Set the load the particles exert on the cavity; it stays until replaced.
      * @param[in] wrench force [N] and moment about the inside centre [N m], world frame
      */

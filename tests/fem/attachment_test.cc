@@ -64,4 +64,9 @@ TEST(FemAttachment, WrenchAndMotionMatchStatics)
   const Eigen::Matrix3d r = Eigen::AngleAxisd(-theta, Eigen::Vector3d::UnitY()).toRotationMatrix();
   EXPECT_LT((m.rotation_world - r).norm(), 1e-12);
   EXPECT_NEAR(st.tip_displacement() / (w_tip - s * theta), 1.0, 1e-10);
+  // The pose alone (what a coupled step with one DEM step per structure step uses) is the
+  // motion's position and rotation to the bit.
+  const pdamp::CavityMotion pose = st.attachment_pose();
+  EXPECT_EQ(pose.position_world, m.position_world);
+  EXPECT_EQ(pose.rotation_world, m.rotation_world);
 }

@@ -6,6 +6,7 @@
 #include "fem/steady_state.h"
 #include "fem/structure_factory.h"
 
+#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -55,6 +56,64 @@ TEST(FemSteadyState, HarmonicFitRecoversSignal)
   EXPECT_NEAR(e.amplitude / amplitude, 1.0, 1e-12);
   EXPECT_NEAR(e.phase, phase, 1e-12);
   EXPECT_NEAR(e.mean / mean, 1.0, 1e-10);
+}
+
+// The fit forms cos and sin of omega t by recurrence between exact syncs (harmonic_fit.h). Its
+// normal equations against the plain formula, summed alike, over a run like a coupled point's
+// (dt = 0.5 us to t = 10 s, with the times as compensated sums, then a change of spacing): the
+// bound 1e-12 relative is a thousand times the angle round-off of omega t itself at t = 10 s
+// (ulp(2400 rad) = 4.5e-13 rad) and covers the recurrence's ~32 x 1e-16 between syncs.
+TEST(FemSteadyState, HarmonicFitRecurrenceMatchesThePlainBasis)
+{
+  const double frequency = 37.5, omega = 2.0 * pi * frequency;
+  HarmonicFit  fit(frequency);
+  double       n_plain[3][3] = {}, r_plain[3] = {};
+  double       t = 0.0, carry = 0.0;
+  auto sample = [&](const double time)
+  {
+    const double x = 2e-4 * std::sin(omega * time - 0.7) + 1e-6;
+    fit.add(time, x);
+    const double g[3] = {1.0, std::cos(omega * time), std::sin(omega * time)};
+    for (int a = 0; a < 3; ++a)
+    {
+      r_plain[a] += g[a] * x;
+      for (int b = 0; b < 3; ++b)
+        n_plain[a][b] += g[a] * g[b];
+    }
+  };
+  auto advance = [&](const double dt) // Kahan, as the structures' clocks
+  {
+    const double y = dt - carry, next = t + y;
+    carry = (next - t) - y;
+    t     = next;
+  };
+  sample(t);
+  for (int k = 0; k < 200000; ++k) // 0.1 s at 0.5 us
+  {
+    advance(0.5e-6);
+    sample(t);
+  }
+  t = 10.0;
+  for (int k = 0; k < 100000; ++k) // at t = 10 s, then a longer step
+  {
+    advance(k < 50000 ? 0.5e-6 : 1.25e-6);
+    sample(t);
+  }
+  // The estimate of the plain sums, solved as HarmonicFit::estimate solves.
+  Eigen::Matrix3d N;
+  Eigen::Vector3d r;
+  for (int a = 0; a < 3; ++a)
+  {
+    r[a] = r_plain[a];
+    for (int b = 0; b < 3; ++b)
+      N(a, b) = n_plain[a][b];
+  }
+  const Eigen::Vector3d c         = N.ldlt().solve(r);
+  const HarmonicEstimate e        = fit.estimate();
+  const double           amplitude = std::hypot(c[1], c[2]);
+  EXPECT_NEAR(e.amplitude / amplitude, 1.0, 1e-12);
+  EXPECT_NEAR(e.phase, std::atan2(c[1], c[2]), 1e-12);
+  EXPECT_NEAR(e.mean / c[0], 1.0, 1e-9); // the mean is 1 % of the signal: 1e-12 of the amplitude
 }
 
 // 200mV: the tip-equivalent force whose resonant amplitude, from mode 1 at the damped
