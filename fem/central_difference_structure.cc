@@ -115,9 +115,21 @@ namespace pdamp::fem
     if (pending_dt_ != 0.0)
       throw std::logic_error("structure drift: the previous step was not kicked");
 
-    v_old_ = v_;
-    v_.noalias() += (0.5 * dt) * a_; // v*
-    u_.noalias() += dt * v_;
+    // One pass over the unknowns (the same arithmetic as the vector expressions
+    // v_old = v, v += dt/2 a, u += dt v): for the lumped model's single unknown, each dynamic-size
+    // expression cost more in its setup than in its arithmetic.
+    const Eigen::Index n    = u_.size();
+    const double       half = 0.5 * dt;
+    double* const      u = u_.data();
+    double* const      v = v_.data();
+    double* const      v_old = v_old_.data();
+    const double*      a = a_.data();
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      v_old[i] = v[i];
+      v[i] += half * a[i]; // v*
+      u[i] += dt * v[i];
+    }
     // Compensated (Kahan) sum: 10^7 steps of a plain sum would shift the drive phase.
     const double dt_c = dt - time_carry_;
     pending_time_     = time_ + dt_c;
@@ -133,21 +145,39 @@ namespace pdamp::fem
     const double t_new     = pending_time_;
     const double drive_new = drive_value(t_new);
 
-    rhs_ = drive_new * drive_vector() + wrench_load_;
+    // Loops over the unknowns rather than vector expressions, as in drift().
+    const Eigen::Index  n      = u_.size();
+    const double* const d      = drive_vector().data();
+    const double* const w      = wrench_load_.data();
+    double* const       w_prev = wrench_load_prev_.data();
+    double* const       rhs    = rhs_.data();
+    for (Eigen::Index i = 0; i < n; ++i)
+      rhs[i] = drive_new * d[i] + w[i];
     subtract_internal_force(u_, v_, rhs_);
     solve_step_mass(dt, rhs_, a_);
-    v_.noalias() += (0.5 * dt) * a_;
 
     // Ledger with the step-midpoint velocity (structure.h): the residual is then exactly the
     // scheme's O(dt^2) term (dt^2/4) u_mid^T K (a_{n+1} - a_n).
-    v_mid_ = 0.5 * (v_old_ + v_);
-    ledger_.drive_work += dt * 0.5 * (drive_prev_ + drive_new) * drive_vector().dot(v_mid_);
-    load_sum_ = wrench_load_prev_ + wrench_load_;
+    const double  half  = 0.5 * dt;
+    double* const v     = v_.data();
+    double* const v_mid = v_mid_.data();
+    double* const sum   = load_sum_.data();
+    const double* a     = a_.data();
+    const double* v_old = v_old_.data();
+    double        drive_power = 0.0; // d . v_mid
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      v[i] += half * a[i];
+      v_mid[i] = 0.5 * (v_old[i] + v[i]);
+      drive_power += d[i] * v_mid[i];
+      sum[i]    = w_prev[i] + w[i];
+      w_prev[i] = w[i];
+    }
+    ledger_.drive_work += dt * 0.5 * (drive_prev_ + drive_new) * drive_power;
     ledger_.wrench_work += dt * 0.5 * wrench_load_power(load_sum_, v_mid_);
     ledger_.dissipated += dt * damping_power(v_mid_);
 
-    drive_prev_       = drive_new;
-    wrench_load_prev_ = wrench_load_;
+    drive_prev_ = drive_new;
     time_             = t_new;
     pending_dt_       = 0.0;
     ++n_steps_;
