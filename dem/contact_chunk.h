@@ -9,8 +9,8 @@
  * divisions with data-dependent branches (stick or slip), and the processor waits on it. The
  * contact loops therefore work in three stages per chunk: gather the contacts' geometry into a
  * ContactChunk (scalar), run the law over all lanes (dem/contact_kernels.h, branch-free and
- * vectorised), then scatter forces, torques and history back (scalar, in the original contact
- * order, so the sums come out bit for bit as before).
+ * vectorised), then scatter forces, torques, ledger work and history back (scalar, in the
+ * original contact order, so the sums come out bit for bit as before).
  */
 #include <cstddef>
 #include <cstdint>
@@ -47,10 +47,16 @@ namespace pdamp::dem
     alignas(64) double eta_n[N];  ///< normal damping coefficient, for the tangential part [N s/m]
     alignas(64) double f_t[3][N]; ///< tangential force [N]
 
-    // What pair_results() forms from the law's output for the pair loop to add to the particles.
-    alignas(64) double force[3][N];        ///< f = f_n n + f_t on i (eq. 2) [N]
-    alignas(64) double n_cross_f_t[3][N];  ///< n x f_t (the spins get -R n x f_t) [N]
-    alignas(64) double normal_force[3][N]; ///< f_n n, for the ledger's normal share (dem/pair_work.h) [N]
+    // Particle-particle ledger: the trace of the previous step (zero where the contact was open)
+    // gathered by the pair loop, and what pair_results() forms from it and the law's output.
+    alignas(64) double prev_force[3][N];  ///< force on i at the previous step [N]
+    alignas(64) double prev_normal[3][N]; ///< unit normal there [-]
+    alignas(64) double prev_f_n[N];       ///< its normal component [N]
+    alignas(64) double was_touching[N];   ///< 1 if the contact was closed at the previous step, else 0
+    alignas(64) double force[3][N];       ///< f = f_n n + f_t on i (eq. 2) [N]
+    alignas(64) double n_cross_f_t[3][N]; ///< n x f_t (the spins get -R n x f_t) [N]
+    alignas(64) double work_normal[N];    ///< half the trapezoid of the normal force's work this step [J]
+    alignas(64) double work_tangential[N]; ///< the same of the tangential force (spin included) [J]
 
     /// Contacts of the chunk's stretch of busy rows in their original order: row[e] and the lane
     /// it fills, or -1 for a row whose contact opened this step (no lane, its state is dropped).

@@ -2,6 +2,7 @@
 
 #include "dem/contact_chunk.h"
 #include "dem/contact_laws.h"
+#include "dem/contact_work.h"
 #include "dem/kernel_clones.h"
 
 #include <cmath>
@@ -32,22 +33,27 @@ namespace pdamp::dem
   }
 
   PDAMP_KERNEL_CLONES
-  void pair_results(ContactChunk& c, const std::size_t n) noexcept
+  void pair_results(ContactChunk& c, const std::size_t n, const double dt) noexcept
   {
+    // The pair loop's ContactWorkSum::closed, lane by lane (its closed_halves).
     for (std::size_t k = 0; k < n; ++k)
     {
-      const double nx = c.normal[0][k], ny = c.normal[1][k], nz = c.normal[2][k];
-      const double tx = c.f_t[0][k], ty = c.f_t[1][k], tz = c.f_t[2][k];
-      const double f_n       = c.f_n[k];
-      c.normal_force[0][k]   = f_n * nx;
-      c.normal_force[1][k]   = f_n * ny;
-      c.normal_force[2][k]   = f_n * nz;
-      c.force[0][k]          = f_n * nx + tx;
-      c.force[1][k]          = f_n * ny + ty;
-      c.force[2][k]          = f_n * nz + tz;
-      c.n_cross_f_t[0][k]    = ny * tz - nz * ty;
-      c.n_cross_f_t[1][k]    = nz * tx - nx * tz;
-      c.n_cross_f_t[2][k]    = nx * ty - ny * tx;
+      const double nv[3] = {c.normal[0][k], c.normal[1][k], c.normal[2][k]};
+      const double t[3]  = {c.f_t[0][k], c.f_t[1][k], c.f_t[2][k]};
+      const double f_n   = c.f_n[k];
+      const double f[3]  = {f_n * nv[0] + t[0], f_n * nv[1] + t[1], f_n * nv[2] + t[2]};
+      const double tq[3] = {nv[1] * t[2] - nv[2] * t[1], nv[2] * t[0] - nv[0] * t[2], nv[0] * t[1] - nv[1] * t[0]};
+      const double dx[3]  = {dt * c.v_rel[0][k], dt * c.v_rel[1][k], dt * c.v_rel[2][k]};
+      const double dth[3] = {dt * c.spin[0][k], dt * c.spin[1][k], dt * c.spin[2][k]};
+      const double fp[3]  = {c.prev_force[0][k], c.prev_force[1][k], c.prev_force[2][k]};
+      const double np[3]  = {c.prev_normal[0][k], c.prev_normal[1][k], c.prev_normal[2][k]};
+      ContactWorkSum::closed_halves(f, tq, f_n * c.v_n[k] * dt, c.was_touching[k] != 0.0, fp, np, c.prev_f_n[k], dx,
+                                    dth, c.work_normal[k], c.work_tangential[k]);
+      for (int a = 0; a < 3; ++a)
+      {
+        c.force[a][k]       = f[a];
+        c.n_cross_f_t[a][k] = tq[a];
+      }
     }
   }
 

@@ -26,9 +26,12 @@ namespace pdamp::dem
 
   /**
    * @brief Lanes 0..n-1 of a particle-particle chunk after the law: the force on i
-   * f = f_n n + f_t (eq. 2), n x f_t, and the normal force f_n n alone (for the ledger).
+   * f = f_n n + f_t (eq. 2), n x f_t, and the ledger's trapezoidal work of the step (the current
+   * force over the step's contact-point displacement dt v_rel, dt spin, plus the previous force's
+   * half where the contact was closed; ContactWorkSum::closed), halved as it is booked.
+   * @param[in] dt time step [s]
    */
-  void pair_results(ContactChunk& c, std::size_t n) noexcept;
+  void pair_results(ContactChunk& c, std::size_t n, double dt) noexcept;
 
   /** @brief `hertz-mindlin` over lanes 0..n-1 (ContactLaw::force_chunk). */
   void chunk_forces(const HertzTsujiNormal& normal, const MindlinTangential& tangential, ContactChunk& c,

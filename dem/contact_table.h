@@ -38,9 +38,8 @@ namespace pdamp::dem
   /**
    * @brief One table of contact candidates. Row r: key[r] (sorted ascending), first[r] = index of
    * the particle with the smaller id (or the particle, for walls), second[r] = index of the other
-   * particle (or the wall id), history[r], trace[r] (wall rows only: the pair rows' work is booked
-   * per particle, dem/pair_work.h), touching[r] (1 while the contact is closed: kept apart so that
-   * the scan over open candidates touches one byte per row).
+   * particle (or the wall id), history[r], trace[r], touching[r] (1 while the contact is closed:
+   * kept apart so that the scan over open candidates touches one byte per row).
    */
   template <class History>
   struct ContactTable
@@ -49,7 +48,7 @@ namespace pdamp::dem
     std::vector<std::uint32_t> first;   ///< current index of particle i
     std::vector<std::uint32_t> second;  ///< current index of particle j, or wall id
     std::vector<History>       history; ///< law state; default-constructed = no contact
-    std::vector<ContactTrace>  trace;   ///< ledger state (wall rows; empty for pair rows)
+    std::vector<ContactTrace>  trace;   ///< ledger state
     std::vector<std::uint8_t>  touching; ///< 1: touching at the last force evaluation
     std::vector<double>        reach;    ///< contact distance: R_i + R_j, or R_i for a wall [m]
     std::vector<double>        r_star;   ///< effective radius R_i R_j/(R_i + R_j), or R_i for a wall (eq. 4) [m]
@@ -68,14 +67,13 @@ namespace pdamp::dem
     }
 
     /**
-     * @brief Take over history (and trace, if `with_trace`) from `old` for every key present in
-     * both (merge of two sorted key lists, linear time); rows new to this table keep their
-     * default state.
+     * @brief Take over history and trace from `old` for every key present in both (merge of two
+     * sorted key lists, linear time); rows new to this table keep their default state.
      */
-    void carry_over_from(const ContactTable& old, const bool with_trace)
+    void carry_over_from(const ContactTable& old)
     {
       history.assign(key.size(), History{});
-      trace.assign(with_trace ? key.size() : 0, ContactTrace{});
+      trace.assign(key.size(), ContactTrace{});
       touching.assign(key.size(), 0);
       std::size_t a = 0;
       for (std::size_t b = 0; b < key.size() && a < old.key.size(); ++b)
@@ -85,8 +83,7 @@ namespace pdamp::dem
         if (a < old.key.size() && old.key[a] == key[b])
         {
           history[b] = old.history[a];
-          if (with_trace)
-            trace[b] = old.trace[a];
+          trace[b]    = old.trace[a];
           touching[b] = old.touching[a];
         }
       }

@@ -15,7 +15,6 @@
 #include "dem/full_step_velocities.h"
 #include "dem/kick_tables.h"
 #include "dem/neighbour_list.h"
-#include "dem/pair_work.h"
 #include "dem/particle_view.h"
 #include "dem/stepper.h"
 
@@ -72,7 +71,6 @@ namespace pdamp::dem
     pdamp::CavityWrench    wrench_;
     ContactWork            work_;
     ContactChunk           chunk_; // scratch of the contact loops
-    PairWorkByParticle     pair_work_; // previous step's pair forces per particle, for the ledger
     double                 time_ = 0.0, initial_mechanical_ = 0.0;
     std::uint64_t          n_steps_ = 0;
   };

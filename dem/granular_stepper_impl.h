@@ -72,7 +72,7 @@ namespace pdamp::dem
   inline void GranularStepper<Law>::contact_forces(ContactWork* work)
   {
     pair_forces(pair_law_, lists_.pair_scan_order(), lists_.n_pair_rows_to_scan(), lists_.pairs(), p_, dt_, work,
-                chunk_, pair_work_);
+                chunk_);
     wall_forces(wall_law_, cavity_, lists_.rotated(), lists_.busy_rows(), lists_.walls(), p_, dt_, wrench_, work,
                 chunk_);
   }
@@ -133,7 +133,6 @@ namespace pdamp::dem
       p_.force_world[i]  = turn * p_.force_world[i];
       p_.torque_world[i] = turn * p_.torque_world[i];
     }
-    pair_work_.rotate(turn);
     wrench_.force_world  = turn * wrench_.force_world;
     wrench_.moment_world = turn * wrench_.moment_world;
     cavity_.place_at(to);

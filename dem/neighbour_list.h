@@ -7,7 +7,7 @@
  * The lists hold every contact while no particle has moved more than skin/2 relative to the
  * cavity since the last rebuild. A rebuild bins the particles in the cavity frame (optionally
  * reordering them by cell for locality), takes the new candidate rows and merges the contact
- * tables' history (and the wall rows' ledger trace) over from the old rows by key.
+ * tables' history and ledger trace over from the old rows by key.
  */
 #include "dem/box_cavity.h"
 #include "dem/contact_table.h"
@@ -82,7 +82,7 @@ namespace pdamp::dem
       return 4.0 * d2 > skin_ * skin_;
     }
 
-    /** @brief Particle-particle rows (keys, indices, history). */
+    /** @brief Particle-particle rows (keys, indices, history, trace). */
     ContactTable<History>&       pairs() noexcept { return pairs_; }
     const ContactTable<History>& pairs() const noexcept { return pairs_; } ///< @copydoc pairs()
 
@@ -153,10 +153,9 @@ namespace pdamp::dem
       x.swap(permuted);
     }
     grid_.bin(x, p.radius, p.id, cavity, skin_);
-    // New candidate rows, then history (and for the walls the ledger trace) merged over from the
-    // old rows by key.
+    // New candidate rows, then history and ledger trace merged over from the old rows by key.
     grid_.pairs(x, p.radius, p.id, scratch_.key, scratch_.first, scratch_.second);
-    scratch_.carry_over_from(pairs_, false);
+    scratch_.carry_over_from(pairs_);
     std::swap(pairs_, scratch_);
     // What each row's contact needs of its two spheres, once per rebuild rather than per step.
     pairs_.reach.resize(pairs_.size());
@@ -170,7 +169,7 @@ namespace pdamp::dem
       pairs_.m_star[r]      = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
     }
     grid_.walls(x, p.radius, p.id, cavity, scratch_.key, scratch_.first, scratch_.second);
-    scratch_.carry_over_from(walls_, true);
+    scratch_.carry_over_from(walls_);
     std::swap(walls_, scratch_);
     walls_.reach.resize(walls_.size());
     walls_.r_star.resize(walls_.size());

@@ -10,7 +10,6 @@
 #include "dem/contact_kinematics.h"
 #include "dem/contact_table.h"
 #include "dem/contact_work.h"
-#include "dem/pair_work.h"
 #include "dem/particles.h"
 
 #include <Eigen/Core>
@@ -22,23 +21,21 @@
 namespace pdamp::dem
 {
   /**
-   * @brief Add the forces and torques of the closed particle-particle contacts to p (whose force
-   * and torque hold nothing else yet: the ledger reads them back); drop the state of contacts
-   * that opened; book their work per particle (dem/pair_work.h).
+   * @brief Add the forces and torques of the closed particle-particle contacts to p; drop the
+   * state of contacts that opened; book their work.
    * @param[in]     law    the particle-particle law
    * @param[in]     order  the rows in scan order (NeighbourList::pair_scan_order)
    * @param[in]     n_rows leading rows of `order` that may touch (NeighbourList::n_pair_rows_to_scan)
-   * @param[in,out] table  the pair rows: history and touching updated
+   * @param[in,out] table  the pair rows: history, trace and touching updated
    * @param[in,out] p      positions at t + dt and half-step velocities in; force and torque summed
    * @param[in]     dt     time step [s]
    * @param[in,out] work   contact work to add to, or nullptr to book none (the initial forces)
    * @param[out]    chunk  scratch for the chunked law evaluation
-   * @param[in,out] by_particle the previous step's pair forces per particle, for the ledger
    */
   template <class Law>
   void pair_forces(const Law& law, const std::uint32_t* order, std::size_t n_rows,
                    ContactTable<typename Law::History>& table, Particles& p, double dt, ContactWork* work,
-                   ContactChunk& chunk, PairWorkByParticle& by_particle)
+                   ContactChunk& chunk)
   {
     using History                      = typename Law::History;
     const Eigen::Vector3d* const X     = p.position_world.data();
@@ -51,15 +48,17 @@ namespace pdamp::dem
     const std::uint32_t* const   J     = table.second.data();
     const double* const          S     = table.reach.data();
     std::uint8_t* const          on    = table.touching.data();
+    ContactTrace* const          tr    = table.trace.data();
     History* const               hi    = table.history.data();
-    Eigen::Vector3d* const       G     = by_particle.zeroed_normal_sums(p.size());
+    const bool                   count = work != nullptr;
+    ContactWorkSum               sum_w;
     const double* const RS = table.r_star.data();
     const double* const MS = table.m_star.data();
     ContactChunk&       c  = chunk;
     // In chunks (dem/contact_chunk.h): scan the rows for the contacts closed now (a lane each)
-    // or closed at the last step and open now (no lane: their state is dropped), run the law over
-    // the lanes, then scatter forces and state in the rows' order. In a shaken bed (a granular
-    // gas) most rows are apart and cost only the distance test.
+    // or closed at the last step and open now (no lane: their state is dropped), run the law and
+    // the ledger over the lanes, then scatter forces, work and state in the rows' order. In a
+    // shaken bed (a granular gas) most rows are apart and cost only the distance test.
     for (std::size_t q = 0; q < n_rows;)
     {
       std::size_t n_events = 0, m = 0;
@@ -83,30 +82,45 @@ namespace pdamp::dem
         c.lane[n_events++]          = static_cast<std::int32_t>(m);
         const Eigen::Vector3d vr   = V[i] - V[j];
         const Eigen::Vector3d wsum = R[i] * W[i] + R[j] * W[j];
+        const ContactTrace&   t    = tr[r];
         for (int a = 0; a < 3; ++a)
         {
-          c.d[a][m]     = d[a];
-          c.v_rel[a][m] = vr[a];
-          c.spin[a][m]  = wsum[a];
+          c.d[a][m]           = d[a];
+          c.v_rel[a][m]       = vr[a];
+          c.spin[a][m]        = wsum[a];
+          c.prev_force[a][m]  = t.force_prev[a];
+          c.prev_normal[a][m] = t.normal_prev[a];
         }
-        c.r2[m]     = r2;
-        c.reach[m]  = sum;
-        c.R_star[m] = RS[r]; // eq. 4
-        c.m_star[m] = MS[r];
+        c.r2[m]           = r2;
+        c.reach[m]        = sum;
+        c.R_star[m]       = RS[r]; // eq. 4
+        c.m_star[m]       = MS[r];
+        c.prev_f_n[m]     = t.f_n_prev;
+        c.was_touching[m] = on[r] ? 1.0 : 0.0;
         Law::load_state(hi[r], c, m);
         ++m;
       }
       pair_kinematics(c, m);
       law.force_chunk(c, m);
-      pair_results(c, m);
+      pair_results(c, m, dt);
       for (std::size_t e = 0; e < n_events; ++e)
       {
         const std::uint32_t r = c.row[e];
         const std::uint32_t i = I[r], j = J[r];
         if (c.lane[e] < 0)
         {
-          // Opened during this step: drop the state (the last half of its work is in the
-          // previous step's forces per particle).
+          // Opened during this step: last half of its trapezoidal work, then drop the state.
+          if (count)
+          {
+            double dx[3], dth[3];
+            for (int a = 0; a < 3; ++a)
+            {
+              dx[a]  = dt * (V[i][a] - V[j][a]);
+              dth[a] = dt * (R[i] * W[i][a] + R[j] * W[j][a]);
+            }
+            sum_w.opened(tr[r], dx, dth);
+          }
+          tr[r] = ContactTrace{};
           hi[r] = History{};
           on[r] = 0;
           continue;
@@ -116,21 +130,30 @@ namespace pdamp::dem
         double* const Fj = F[j].data();
         double* const Ti = T[i].data();
         double* const Tj = T[j].data();
-        double* const Gi = G[i].data();
-        double* const Gj = G[j].data();
         for (int a = 0; a < 3; ++a)
         {
           Fi[a] += c.force[a][k];
           Fj[a] -= c.force[a][k];
           Ti[a] -= R[i] * c.n_cross_f_t[a][k];
           Tj[a] -= R[j] * c.n_cross_f_t[a][k];
-          Gi[a] += c.normal_force[a][k];
-          Gj[a] -= c.normal_force[a][k];
+        }
+        if (count)
+        {
+          sum_w.normal -= c.work_normal[k];
+          sum_w.tangential -= c.work_tangential[k];
         }
         Law::store_state(hi[r], c, k);
-        on[r] = 1;
+        ContactTrace& t = tr[r];
+        t.force_prev    = Eigen::Vector3d(c.force[0][k], c.force[1][k], c.force[2][k]);
+        t.normal_prev   = Eigen::Vector3d(c.normal[0][k], c.normal[1][k], c.normal[2][k]);
+        t.f_n_prev      = c.f_n[k];
+        on[r]           = 1;
       }
     }
-    by_particle.book(p, dt, work);
+    if (count)
+    {
+      work->normal_pp += sum_w.normal;
+      work->tangential_pp += sum_w.tangential;
+    }
   }
 } // namespace pdamp::dem

@@ -44,7 +44,7 @@ namespace
     return {h.tangential.spring.x(), h.tangential.spring.y(), h.tangential.spring.z()};
   }
 
-  /// Key -> law state and ledger trace (wall rows; pair rows keep none) of every touching row.
+  /// Key -> law state and ledger trace of every touching row.
   template <class Table>
   std::map<std::uint64_t, std::vector<double>> snapshot(const Table& t)
   {
@@ -53,9 +53,8 @@ namespace
       if (t.touching[r])
       {
         std::vector<double> v = values(t.history[r]);
-        if (!t.trace.empty())
-          for (int d = 0; d < 3; ++d)
-            v.push_back(t.trace[r].force_prev[d]);
+        for (int d = 0; d < 3; ++d)
+          v.push_back(t.trace[r].force_prev[d]);
         out[t.key[r]] = v;
       }
     return out;
