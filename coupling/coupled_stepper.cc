@@ -91,15 +91,14 @@ namespace pdamp::coupling
       structure_.step(h);
       return;
     }
-    // With one DEM step per structure step only the poses are used (the velocities are formed
-    // from them below), and a step starts at the pose the last one drifted to (the kick does not
-    // move the structure); the sub-steps' interpolation needs the velocities too.
-    const bool         poses  = n_sub_ == 1;
-    const CavityMotion before = !poses                           ? structure_.attachment_motion()
-                                : structure_.time() == pose_time_ ? pose_after_
-                                                                  : structure_.attachment_pose();
+    if (n_sub_ == 1)
+    {
+      one_dem_step(h);
+      return;
+    }
+    const CavityMotion before = structure_.attachment_motion();
     structure_.drift(h);
-    const CavityMotion after = poses ? structure_.attachment_pose() : structure_.attachment_motion();
+    const CavityMotion after = structure_.attachment_motion();
     CavityWrench       mean;
     // The walls move with each DEM step's mean velocity (c_{k+1} - c_k) / dt, the half-step
     // velocity the particles have in that step's contacts (velocity Verlet) and the one the
@@ -125,11 +124,33 @@ namespace pdamp::coupling
     impulse_ += h * mean.force_world;
     structure_.apply_wrench(mean);
     structure_.kick();
-    if (poses)
+  }
+
+  void CoupledStepper::one_dem_step(const double h)
+  {
+    // The step() loop for one sub-step, which needs the poses only: the walls' velocities are
+    // formed from them as there, and the step starts at the pose the last one drifted to (the
+    // kick does not move the structure) unless the structure moved since.
+    if (structure_.time() != pose_time_)
     {
-      pose_after_ = after;
-      pose_time_  = structure_.time();
+      const CavityMotion start = structure_.attachment_pose();
+      pose_position_           = start.position_world;
+      pose_rotation_           = rotation_vector(start.rotation_world);
     }
+    structure_.drift(h);
+    CavityMotion          m = structure_.attachment_pose();
+    const Eigen::Vector3d r = rotation_vector(m.rotation_world);
+    m.velocity_world         = (m.position_world - pose_position_) / h;
+    m.angular_velocity_world = (r - pose_rotation_) / h;
+    dem_->step(m);
+    const CavityWrench& w = dem_->wrench();
+    ++dem_steps_;
+    impulse_ += h * w.force_world;
+    structure_.apply_wrench(w);
+    structure_.kick();
+    pose_position_ = m.position_world;
+    pose_rotation_ = r;
+    pose_time_     = structure_.time();
   }
 
   CoupledEnergies CoupledStepper::energies() const

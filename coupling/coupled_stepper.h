@@ -86,9 +86,13 @@ namespace pdamp::coupling
     Eigen::Vector3d   impulse_   = Eigen::Vector3d::Zero();
     fem::StructureEnergies structure_start_;
     dem::EnergyLedger      dem_start_;
-    // The pose after the last step's drift and the structure's time then: the next step starts
-    // from it (the kick leaves the displacements alone), unless the structure moved since.
-    CavityMotion pose_after_;
-    double       pose_time_ = std::numeric_limits<double>::quiet_NaN();
+    /// step() with one DEM step per structure step.
+    void one_dem_step(double h);
+
+    // The cavity's position and rotation vector after the last step's drift and the
+    // structure's time then (one_dem_step()).
+    Eigen::Vector3d pose_position_ = Eigen::Vector3d::Zero();
+    Eigen::Vector3d pose_rotation_ = Eigen::Vector3d::Zero();
+    double          pose_time_     = std::numeric_limits<double>::quiet_NaN();
   };
 } // namespace pdamp::coupling

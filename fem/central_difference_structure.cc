@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -17,6 +18,7 @@ namespace pdamp::fem
   {
     omega_max_       = omega_max;
     omega_max_basis_ = std::move(omega_max_basis);
+    checked_dt_      = std::numeric_limits<double>::quiet_NaN();
     wrench_load_      = Eigen::VectorXd::Zero(n_unknowns);
     wrench_load_prev_ = Eigen::VectorXd::Zero(n_unknowns);
     v_old_.resize(n_unknowns);
@@ -111,7 +113,11 @@ namespace pdamp::fem
 
   void CentralDifferenceStructure::drift(const double dt)
   {
-    check_step(dt);
+    if (dt != checked_dt_) // a run's steps are all alike: check each size once
+    {
+      check_step(dt);
+      checked_dt_ = dt;
+    }
     if (pending_dt_ != 0.0)
       throw std::logic_error("structure drift: the previous step was not kicked");
 
@@ -202,9 +208,11 @@ namespace pdamp::fem
     // The models are linear (small rotations); the rotation vector is turned into a proper
     // rotation so that the DEM walls stay orthonormal. The difference is O(theta^2).
     const Eigen::Vector3d rotation = x.tail<3>();
-    const double          angle    = rotation.norm();
-    if (angle > 0.0)
+    if (rotation.squaredNorm() > 0.0) // the lumped model's cavity never turns: no square root there
+    {
+      const double angle    = rotation.norm();
       motion.rotation_world = Eigen::AngleAxisd(angle, rotation / angle).toRotationMatrix();
+    }
     return motion;
   }
 

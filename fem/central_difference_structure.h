@@ -22,6 +22,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <string>
 
 namespace pdamp::fem
@@ -134,6 +135,7 @@ namespace pdamp::fem
 
     double            time_         = 0.0;
     double            pending_dt_   = 0.0; ///< step begun by drift() and not yet kicked; 0: none
+    double            checked_dt_   = std::numeric_limits<double>::quiet_NaN(); ///< the last step size check_step() passed (NaN: none)
     double            pending_time_ = 0.0; ///< its end time
     double            time_carry_   = 0.0; ///< rounding carried by the compensated time sum
     unsigned long     n_steps_      = 0;

@@ -30,13 +30,20 @@ namespace pdamp::fem
       throw std::invalid_argument("structure system of model '" + system_.model +
                                   "': stiffness matrix not positive definite");
     damping_force_.resize(system_.mass.rows());
-    small_ = system_.mass.rows() <= small_size;
+    small_  = system_.mass.rows() <= small_size;
+    single_ = system_.mass.rows() == 1;
     start(system_.mass.rows(), std::sqrt(lambda_max), "");
   }
 
   void LinearStructure::subtract_internal_force(const Eigen::VectorXd& u, const Eigen::VectorXd& v,
                                                 Eigen::VectorXd& r) const
   {
+    if (single_)
+    {
+      r[0] -= system_.stiffness(0, 0) * u[0];
+      r[0] -= system_.damping(0, 0) * v[0];
+      return;
+    }
     if (small_)
     {
       r.noalias() -= system_.stiffness.lazyProduct(u);
@@ -62,7 +69,9 @@ namespace pdamp::fem
       step_inverse_ = lhs.llt().solve(Eigen::MatrixXd::Identity(lhs.rows(), lhs.cols()));
       factor_dt_    = dt;
     }
-    if (small_)
+    if (single_)
+      a[0] = step_inverse_(0, 0) * r[0];
+    else if (small_)
       a.noalias() = step_inverse_.lazyProduct(r);
     else
       a.noalias() = step_inverse_ * r;
@@ -70,6 +79,8 @@ namespace pdamp::fem
 
   double LinearStructure::damping_power(const Eigen::VectorXd& v) const
   {
+    if (single_)
+      return v[0] * (system_.damping(0, 0) * v[0]);
     if (small_)
       damping_force_.noalias() = system_.damping.lazyProduct(v);
     else
@@ -90,7 +101,14 @@ namespace pdamp::fem
   void LinearStructure::wrench_load(const Vector6d& wrench, Eigen::VectorXd& load) const
   {
     // Virtual work: delta W = w . (A delta q), so the generalised load is A^T w.
-    if (small_)
+    if (single_)
+    {
+      const auto a = system_.attachment.col(0);
+      load[0]      = ((((a[0] * wrench[0] + a[1] * wrench[1]) + a[2] * wrench[2]) + a[3] * wrench[3]) +
+                 a[4] * wrench[4]) +
+                a[5] * wrench[5];
+    }
+    else if (small_)
       load.noalias() = system_.attachment.transpose().lazyProduct(wrench);
     else
       load.noalias() = system_.attachment.transpose() * wrench;
@@ -98,6 +116,8 @@ namespace pdamp::fem
 
   Vector6d LinearStructure::attachment_of(const Eigen::VectorXd& q) const
   {
+    if (single_)
+      return system_.attachment.col(0) * q[0];
     if (small_)
       return system_.attachment.lazyProduct(q);
     return system_.attachment * q;

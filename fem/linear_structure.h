@@ -56,5 +56,7 @@ namespace pdamp::fem
     /// most of the structure's share of a coupled step (README, "Where the time goes").
     static constexpr Eigen::Index small_size = 8;
     bool                          small_     = false;
+    /// One unknown (the lumped model): the products as scalar arithmetic, the same bits.
+    bool single_ = false;
   };
 } // namespace pdamp::fem
