@@ -125,6 +125,8 @@ namespace pdamp::fem
 
   double LinearStructure::tip_component(const Eigen::VectorXd& q) const
   {
+    if (single_)
+      return system_.attachment(2, 0) * q[0];
     return system_.attachment.row(2).dot(q);
   }
 
