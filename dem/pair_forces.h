@@ -103,6 +103,23 @@ namespace pdamp::dem
       pair_kinematics(c, m);
       law.force_chunk(c, m);
       pair_results(c, m, dt);
+      // Rows in key order share sphere i in runs (a sphere's rows with its larger-id neighbours):
+      // its force and torque stay in registers while i repeats, written back when it changes.
+      // Every F[x], T[x] then sees the same additions in the same order as before (j != i in a
+      // row, and a sphere is written back before it is read again as a later row's i), so the
+      // bits are too; written back to back through memory, each row waited on the last one's
+      // store (a quarter of the pair loop in a resting bed).
+      std::uint32_t held = ~std::uint32_t{0};
+      double        F_held[3] = {}, T_held[3] = {};
+      const auto    write_back = [&]() {
+        if (held == ~std::uint32_t{0})
+          return;
+        for (int a = 0; a < 3; ++a)
+        {
+          F[held][a] = F_held[a];
+          T[held][a] = T_held[a];
+        }
+      };
       for (std::size_t e = 0; e < n_events; ++e)
       {
         const std::uint32_t r = c.row[e];
@@ -125,16 +142,24 @@ namespace pdamp::dem
           on[r] = 0;
           continue;
         }
-        const auto    k  = static_cast<std::size_t>(c.lane[e]);
-        double* const Fi = F[i].data();
+        const auto k = static_cast<std::size_t>(c.lane[e]);
+        if (i != held)
+        {
+          write_back();
+          held = i;
+          for (int a = 0; a < 3; ++a)
+          {
+            F_held[a] = F[i][a];
+            T_held[a] = T[i][a];
+          }
+        }
         double* const Fj = F[j].data();
-        double* const Ti = T[i].data();
         double* const Tj = T[j].data();
         for (int a = 0; a < 3; ++a)
         {
-          Fi[a] += c.force[a][k];
+          F_held[a] += c.force[a][k];
           Fj[a] -= c.force[a][k];
-          Ti[a] -= R[i] * c.n_cross_f_t[a][k];
+          T_held[a] -= R[i] * c.n_cross_f_t[a][k];
           Tj[a] -= R[j] * c.n_cross_f_t[a][k];
         }
         if (count)
@@ -149,6 +174,7 @@ namespace pdamp::dem
         t.f_n_prev      = c.f_n[k];
         on[r]           = 1;
       }
+      write_back();
     }
     if (count)
     {
