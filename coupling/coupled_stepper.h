@@ -77,6 +77,9 @@ namespace pdamp::coupling
     CoupledEnergies energies() const;
 
   private:
+    /// step() with one DEM step per structure step.
+    void one_dem_step(double h);
+
     fem::Structure&   structure_;
     dem::DemStepper*  dem_;
     double            dt_;
@@ -86,9 +89,6 @@ namespace pdamp::coupling
     Eigen::Vector3d   impulse_   = Eigen::Vector3d::Zero();
     fem::StructureEnergies structure_start_;
     dem::EnergyLedger      dem_start_;
-    /// step() with one DEM step per structure step.
-    void one_dem_step(double h);
-
     // The cavity's position and rotation vector after the last step's drift and the
     // structure's time then (one_dem_step()).
     Eigen::Vector3d pose_position_ = Eigen::Vector3d::Zero();

@@ -184,8 +184,8 @@ namespace pdamp::fem
     ledger_.dissipated += dt * damping_power(v_mid_);
 
     drive_prev_ = drive_new;
-    time_             = t_new;
-    pending_dt_       = 0.0;
+    time_       = t_new;
+    pending_dt_ = 0.0;
     ++n_steps_;
   }
 
