@@ -1,34 +1,140 @@
-// `pdamp impact`: one sphere against a wall or an identical sphere (dem/impact.h).
+// `pdamp impact`: one sphere against a wall or an identical sphere (dem/impact.h); with
+// --dt-list the same impact at each step of a list, for convergence studies in one process
+// (scripts/speed_accuracy.py: a process start costs ~0.5 s, an impact milliseconds).
 #include "apps/commands.h"
 #include "apps/run_context.h"
+#include "core/number_list.h"
+#include "core/scene_defaults.h"
 #include "dem/impact.h"
+#include "dem/step_accuracy.h"
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <iostream>
 #include <memory>
 
 namespace pdamp
 {
-  void register_impact_command(CLI::App& app, const std::string& command_line)
+  namespace
   {
-    auto* command = app.add_subcommand("impact", "One sphere against a wall or an identical sphere");
-    auto  options = std::make_shared<CommonOptions>();
-    add_common_options(*command, *options);
-    command->callback([options, command_line] {
-      RunContext            run(*options, "impact", command_line);
-      const CaseParameters& p = run.parameters();
-      ResultsFile*          results = run.results();
-
-      dem::ImpactResult r;
+    /// The impact at step dt, an impact that does not end as a RunFailure (exit 1).
+    dem::ImpactResult impact_at(const CaseParameters& p, const double dt)
+    {
       try
       {
-        r = dem::run_impact(p.impact, p.material, p.particles.diameter, p.time.dt);
+        return dem::run_impact(p.impact, p.material, p.particles.diameter, dt);
       }
       catch (const std::runtime_error& e)
       {
         throw RunFailure(std::string("impact: ") + e.what());
       }
+    }
+
+    /// The results of a step list, one value per step.
+    struct ImpactSeries
+    {
+      std::vector<double> dt, restitution, contact_time, max_force, max_overlap, tangential_restitution,
+        rebound_spin, steps, wall_time;
+      double collision_time = 0.0;
+
+      void add(const double step, const dem::ImpactResult& r, const double seconds)
+      {
+        dt.push_back(step);
+        restitution.push_back(r.restitution);
+        contact_time.push_back(r.contact_time_s);
+        max_force.push_back(r.max_force_n);
+        max_overlap.push_back(r.max_overlap_m);
+        tangential_restitution.push_back(r.tangential_restitution);
+        rebound_spin.push_back(r.rebound_spin_rad_s);
+        steps.push_back(static_cast<double>(r.steps));
+        wall_time.push_back(seconds);
+        collision_time = r.collision_time_s;
+      }
+    };
+
+    void run_step_list(RunContext& run, const std::string& dt_list)
+    {
+      const CaseParameters& p = run.parameters();
+      ImpactSeries          s;
+      std::vector<double> steps;
+      try
+      {
+        steps = parse_number_list(dt_list, "--dt-list");
+        for (const double dt : steps)
+          if (!(dt < 1.0))
+            reject_parameter("--dt-list", dt_list, "steps must be below 1 s");
+      }
+      catch (const std::invalid_argument& e)
+      {
+        throw UsageError(e.what());
+      }
+      for (const double dt : steps)
+      {
+        const auto              start = std::chrono::steady_clock::now();
+        const dem::ImpactResult r     = impact_at(p, dt);
+        s.add(dt, r, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      }
+      JsonObject summary;
+      summary.add("dt_s", s.dt)
+        .add("restitution", s.restitution)
+        .add("contact_time_s", s.contact_time)
+        .add("max_force_n", s.max_force)
+        .add("max_overlap_m", s.max_overlap)
+        .add("tangential_restitution", s.tangential_restitution)
+        .add("rebound_spin_rad_s", s.rebound_spin)
+        .add("steps", s.steps)
+        .add("wall_time_s", s.wall_time)
+        .add("hertz_collision_time_s", s.collision_time);
+      run.print_summary(summary);
+      if (!run.json() && !run.quiet())
+        for (std::size_t k = 0; k < s.dt.size(); ++k)
+          std::cout << "dt " << s.dt[k] << " s: restitution " << s.restitution[k] << ", contact "
+                    << s.contact_time[k] * 1e6 << " us (" << s.contact_time[k] / s.dt[k] << " steps), max force "
+                    << s.max_force[k] << " N\n";
+      if (ResultsFile* results = run.results(); results != nullptr)
+      {
+        results->write("dt_list/dt", s.dt, "s");
+        results->write("dt_list/restitution", s.restitution, "1");
+        results->write("dt_list/contact_time", s.contact_time, "s");
+        results->write("dt_list/max_force", s.max_force, "N");
+        results->write("dt_list/max_overlap", s.max_overlap, "m");
+        results->write("dt_list/tangential_restitution", s.tangential_restitution, "1");
+        results->write("dt_list/rebound_spin", s.rebound_spin, "rad/s");
+        results->write("dt_list/steps", s.steps, "1");
+        results->write("dt_list/wall_time", s.wall_time, "s");
+        results->write_scalar("summary/hertz_collision_time", s.collision_time, "s");
+      }
+    }
+  } // namespace
+
+  void register_impact_command(CLI::App& app, const std::string& command_line)
+  {
+    auto* command = app.add_subcommand("impact", "One sphere against a wall or an identical sphere");
+    auto  options = std::make_shared<CommonOptions>();
+    add_common_options(*command, *options);
+    auto dt_list = std::make_shared<std::string>();
+    command->add_option("--dt-list", *dt_list,
+                        "Run the impact at each of these steps instead of time/dt (e.g. '1e-8, 1e-7, 5e-7' [s]); "
+                        "JSON and -o then hold one value per step");
+    command->callback([options, command_line, dt_list] {
+      RunContext run(*options, "impact", command_line);
+      if (!dt_list->empty())
+      {
+        run_step_list(run, *dt_list);
+        return;
+      }
+      const CaseParameters& p  = run.parameters();
+      double                dt = p.time.dt;
+      if (p.time.dt_auto)
+      {
+        // The impact's own speed is the fastest: its Hertz estimate (from a first impact at the
+        // scene's default step) over the steps time/accuracy asks for.
+        const double t_c = impact_at(p, scene_defaults::time_step).collision_time_s;
+        dt               = t_c / dem::steps_for_accuracy(p.material, p.time.accuracy);
+      }
+      ResultsFile*            results = run.results();
+      const dem::ImpactResult r       = impact_at(p, dt);
 
       JsonObject summary;
       summary.add("restitution", r.restitution)
@@ -38,13 +144,16 @@ namespace pdamp
         .add("tangential_restitution", r.tangential_restitution)
         .add("rebound_spin_rad_s", r.rebound_spin_rad_s)
         .add("hertz_collision_time_s", r.collision_time_s)
-        .add("steps", static_cast<unsigned long long>(r.steps));
+        .add("steps", static_cast<unsigned long long>(r.steps))
+        .add("dt_s", dt)
+        .add("dt_auto", p.time.dt_auto)
+        .add("predicted_dt_error", dem::predicted_impact_error(p.material, r.collision_time_s / dt));
       run.print_summary(summary);
       if (!run.json() && !run.quiet())
         std::cout << "impact (" << p.material.contact_law << ", " << option_keyword(p.impact.target) << ", "
                   << p.impact.speed
                   << " m/s, " << p.impact.angle_deg << " deg): restitution " << r.restitution << ", contact "
-                  << r.contact_time_s * 1e6 << " us (" << r.contact_time_s / p.time.dt << " steps), max force "
+                  << r.contact_time_s * 1e6 << " us (" << r.contact_time_s / dt << " steps), max force "
                   << r.max_force_n << " N, max overlap " << r.max_overlap_m * 1e6 << " um\n";
       if (results != nullptr)
       {

@@ -1,4 +1,4 @@
-// `pdamp validate olson2003` and `pdamp compare CASE.prm`: the study scripts of scripts/ run with
+// `pdamp validate olson2003`, `pdamp study speed-accuracy` and `pdamp compare CASE.prm`: the study scripts of scripts/ run with
 // this program as their pdamp. The studies are sequences of sweeps plus figures and tables,
 // which matplotlib draws; so they are Python (scripts/validate_olson2003.py,
 // scripts/compare_models.py) and these subcommands hand over to them with every further
@@ -56,6 +56,18 @@ namespace pdamp
       if (*suite != "olson2003")
         throw UsageError("SUITE = " + *suite + ": the validation sets are: olson2003");
       hand_over("validate_olson2003.py", validate->remaining());
+    });
+
+    auto* study = app.add_subcommand(
+      "study", "Run a study: `speed-accuracy` charts error against cost for each method (docs/speed-accuracy/)");
+    auto name = std::make_shared<std::string>();
+    study->add_option("STUDY", *name, "Study (speed-accuracy)")->required();
+    study->allow_extras();
+    study->prefix_command();
+    study->callback([study, name] {
+      if (*name != "speed-accuracy")
+        throw UsageError("STUDY = " + *name + ": the studies are: speed-accuracy");
+      hand_over("speed_accuracy.py", study->remaining());
     });
 
     auto* compare = app.add_subcommand(

@@ -1,6 +1,7 @@
 #include "coupling/parameters.h"
 
 #include "core/invalid_parameter.h"
+#include "core/number_list.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -22,8 +23,10 @@ namespace pdamp::coupling
 
   void TimeParameters::validate() const
   {
-    if (!(dt > 0.0))
+    if (!dt_auto && !(dt > 0.0))
       reject_parameter("time/dt", dt, "must be positive");
+    if (!(accuracy > 0.0 && accuracy < 1.0))
+      reject_parameter("time/accuracy", accuracy, "must lie between 0 and 1");
     if (!(settle >= 0.0) || !std::isfinite(settle))
       reject_parameter("time/settle", settle, "must be finite and not negative");
     if (!(settle_max >= settle) || !std::isfinite(settle_max))
@@ -46,51 +49,10 @@ namespace pdamp::coupling
       reject_parameter("steady/tolerance", tolerance, "must be positive");
   }
 
-  namespace
-  {
-    /// Parse one number of the frequency list in full, or reject the whole list.
-    double parse_frequency(const std::string& token, const std::string& list)
-    {
-      char*        end   = nullptr;
-      const double value = std::strtod(token.c_str(), &end);
-      while (end != nullptr && (*end == ' ' || *end == '\t'))
-        ++end;
-      if (token.empty() || end == token.c_str() || *end != '\0' || !std::isfinite(value) || !(value > 0.0))
-        reject_parameter("sweep/frequencies", list, "must be positive numbers and `start:stop:step` ranges, comma-separated");
-      return value;
-    }
-  } // namespace
-
   std::vector<double> SweepParameters::frequency_list() const
   {
-    // A comma-separated list whose items are frequencies or start:stop:step ranges, so that a
-    // grid can be refined around a sharp resonance ("34:37:0.5, 37.9:38.2:0.02, 38.5:42:0.5").
-    std::vector<double> list;
-    std::istringstream  items(frequencies);
-    for (std::string item; std::getline(items, item, ',');)
-    {
-      if (item.find(':') == std::string::npos)
-      {
-        list.push_back(parse_frequency(item, frequencies));
-        continue;
-      }
-      std::vector<double> parts;
-      std::istringstream  in(item);
-      for (std::string token; std::getline(in, token, ':');)
-        parts.push_back(parse_frequency(token, frequencies));
-      if (parts.size() != 3 || parts[1] < parts[0])
-        reject_parameter("sweep/frequencies", frequencies, "range must be start:stop:step with stop >= start");
-      // Points are start + k step up to stop, never past it; a slack of 1e-6 step keeps a stop
-      // that is on the grid up to rounding (37.3:37.6:0.025 gives 11.99999999999997 steps).
-      const double n = std::floor((parts[1] - parts[0]) / parts[2] + 1e-6);
-      if (n + static_cast<double>(list.size()) > 1e5)
-        reject_parameter("sweep/frequencies", frequencies, "more than 100000 points");
-      for (double k = 0; k <= n; ++k)
-        list.push_back(parts[0] + k * parts[2]);
-    }
-    if (list.empty())
-      reject_parameter("sweep/frequencies", frequencies, "is empty");
-    return list;
+    // Ranges let a grid be refined around a sharp resonance ("34:37:0.5, 37.9:38.2:0.02, 38.5:42:0.5").
+    return parse_number_list(frequencies, "sweep/frequencies");
   }
 
   void SweepParameters::validate() const

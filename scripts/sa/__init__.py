@@ -1,0 +1,1 @@
+"""Parts of the speed-accuracy study (scripts/speed_accuracy.py)."""

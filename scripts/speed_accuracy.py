@@ -1,0 +1,58 @@
+#!/usr/bin/python3
+"""Speed against accuracy: work-precision charts and measured stability limits (issue 13).
+
+    pdamp study speed-accuracy [--quick] [--parts a,b,c,d] [--out docs/speed-accuracy]
+    scripts/speed_accuracy.py --pdamp build/apps/pdamp [same options]
+
+Parts: (a) single impacts against dt (scripts/sa/impacts.py). Each part writes its PNGs, its
+data (JSON) and a markdown table into --out; README.md there lists what was run, with the
+commands and the wall time. --quick runs a subset of each part (fewer steps and speeds), the
+full set states its time in the README.
+"""
+import argparse
+import datetime
+import os
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+from sa import common, impacts  # noqa: E402
+
+PARTS = {"a": impacts}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--pdamp", default=os.path.join(common.ROOT, "build", "apps", "pdamp"))
+    ap.add_argument("--quick", action="store_true", help="a subset of each part, under 10 minutes on 2 cores")
+    ap.add_argument("--parts", default=",".join(PARTS), help="comma-separated parts to run (%s)" % ",".join(PARTS))
+    ap.add_argument("--out", default=os.path.join(common.ROOT, "docs", "speed-accuracy"))
+    a = ap.parse_args()
+    parts = [p.strip() for p in a.parts.split(",") if p.strip()]
+    for p in parts:
+        if p not in PARTS:
+            sys.exit("speed_accuracy.py: --parts = %s: unknown part %s (known: %s)" % (a.parts, p, ",".join(PARTS)))
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    os.makedirs(a.out, exist_ok=True)
+    for p in parts:
+        module = PARTS[p]
+        start = time.time()
+        rows = module.run(a.pdamp, a.quick)
+        seconds = time.time() - start
+        common.write_json(os.path.join(a.out, "%s.json" % module.__name__.split(".")[-1]),
+                          {"quick": a.quick, "wall_time_s": seconds, "rows": rows})
+        module.plot(rows, a.out, plt)
+        with open(os.path.join(a.out, "%s.md" % module.__name__.split(".")[-1]), "w") as f:
+            f.write("%s: %s run, %.0f s of wall time (%s).\n\n" % (
+                module.__doc__.strip().splitlines()[0].rstrip("."), "quick" if a.quick else "full", seconds,
+                datetime.date.today().isoformat()))
+            f.write(module.table(rows))
+        print("part (%s): %.0f s" % (p, seconds))
+
+
+if __name__ == "__main__":
+    main()
