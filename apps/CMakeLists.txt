@@ -33,6 +33,7 @@ add_library(pdamp_app STATIC
   progress.cc
   results_file.cc
   run_series.cc
+  step_choice.cc
   sweep_results.cc
   run_context.cc
   uff.cc

@@ -193,7 +193,7 @@ namespace pdamp
     JsonObject bench_coupled(const unsigned int n, const BenchOptions& b, const bool print)
     {
       const auto      file = coupled_case(b, n, b.coupled_duration);
-      DampedStructure damped(file->values());
+      DampedStructure damped(file->values(), {37.5});
       std::vector<CavityMotion>        motions;
       std::unique_ptr<dem::DemStepper> first;
       const auto                       record = [&](double, const fem::Structure&) {

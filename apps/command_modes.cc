@@ -154,7 +154,10 @@ namespace pdamp
                          "eb-modal); for " + run.parameters().structure.model + " use -o (HDF5 + XDMF)");
       try
       {
-        report = describe_case_modes(run.parameters(), structure_inputs(run.parameters()), shapes);
+        // structure/modes = auto: chosen over sweep/frequencies, the band the modes are for.
+        fem::StructureInputs c = structure_inputs(run.parameters());
+        (void)resolve_modes(c, run.parameters().sweep.frequency_list());
+        report = describe_case_modes(run.parameters(), c, shapes);
       }
       catch (const std::invalid_argument& e)
       {

@@ -38,8 +38,11 @@ namespace pdamp
     command->callback([options, command_line, uff, export_options] {
       RunContext            run(*options, "run", command_line);
       const CaseParameters& p = run.parameters();
-      ResultsFile*          results = run.results();
-      DampedStructure           coupled(p);
+      // The case is checked in full (structure, fill, step) before the results file exists.
+      DampedStructure coupled(p, {p.drive.frequency});
+      if (!run.quiet())
+        warn_if_coarse(coupled.step_choice(), p);
+      ResultsFile* results = run.results();
       Progress              progress("run " + p.structure.model + " at " + JsonObject::number(p.drive.frequency) +
                                        " Hz",
                                      run.quiet() || run.json());
@@ -70,10 +73,12 @@ namespace pdamp
         throw;
       }
       progress.finish();
+      warn_if_under_resolved(r.fast_closings, coupled.step_choice().dt, run.quiet());
       if (series)
         write_series();
 
       JsonObject summary = point_summary(r);
+      coupled.add_resolution(summary);
       summary.add("model", p.structure.model).add("tip_force_n", coupled.tip_force());
       run.print_summary(summary);
       if (!run.json() && !run.quiet())

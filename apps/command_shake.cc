@@ -5,11 +5,15 @@
 #include "apps/particle_snapshots.h"
 #include "apps/progress.h"
 #include "apps/run_context.h"
+#include "apps/step_choice.h"
+#include "core/constants.h"
+#include "dem/contact_law_registry.h"
 #include "dem/shake.h"
 
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <limits>
 #include <memory>
 
 namespace pdamp
@@ -66,17 +70,25 @@ namespace pdamp
     add_common_options(*command, *options);
     command->callback([options, command_line] {
       RunContext            run(*options, "shake", command_line);
-      const CaseParameters& p       = run.parameters();
-      ResultsFile*          results = run.results();
+      const CaseParameters& p = run.parameters();
 
+      // Inputs first (the fill, its start file, the step), then the results file.
       dem::ShakeSetup setup;
       setup.shake                = p.shake;
       setup.stepper.material     = p.material;
       setup.stepper.inside_size  = inside_size(p);
-      setup.stepper.dt           = p.time.dt;
       setup.settle_s             = p.time.settle;
+      dem::Particles   particles = initial_fill(p);
+      const StepChoice step      = particles.size() == 0
+                                     ? step_without_contacts(p)
+                                     : choose_step(p, *dem::make_stepper(particles, setup.stepper),
+                                                   two_pi * p.shake.frequency * p.shake.amplitude, fall_gap(p),
+                                                   std::numeric_limits<double>::infinity());
+      setup.stepper.dt           = step.dt;
+      if (!run.quiet())
+        warn_if_coarse(step, p);
+      ResultsFile* results       = run.results();
       setup.sample_interval_s    = results != nullptr ? p.shake.sample_interval : 0.0;
-      dem::Particles particles   = initial_fill(p);
 
       Series            series;
       ParticleSnapshots snapshots(p.shake.snapshot_interval);
@@ -104,6 +116,7 @@ namespace pdamp
         throw RunFailure(std::string("shake: ") + e.what());
       }
       progress.finish();
+      warn_if_under_resolved(r.n_fast_closings, step.dt, run.quiet());
 
       JsonObject by_mechanism;
       by_mechanism.add("normal", r.power_by_mechanism_w.normal_w)
@@ -118,7 +131,9 @@ namespace pdamp
         .add("n_particles", static_cast<unsigned long long>(r.n_particles))
         .add("steps", static_cast<unsigned long long>(r.steps))
         .add("neighbour_rebuilds", static_cast<unsigned long long>(r.n_rebuilds))
+        .add("under_resolved_contacts", static_cast<unsigned long long>(r.n_fast_closings))
         .add("us_per_step", r.us_per_step);
+      add_step_choice(summary, step);
       run.print_summary(summary);
       if (!run.json() && !run.quiet())
         std::cout << "shake " << r.n_particles << " spheres (" << p.material.contact_law << "), "

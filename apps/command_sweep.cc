@@ -84,7 +84,9 @@ namespace pdamp
       // One structure + fill per rank for the whole sweep (for the solid, its modes are ~2 s), built
       // before any point so that a bad case fails at once, on every rank alike. A fresh point
       // resets its whole state, so the branches a rank takes do not see each other.
-      DampedStructure       structure(p);
+      DampedStructure       structure(p, p.sweep.frequency_list());
+      if (rank == 0 && !run.quiet())
+        warn_if_coarse(structure.step_choice(), p);
       const double          tip_force   = structure.tip_force();
       const Eigen::Vector3d cavity_rest = structure.structure().attachment_motion().position_world;
 
@@ -218,6 +220,7 @@ namespace pdamp
         throw RunFailure(failure + " (the results file keeps the " + std::to_string(n_done) + " points finished)");
 
       JsonObject summary = results.summary();
+      structure.add_resolution(summary);
       summary.add("model", p.structure.model)
         .add("mode", p.sweep.mode)
         .add("tip_force_n", tip_force)

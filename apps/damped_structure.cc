@@ -6,11 +6,17 @@
 #include "dem/contact_law_registry.h"
 #include "fem/drive_calibration.h"
 
+#include "core/constants.h"
+
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <limits>
+#include <sstream>
 
 namespace pdamp
 {
-  DampedStructure::DampedStructure(const CaseParameters& p)
+  DampedStructure::DampedStructure(const CaseParameters& p, const std::vector<double>& frequencies)
     : p_(p)
   {
     try
@@ -20,14 +26,19 @@ namespace pdamp
       fem::StructureInputs c = structure_inputs(p);
       if (p.particles.rigid)
         c.added_mass = fill_mass(p);
+      modes_     = resolve_modes(c, frequencies);
       structure_ = make_case_structure(p, c);
     }
     catch (const std::invalid_argument& e)
     {
       throw UsageError(e.what());
     }
+    step_ = step_without_contacts(p);
     if (p.particles.count == 0 || p.particles.rigid)
+    {
+      p_.time.dt = step_.dt;
       return;
+    }
 
     // The fill, placed in the cavity at the structure's rest position.
     dem::Particles        particles = initial_fill(p);
@@ -40,6 +51,42 @@ namespace pdamp
     setup.dt          = p.time.dt;
     setup.motion      = rest;
     dem_              = dem::make_stepper(std::move(particles), setup);
+
+    // The fastest impact is bounded by the cavity's velocity amplitude of the structure's own
+    // linear response (no particle damping: an upper bound, met near resonance by the ride-along
+    // fill) at the run's frequencies. One structure step per DEM step with particles unless
+    // time/substeps says otherwise; the structure's stable step bounds the automatic step and
+    // refuses a fixed one here, before the fill settles.
+    double cavity_speed = 0.0;
+    for (const double f : frequencies)
+      cavity_speed = std::max(cavity_speed, two_pi * f * std::abs(structure_->tip_receptance(f)) * force_);
+    const unsigned int n_sub = p.time.substeps == 0 ? 1u : p.time.substeps;
+    const double       stable = structure_->stable_step();
+    // 0.9: the automatic step keeps a margin below the central difference's limit 2 / omega_max,
+    // where its highest mode would neither grow nor decay.
+    step_      = choose_step(p, *dem_, cavity_speed, fall_gap(p), 0.9 * stable / n_sub);
+    p_.time.dt = step_.dt;
+    if (step_.dt * n_sub > stable)
+    {
+      std::ostringstream why;
+      why << (n_sub == 1 ? "time/dt = " : "time/substeps = ") << (n_sub == 1 ? step_.dt : double(n_sub))
+          << ": the structure step " << step_.dt * n_sub << " s exceeds the structure's stable step " << stable << " s";
+      throw UsageError(why.str());
+    }
+    if (step_.automatic)
+    {
+      setup.dt = step_.dt;
+      dem_     = dem::make_stepper(dem_->particles(), setup);
+    }
+  }
+
+  void DampedStructure::add_resolution(JsonObject& summary) const
+  {
+    add_step_choice(summary, step_);
+    const bool   modal = p_.structure.model == "eb-modal" || p_.structure.model == "solid-modal";
+    const double none  = std::numeric_limits<double>::quiet_NaN(); // null in JSON
+    summary.add("modes", modal ? static_cast<double>(modes_.modes) : none)
+      .add("predicted_truncation_error", modal ? modes_.truncation_error : none);
   }
 
   coupling::PointResult DampedStructure::run(const double frequency, const bool fresh,
@@ -78,7 +125,10 @@ namespace pdamp
         dem_ = settled_->clone(); // the structure needs no rebuild: a fresh start resets its whole state
 
       used_                   = true;
+      const std::uint64_t fast_before = dem_ != nullptr ? dem_->n_fast_closings() : 0;
       coupling::PointResult r = coupling::run_frequency_point(*structure_, dem_.get(), setup);
+      if (dem_ != nullptr)
+        r.fast_closings = dem_->n_fast_closings() - fast_before;
       r.settle_time_s           = settling_.time_s;
       r.settle_kinetic_energy_j = settling_.kinetic_energy_j;
       return r;

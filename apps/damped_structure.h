@@ -6,13 +6,16 @@
  * rigid mass instead for `particles/rigid`). Used by `pdamp run` and `pdamp sweep`.
  */
 #include "apps/case_parameters.h"
+#include "apps/step_choice.h"
 #include "coupling/fill_settling.h"
 #include "coupling/frequency_point.h"
 #include "dem/stepper.h"
 #include "fem/structure.h"
+#include "fem/modal_truncation.h"
 
 #include <functional>
 #include <memory>
+#include <vector>
 
 namespace pdamp
 {
@@ -24,8 +27,14 @@ namespace pdamp
   class DampedStructure
   {
   public:
-    /** @throws UsageError for inconsistent input (a step the structure cannot take, a bad fill) */
-    explicit DampedStructure(const CaseParameters& p);
+    /**
+     * @param[in] p           the case
+     * @param[in] frequencies the drive frequencies it will run at [Hz]: the fastest impact the
+     *                        fill can see is bounded from the structure's response there (step_choice.h)
+     * @throws UsageError for inconsistent input (a step the structure cannot take or that cannot
+     *         resolve the fill's contacts, a bad fill), before any work
+     */
+    DampedStructure(const CaseParameters& p, const std::vector<double>& frequencies);
 
     /**
      * @brief Run one frequency point.
@@ -44,6 +53,14 @@ namespace pdamp
 
     /** @brief The drive's tip-equivalent force amplitude for drive/level [N]. */
     double tip_force() const { return force_; }
+    /** @brief The DEM step (time/dt or the automatic one) and how it resolves the contacts. */
+    const StepChoice& step_choice() const { return step_; }
+    /** @brief The modes K the modal models keep (structure/modes, or chosen by auto) and, for
+     * auto, the truncation error it predicts (NaN for a fixed K). */
+    const fem::ModeChoice& mode_choice() const { return modes_; }
+    /** @brief The JSON keys of the run's resolution: the step's (add_step_choice) and `modes`,
+     * `predicted_truncation_error` (both null for a model without modes to choose). */
+    void add_resolution(JsonObject& summary) const;
     /** @brief True when particles are simulated. */
     bool has_particles() const { return dem_ != nullptr; }
     /** @brief The structure (for its time series). */
@@ -55,6 +72,8 @@ namespace pdamp
   private:
     CaseParameters                   p_;
     double                           force_ = 0.0;
+    StepChoice                       step_;
+    fem::ModeChoice                  modes_;
     std::unique_ptr<fem::Structure>  structure_;
     std::unique_ptr<dem::DemStepper> dem_;
     std::unique_ptr<dem::DemStepper> settled_; ///< the settled bed every fresh point copies

@@ -7,6 +7,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -135,7 +136,27 @@ namespace pdamp
                         "Structure carrying the cavity: lumped (paper Fig. 3), eb (Euler-Bernoulli FE), "
                         "eb-modal, solid (deal.II 3D), solid-modal",
                         Patterns::Selection("lumped|eb|eb-modal|solid|solid-modal"));
-      prm.add_parameter("modes", s.modes, "Modes K kept by the modal models [-]", Patterns::Integer(1, 1000));
+      // `auto` or a count: declared as text, turned into s.modes / modes_auto by its action.
+      prm.declare_entry("modes", Patterns::Tools::to_string(s.modes), Patterns::Anything(),
+                        "Modes K kept by the modal models [-], or auto (eb-modal): the fewest whose tip receptance "
+                        "over the run's drive frequencies is within structure/modes_tolerance of all the beam's");
+      prm.add_action("modes", [&s](const std::string& text) {
+        if (text == "auto")
+        {
+          s.modes_auto = true;
+          return;
+        }
+        char*      end   = nullptr;
+        const long value = std::strtol(text.c_str(), &end, 10);
+        if (text.empty() || *end != '\0' || value < 1 || value > 1000)
+          throw UsageError("structure/modes = " + text + ": must be auto or a whole number from 1 to 1000");
+        s.modes_auto = false;
+        s.modes      = static_cast<unsigned int>(value);
+      });
+      prm.add_parameter("modes_tolerance", s.modes_tolerance,
+                        "structure/modes = auto: largest truncation error of the tip receptance over the drive "
+                        "frequencies, relative to its peak there [-]",
+                        Patterns::Double(1e-12, 0.5));
       prm.add_parameter("mode_selection", s.mode_selection,
                         "Which K modes solid-modal keeps: first (the lowest K of any class: vertical, lateral, "
                         "torsion, ...) or vertical-bending (the lowest K vertical-bending modes); the beam models "
@@ -167,7 +188,28 @@ namespace pdamp
       prm.leave_subsection();
 
       prm.enter_subsection("time");
-      prm.add_parameter("dt", c.time.dt, "Time step [s] (paper: 0.5e-6)", Patterns::Double(0.0, 1.0));
+      // `auto` or seconds: declared as text, turned into c.time.dt / dt_auto by its action.
+      prm.declare_entry("dt", Patterns::Tools::to_string(c.time.dt),
+                        Patterns::Anything(),
+                        "Time step [s] (paper: 0.5e-6), or auto: the step that resolves the scene's fastest contact "
+                        "to time/accuracy (docs/speed-accuracy/README.md)");
+      prm.add_action("dt", [&c](const std::string& text) {
+        if (text == "auto")
+        {
+          c.time.dt_auto = true;
+          return;
+        }
+        char*        end   = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !(value > 0.0 && value <= 1.0))
+          throw UsageError("time/dt = " + text + ": must be auto or a step in seconds in (0, 1]");
+        c.time.dt_auto = false;
+        c.time.dt      = value;
+      });
+      prm.add_parameter("accuracy", c.time.accuracy,
+                        "Relative error of the energy lost per impact that time/dt = auto asks for, and above which "
+                        "a fixed time/dt is warned of [-]",
+                        Patterns::Double(1e-6, 0.5));
       prm.add_parameter("settle", c.time.settle, "Least settling of the fill, structure at rest [s]", nonnegative());
       prm.add_parameter("settle_max", c.time.settle_max,
                         "Most settling time [s]; a fill not at rest by then is reported with a warning", nonnegative());

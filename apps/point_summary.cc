@@ -36,7 +36,8 @@ namespace pdamp
       .add("drive_work_j", r.total.drive_work)
       .add("dissipated_j", r.total.dissipated())
       .add("coupling_mismatch_j", r.total.coupling_mismatch)
-      .add("substeps", static_cast<unsigned long long>(r.substeps));
+      .add("substeps", static_cast<unsigned long long>(r.substeps))
+      .add("under_resolved_contacts", static_cast<unsigned long long>(r.fast_closings));
     return j;
   }
 

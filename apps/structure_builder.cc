@@ -2,9 +2,23 @@
 
 #include "apps/mpi_session.h"
 
+#include <limits>
+
 namespace pdamp
 {
   bool is_solid_model(const std::string& model) { return model == "solid" || model == "solid-modal"; }
+
+  fem::ModeChoice resolve_modes(fem::StructureInputs& c, const std::vector<double>& band_hz)
+  {
+    const std::string& model = c.structure.model;
+    // K means nothing to the models that step all their unknowns.
+    if (!c.structure.modes_auto || model == "lumped" || model == "eb" || model == "solid")
+      return {c.structure.modes, std::numeric_limits<double>::quiet_NaN()};
+    const fem::ModeChoice choice = fem::choose_case_modes(c, band_hz);
+    c.structure.modes            = choice.modes;
+    c.structure.modes_auto       = false;
+    return choice;
+  }
 
   std::unique_ptr<fem::Structure> make_case_structure(const CaseParameters& p, const fem::StructureInputs& c)
   {

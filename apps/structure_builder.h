@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace pdamp
 {
@@ -29,6 +30,14 @@ namespace pdamp
     c.drive_location = p.drive.location;
     return c;
   }
+  /**
+   * @brief Resolve `structure/modes = auto` in c (fem::choose_case_modes over the run's drive
+   * frequencies); a fixed K, or any K of a model that steps all its unknowns (lumped, eb,
+   * solid), is returned as it is, with a NaN truncation error (not computed).
+   * @throws std::invalid_argument for auto on a model it is not chosen for
+   */
+  fem::ModeChoice resolve_modes(fem::StructureInputs& c, const std::vector<double>& band_hz);
+
   /** @brief Whether `structure/model` names a deal.II solid model (`solid`, `solid-modal`). */
   bool is_solid_model(const std::string& model);
 

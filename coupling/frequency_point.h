@@ -48,6 +48,8 @@ namespace pdamp::coupling
     CoupledEnergies per_cycle;            ///< change over the cycles used, per drive cycle [J]
     CoupledEnergies total;                ///< since the drive started [J]
     unsigned int    substeps = 1;         ///< DEM steps per structure step used [-]
+    /// contacts that closed too fast for the step during the drive (DemStepper::n_fast_closings) [-]
+    std::uint64_t   fast_closings = 0;
     PointStart      start    = PointStart::steady; ///< how the point began
     double settle_time_s           = 0.0; ///< settling of the bed this point's fill came from [s] (0: no fill)
     double settle_kinetic_energy_j = 0.0; ///< its kinetic energy at the end of settling [J]

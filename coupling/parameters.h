@@ -27,7 +27,15 @@ namespace pdamp::coupling
   /** @brief Section `time`: the fixed step and the run length limits. */
   struct TimeParameters
   {
-    double dt     = scene_defaults::time_step; ///< time step [s] (paper: 0.5 us)
+    double dt     = scene_defaults::time_step; ///< time step [s] (paper: 0.5 us); unused when dt_auto
+    /// `time/dt = auto`: the step that resolves the scene's fastest contact to `accuracy`
+    /// (dem/step_accuracy.h), chosen by the command from its scene
+    bool   dt_auto = false;
+    /// the requested relative error of the energy lost per impact, for `time/dt = auto` and the
+    /// coarse-step warning [-]. 3 %: below the chaotic fills' run-to-run scatter (2.9 % standard
+    /// deviation of the 64 fill's power), reached at ~13 steps per contact by every law
+    /// (docs/speed-accuracy/impacts.md)
+    double accuracy = 0.03;
     double settle = 0.05;   ///< least settling of the fill with the structure at rest [s]
     /// most settling time [s]; a fill not at rest by then is reported with a warning
     double settle_max = 2.0;

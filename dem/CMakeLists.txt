@@ -15,6 +15,7 @@ add_library(pdamp_dem
   contact_law_registry.cc
   initial_fill.cc
   impact.cc
+  step_accuracy.cc
   shake.cc
   settle.cc
 )

@@ -10,6 +10,7 @@
  * granular_stepper_impl.h, instantiated for the laws of contact_laws.h in granular_stepper.cc.
  */
 #include "dem/contact_chunk.h"
+#include "dem/contact_guard.h"
 #include "dem/contact_laws.h"
 #include "dem/contact_work.h"
 #include "dem/full_step_velocities.h"
@@ -52,6 +53,7 @@ namespace pdamp::dem
     std::size_t                n_touching_pairs() const override { return lists_.pairs().n_touching(); }
     std::size_t                n_touching_walls() const override { return lists_.walls().n_touching(); }
     double                     collision_time(double speed) const override;
+    std::uint64_t              n_fast_closings() const override { return guard_.fast_closings; }
 
   private:
     friend struct StepperInspection; // tests: contact tables, forced rebuild, reordering
@@ -71,6 +73,7 @@ namespace pdamp::dem
     pdamp::CavityWrench    wrench_;
     ContactWork            work_;
     ContactChunk           chunk_; // scratch of the contact loops
+    ContactGuard           guard_; // overlap and fast-closing checks of the contact loops
     double                 time_ = 0.0, initial_mechanical_ = 0.0;
     std::uint64_t          n_steps_ = 0;
   };

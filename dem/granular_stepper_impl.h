@@ -4,6 +4,7 @@
  * @brief Definitions of GranularStepper<Law> (include only where instantiated).
  */
 #include "dem/granular_stepper.h"
+#include "dem/step_accuracy.h"
 #include "core/invalid_parameter.h"
 #include "dem/pair_forces.h"
 #include "dem/step_kernels.h"
@@ -50,6 +51,18 @@ namespace pdamp::dem
       lists_(detail::skin_of(setup.options, p_), setup.options.reorder_on_rebuild),
       velocities_(setup.dt, setup.options.gravity_world)
   {
+    // The approach speed that leaves a contact of the smallest sphere fewer than
+    // warn_steps_per_contact steps: the elastic Hertz time goes as v^(-1/5).
+    if (p_.size() > 0)
+    {
+      std::uint32_t s = 0;
+      for (std::uint32_t i = 1; i < p_.size(); ++i)
+        if (p_.radius[i] < p_.radius[s])
+          s = i;
+      const double R = p_.radius[s], m = p_.mass(s), n = warn_steps_per_contact * dt_;
+      guard_.fast_pair = std::pow(pair_law_.collision_time(0.5 * R, 0.5 * m, 1.0) / n, 5.0);
+      guard_.fast_wall = std::pow(wall_law_.collision_time(R, m, 1.0) / n, 5.0);
+    }
     rebuild();
     std::fill(p_.force_world.begin(), p_.force_world.end(), Eigen::Vector3d::Zero());
     std::fill(p_.torque_world.begin(), p_.torque_world.end(), Eigen::Vector3d::Zero());
@@ -72,9 +85,13 @@ namespace pdamp::dem
   inline void GranularStepper<Law>::contact_forces(ContactWork* work)
   {
     pair_forces(pair_law_, lists_.pair_scan_order(), lists_.n_pair_rows_to_scan(), lists_.pairs(), p_, dt_, work,
-                chunk_);
+                chunk_, guard_);
     wall_forces(wall_law_, cavity_, lists_.rotated(), lists_.busy_rows(), lists_.walls(), p_, dt_, wrench_, work,
-                chunk_);
+                chunk_, guard_);
+    if (guard_.too_deep)
+      throw std::runtime_error("a contact's overlap passed " + std::to_string(ContactGuard::overlap_fraction * 100.0) +
+                               " % of its effective radius at t = " + std::to_string(time_) +
+                               " s: the run went unstable (reduce time/dt)");
   }
 
   template <class Law>

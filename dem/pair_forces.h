@@ -6,6 +6,7 @@
  * normal from j to i, contact arms -R_i n and +R_j n.
  */
 #include "dem/contact_chunk.h"
+#include "dem/contact_guard.h"
 #include "dem/contact_kernels.h"
 #include "dem/contact_kinematics.h"
 #include "dem/contact_table.h"
@@ -31,11 +32,12 @@ namespace pdamp::dem
    * @param[in]     dt     time step [s]
    * @param[in,out] work   contact work to add to, or nullptr to book none (the initial forces)
    * @param[out]    chunk  scratch for the chunked law evaluation
+   * @param[in,out] guard  overlap and fast-closing checks (contact_guard.h)
    */
   template <class Law>
   void pair_forces(const Law& law, const std::uint32_t* order, std::size_t n_rows,
                    ContactTable<typename Law::History>& table, Particles& p, double dt, ContactWork* work,
-                   ContactChunk& chunk)
+                   ContactChunk& chunk, ContactGuard& guard)
   {
     using History                      = typename Law::History;
     const Eigen::Vector3d* const X     = p.position_world.data();
@@ -143,6 +145,7 @@ namespace pdamp::dem
           continue;
         }
         const auto k = static_cast<std::size_t>(c.lane[e]);
+        guard.check(c, k, on[r] != 0, guard.fast_pair);
         if (i != held)
         {
           write_back();

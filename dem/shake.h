@@ -68,6 +68,7 @@ namespace pdamp::dem
     double         us_per_step;          ///< wall-clock per shaking step (settling excluded, as LAMMPS' loop time of its shaking run), callbacks included [us]
     double         cpu_us_per_step;      ///< process CPU time per shaking step (std::clock), callbacks included [us]
     std::uint64_t  n_rebuilds;           ///< neighbour rebuilds [-]
+    std::uint64_t  n_fast_closings;      ///< contacts closed too fast for the step, settling included (DemStepper::n_fast_closings) [-]
     double         mean_contacts;        ///< touching pairs + wall contacts, mean over the shaking steps (every 100th step counted) [-]
   };
 

@@ -114,5 +114,12 @@ namespace pdamp::dem
      * sphere or a wall, at impact speed `speed` [s].
      */
     virtual double collision_time(double speed) const = 0;
+
+    /**
+     * @brief Contacts that closed at an approach speed their contact cannot be resolved at: fewer
+     * than warn_steps_per_contact (dem/step_accuracy.h) steps by the elastic Hertz time, since
+     * construction (a copy carries its count).
+     */
+    virtual std::uint64_t n_fast_closings() const = 0;
   };
 } // namespace pdamp::dem

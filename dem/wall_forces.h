@@ -7,6 +7,7 @@
  */
 #include "dem/box_cavity.h"
 #include "dem/contact_chunk.h"
+#include "dem/contact_guard.h"
 #include "dem/contact_kinematics.h"
 #include "dem/contact_table.h"
 #include "dem/contact_work.h"
@@ -33,11 +34,12 @@ namespace pdamp::dem
    * @param[in,out] wrench  force and moment (about the inside centre) on the cavity, summed
    * @param[in,out] work    contact work to add to, or nullptr to book none (the initial forces)
    * @param[out]    chunk   scratch for the chunked law evaluation
+   * @param[in,out] guard   overlap and fast-closing checks (contact_guard.h)
    */
   template <class Law>
   void wall_forces(const Law& law, const BoxCavity& cavity, bool rotated, std::uint32_t* busy,
                    ContactTable<typename Law::History>& table, Particles& p, double dt,
-                   pdamp::CavityWrench& wrench, ContactWork* work, ContactChunk& chunk)
+                   pdamp::CavityWrench& wrench, ContactWork* work, ContactChunk& chunk, ContactGuard& guard)
   {
     using History                     = typename Law::History;
     const Eigen::Vector3d* const X    = p.position_world.data();
@@ -195,6 +197,7 @@ namespace pdamp::dem
           continue;
         }
         const auto k = static_cast<std::size_t>(ch.lane[e]);
+        guard.check(ch, k, on[r] != 0, guard.fast_wall);
         double     n_w[3], arm[3];
         geometry(r, n_w, arm);
         // Back to the world frame: f_t = Q f_t,cavity; f = f_n n_w + f_t; tq = n_w x f_t.

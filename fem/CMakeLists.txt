@@ -13,6 +13,7 @@ add_library(pdamp_fem
   structure_factory.cc
   drive_calibration.cc
   harmonic_fit.cc
+  modal_truncation.cc
   steady_state.cc
 )
 add_library(pd::fem ALIAS pdamp_fem)

@@ -41,8 +41,10 @@ namespace pdamp::fem
     if (model != "lumped" && model != "eb" && model != "eb-modal" && model != "solid" &&
         model != "solid-modal")
       reject_parameter("structure/model", model, "must be lumped, eb, eb-modal, solid or solid-modal");
-    if (modes < 1)
+    if (!modes_auto && modes < 1)
       reject_parameter("structure/modes", modes, "must be at least 1");
+    if (!(modes_tolerance > 0.0 && modes_tolerance < 1.0))
+      reject_parameter("structure/modes_tolerance", modes_tolerance, "must lie between 0 and 1");
   }
 
   void SolidParameters::validate() const

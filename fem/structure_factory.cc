@@ -96,6 +96,15 @@ namespace pdamp::fem
     return s;
   }
 
+  ModeChoice choose_case_modes(const StructureInputs& c, const std::vector<double>& band_hz)
+  {
+    if (c.structure.model != "eb-modal")
+      reject_parameter("structure/modes", "auto",
+                       "is chosen for structure/model = eb-modal (set K for solid-modal)");
+    const BeamModel m = case_beam_model(c);
+    return choose_modes(m.modal_data(m.beam.n_unknowns()), band_hz, c.structure.modes_tolerance);
+  }
+
   std::unique_ptr<Structure> make_structure(const StructureInputs& c)
   {
     return std::make_unique<LinearStructure>(build_system(c));

@@ -7,6 +7,7 @@
  */
 #include "fem/linear_system.h"
 #include "fem/modal_data.h"
+#include "fem/modal_truncation.h"
 #include "fem/parameters.h"
 #include "fem/structure.h"
 
@@ -39,6 +40,14 @@ namespace pdamp::fem
 
   /** @brief build_system() as a steppable Structure (a LinearStructure). */
   std::unique_ptr<Structure> make_structure(const StructureInputs& c);
+
+  /**
+   * @brief `structure/modes = auto` for `eb-modal`: the fewest leading modes of the case's EB
+   * beam whose tip receptance over `band_hz` is within structure/modes_tolerance of all its
+   * 2 x beam/elements modes (fem/modal_truncation.h).
+   * @throws std::invalid_argument for another model, an empty band
+   */
+  ModeChoice choose_case_modes(const StructureInputs& c, const std::vector<double>& band_hz);
 
   /** @brief What `pdamp modes` reports for a case. */
   struct ModesReport

@@ -13,6 +13,8 @@ pdamp_add_test(test_dem
           cavity_motion_test.cc
           step_kernels_test.cc
           contact_kernels_test.cc
+          step_accuracy_test.cc
+          contact_guard_test.cc
   LIBS pd::dem)
 
 # Long studies (ctest -L long): the 512-sphere bed at 10 g, 10^5 spheres.

@@ -7,6 +7,7 @@ pdamp_add_test(test_fem
     steady_state_test.cc
     steady_start_test.cc
     attachment_test.cc
+    modal_truncation_test.cc
   LIBS pd::fem)
 
 if(PDAMP_WITH_DEALII)

@@ -1,0 +1,81 @@
+#include "apps/step_choice.h"
+
+#include "apps/parameter_file.h"
+#include "core/scene_defaults.h"
+#include "dem/step_accuracy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+namespace pdamp
+{
+  StepChoice choose_step(const CaseParameters& p, const dem::DemStepper& probe, const double cavity_speed,
+                         const double gap, const double largest_step)
+  {
+    StepChoice c;
+    c.has_contacts   = true;
+    c.automatic      = p.time.dt_auto;
+    c.cavity_speed   = cavity_speed;
+    c.impact_speed   = dem::largest_impact_speed(cavity_speed, gap, 9.81);
+    c.collision_time = probe.collision_time(c.impact_speed);
+    if (c.automatic)
+      c.dt = std::min(c.collision_time / dem::steps_for_accuracy(p.material, p.time.accuracy), largest_step);
+    else
+      c.dt = p.time.dt;
+    c.steps_per_contact = c.collision_time / c.dt;
+    c.predicted_error   = dem::predicted_impact_error(p.material, c.steps_per_contact);
+    if (c.steps_per_contact < dem::min_steps_per_contact)
+    {
+      std::ostringstream msg;
+      msg << "time/dt = " << c.dt << ": resolves the fastest contact this scene can produce (" << c.impact_speed
+          << " m/s; elastic Hertz contact " << c.collision_time << " s) in " << c.steps_per_contact
+          << " steps, fewer than " << dem::min_steps_per_contact << " (time/dt = auto picks "
+          << c.collision_time / dem::steps_for_accuracy(p.material, p.time.accuracy) << " s)";
+      throw UsageError(msg.str());
+    }
+    return c;
+  }
+
+  StepChoice step_without_contacts(const CaseParameters& p)
+  {
+    StepChoice c;
+    c.automatic = p.time.dt_auto;
+    c.dt        = p.time.dt_auto ? scene_defaults::time_step : p.time.dt;
+    return c;
+  }
+
+  double fall_gap(const CaseParameters& p) { return std::max(0.0, p.cavity.height - p.particles.diameter); }
+
+  void warn_if_coarse(const StepChoice& c, const CaseParameters& p)
+  {
+    if (!c.has_contacts || c.predicted_error <= p.time.accuracy)
+      return;
+    std::cerr << "pdamp: warning: time/dt = " << c.dt << " s resolves the fastest contact this scene can produce ("
+              << c.impact_speed << " m/s) in " << c.steps_per_contact
+              << " steps: predicted error of the energy lost per impact up to " << 100.0 * c.predicted_error
+              << " %, above time/accuracy = " << 100.0 * p.time.accuracy << " % (time/dt = auto picks "
+              << c.collision_time / dem::steps_for_accuracy(p.material, p.time.accuracy) << " s)\n";
+  }
+
+  void warn_if_under_resolved(const std::uint64_t n_fast_closings, const double dt, const bool quiet)
+  {
+    if (n_fast_closings == 0 || quiet)
+      return;
+    std::cerr << "pdamp: warning: " << n_fast_closings << " contacts closed faster than time/dt = " << dt
+              << " s resolves (fewer than " << dem::warn_steps_per_contact
+              << " steps by their elastic Hertz time): reduce time/dt, or time/dt = auto\n";
+  }
+
+  void add_step_choice(JsonObject& summary, const StepChoice& c)
+  {
+    const double none = std::numeric_limits<double>::quiet_NaN(); // null in JSON
+    summary.add("dt_s", c.dt)
+      .add("dt_auto", c.automatic)
+      .add("predicted_dt_error", c.has_contacts ? c.predicted_error : none)
+      .add("steps_per_contact", c.has_contacts ? c.steps_per_contact : none)
+      .add("largest_impact_speed_m_s", c.has_contacts ? c.impact_speed : none);
+  }
+} // namespace pdamp

@@ -1,0 +1,55 @@
+#pragma once
+/**
+ * @file step_choice.h
+ * @brief The DEM step of a command's scene, fixed or `time/dt = auto`, checked against the
+ * fastest contact the scene can produce before any work starts (dem/step_accuracy.h): refused
+ * (exit 2) below 3 steps per contact, warned of above time/accuracy, recorded in the JSON.
+ */
+#include "apps/case_parameters.h"
+#include "apps/json.h"
+#include "dem/stepper.h"
+
+#include <cstdint>
+
+namespace pdamp
+{
+  /** @brief The step a run takes and how well it resolves the scene's contacts. */
+  struct StepChoice
+  {
+    double dt               = 0.0;   ///< DEM step [s]
+    bool   automatic        = false; ///< chosen by time/dt = auto
+    bool   has_contacts     = false; ///< false without a simulated fill: nothing below is set
+    double cavity_speed     = 0.0;   ///< amplitude of the cavity's velocity the bound assumes [m/s]
+    double impact_speed     = 0.0;   ///< the fastest impact (dem::largest_impact_speed) [m/s]
+    double collision_time   = 0.0;   ///< its elastic Hertz contact time, smallest sphere [s]
+    double steps_per_contact = 0.0;  ///< collision_time / dt [-]
+    double predicted_error  = 0.0;   ///< of the energy lost per impact (dem::predicted_impact_error) [-]
+  };
+
+  /**
+   * @brief Choose (time/dt = auto) or check (fixed) the DEM step of a scene with a fill.
+   * @param[in] p            the case (material, time/dt, time/accuracy, cavity, particles)
+   * @param[in] probe        a stepper holding the fill (its own step does not matter)
+   * @param[in] cavity_speed amplitude of the cavity's velocity over the run [m/s]
+   * @param[in] gap          free height a sphere can fall through [m]
+   * @param[in] largest_step the most the step may be (the structure's stable step; inf for none) [s]
+   * @throws UsageError for a fixed step that resolves the fastest contact in fewer than 3 steps
+   */
+  StepChoice choose_step(const CaseParameters& p, const dem::DemStepper& probe, double cavity_speed, double gap,
+                         double largest_step);
+
+  /** @brief A scene without a simulated fill: time/dt, or the scene default for auto. */
+  StepChoice step_without_contacts(const CaseParameters& p);
+
+  /** @brief The free height a sphere of the case can fall through: cavity height - diameter [m]. */
+  double fall_gap(const CaseParameters& p);
+
+  /** @brief One warning line on stderr when the predicted error exceeds time/accuracy. */
+  void warn_if_coarse(const StepChoice& c, const CaseParameters& p);
+
+  /** @brief One warning line on stderr when contacts closed faster than the step resolves. */
+  void warn_if_under_resolved(std::uint64_t n_fast_closings, double dt, bool quiet);
+
+  /** @brief The JSON keys dt_s, dt_auto, predicted_dt_error, steps_per_contact, largest_impact_speed_m_s. */
+  void add_step_choice(JsonObject& summary, const StepChoice& c);
+} // namespace pdamp

@@ -1,0 +1,137 @@
+// The DEM step as a user sets it (apps/step_choice.h): a step that cannot resolve the scene's
+// fastest contact, or that the structure cannot take, is refused before any work (exit 2, one
+// line, no results file); `time/dt = auto` picks a step that meets time/accuracy and says so.
+#include "run_pdamp.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace pdamp::testing;
+
+namespace
+{
+  const std::string cases = PDAMP_SOURCE_DIR "/apps/cases/olson2003/";
+  /// A short point: the refusals below must come before any of it.
+  const std::string short_point = " --set time/settle=0.001 --set time/settle_max=0.001 --set time/min=0.002 "
+                                  "--set time/max=0.002 --set sweep/frequencies=38 --set drive/frequency=38";
+
+  void expect_refused(const Outcome& r, const std::string& start, const std::string& h5)
+  {
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.err.rfind(start, 0), 0u) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(h5)) << "no results file for a refused run";
+  }
+} // namespace
+
+TEST(StepChoice, AStepThatCannotResolveTheContactsIsRefusedBeforeWork)
+{
+  // 64 x 1.59 mm spheres: the fastest contact (~0.47 m/s) lasts ~4.7 us, so 2 us is 2.4 steps.
+  const std::string dir = scratch_dir("step_refused");
+  for (const std::string command : {"run", "sweep"})
+  {
+    const std::string h5 = dir + "/" + command + ".h5";
+    const auto        r  = run_pdamp(command + " " + cases + "spheres64_200mV.prm --set structure/model=lumped "
+                                     "--set time/dt=2e-6 -o '" + h5 + "'" + short_point);
+    expect_refused(r, "pdamp: error: time/dt = 2e-06: resolves the fastest contact this scene can produce", h5);
+    EXPECT_NE(r.err.find("fewer than 3"), std::string::npos) << r.err;
+  }
+  const std::string h5 = dir + "/shake.h5";
+  const auto r = run_pdamp("shake " PDAMP_SOURCE_DIR "/apps/cases/peers/shake_fill64.prm --set time/dt=3e-6 -o '" +
+                           h5 + "'");
+  expect_refused(r, "pdamp: error: time/dt = 3e-06: resolves the fastest contact", h5);
+}
+
+TEST(StepChoice, AStepAboveTheStructuresStableStepIsRefusedBeforeTheFillSettles)
+{
+  // The 1-sphere fill (6.35 mm, ~30 us contacts) resolves 5 us steps; the EB beam's stable step
+  // is ~1.4 us. Settling 100 s would take minutes: the refusal must come before it.
+  const std::string h5 = scratch_dir("step_stable") + "/run.h5";
+  const auto        r  = run_pdamp("run " + cases + "one_sphere_200mV.prm --set structure/model=eb --set time/dt=5e-6 "
+                                   "--set time/settle=100 --set time/settle_max=100 -o '" + h5 + "'");
+  expect_refused(r, "pdamp: error: time/dt = 5e-06: the structure step 5e-06 s exceeds the structure's stable step",
+                 h5);
+}
+
+TEST(StepChoice, AutoPicksAStepThatMeetsTheAccuracyAndRecordsIt)
+{
+  const auto r = run_pdamp("run --json --quiet " + cases + "spheres512_400mV.prm --set structure/model=lumped "
+                           "--set time/dt=auto --set time/accuracy=0.05" + short_point);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"dt_auto\":true"), std::string::npos) << r.out;
+  const double dt = json_number(r.out, "dt_s"), n = json_number(r.out, "steps_per_contact");
+  EXPECT_LE(json_number(r.out, "predicted_dt_error"), 0.05 * (1.0 + 1e-9)) << r.out;
+  // 0.79 mm spheres, fastest impact ~0.57 m/s: a ~2.3 us contact over the ~9-10 steps that 5 %
+  // needs, i.e. between the paper's 0.5 us and a tenth of it.
+  EXPECT_GT(dt, 5e-8) << r.out;
+  EXPECT_LT(dt, 5e-7) << r.out;
+  EXPECT_GT(n, 3.0) << r.out;
+  EXPECT_GT(json_number(r.out, "largest_impact_speed_m_s"), 0.0) << r.out;
+
+  // A fixed step says what it resolves, and warns when that is coarser than time/accuracy.
+  const auto fixed = run_pdamp("run --json " + cases + "spheres512_400mV.prm --set structure/model=lumped" + short_point);
+  ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
+  EXPECT_NE(fixed.out.find("\"dt_auto\":false"), std::string::npos) << fixed.out;
+  EXPECT_DOUBLE_EQ(json_number(fixed.out, "dt_s"), 5e-7);
+  EXPECT_NE(fixed.err.find("pdamp: warning: time/dt = 5e-07 s resolves the fastest contact"), std::string::npos)
+    << fixed.err;
+}
+
+TEST(StepChoice, TimeDtTextOtherThanAutoOrSecondsIsRefused)
+{
+  for (const std::string bad : {"fast", "0", "-1e-6", "2", "1e-6s"})
+  {
+    const auto r = run_pdamp("run --set time/dt=" + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("time/dt = " + bad + ": must be auto or a step in seconds"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+  }
+}
+
+TEST(ImpactCommand, DtListGivesOneValuePerStep)
+{
+  const auto r = run_pdamp("impact --json --dt-list '1e-8, 1e-7, 5e-7'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json_array(r.out, "dt_s"), (std::vector<double>{1e-8, 1e-7, 5e-7}));
+  const auto e = json_array(r.out, "restitution");
+  ASSERT_EQ(e.size(), 3u);
+  // Converging in dt: the finest two differ less than the coarsest two.
+  EXPECT_LT(std::abs(e[0] - e[1]), std::abs(e[1] - e[2])) << r.out;
+  EXPECT_EQ(json_array(r.out, "contact_time_s").size(), 3u);
+  const auto bad = run_pdamp("impact --dt-list '1e-8, x'");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err.rfind("pdamp: error: --dt-list = 1e-8, x: ", 0), 0u) << bad.err;
+}
+
+TEST(ModesChoice, AutoRecordsKAndItsTruncationError)
+{
+  // Near the first resonance one mode does (the others' share is ~5e-4 of the peak); the
+  // sweep's band through the second bending mode needs more. `modes` reports what `run` keeps.
+  const std::string modal = "--set structure/model=eb-modal --set structure/modes=auto --set particles/count=0 ";
+  const auto r = run_pdamp("run --json --quiet " + modal + "--set drive/frequency=38 --set time/min=0.2 --set time/max=0.2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_DOUBLE_EQ(json_number(r.out, "modes"), 1.0) << r.out;
+  EXPECT_LE(json_number(r.out, "predicted_truncation_error"), 1e-3) << r.out;
+  const auto m = run_pdamp("modes --json " + modal + "--set 'sweep/frequencies=230:250:1'");
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_GE(json_array(m.out, "frequencies_hz").size(), 2u) << m.out;
+  // A fixed K is reported as it is, with no prediction; a model without modes reports neither.
+  const auto fixed = run_pdamp("run --json --quiet --set structure/model=eb-modal --set structure/modes=3 "
+                               "--set particles/count=0 --set time/min=0.2 --set time/max=0.2");
+  ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
+  EXPECT_DOUBLE_EQ(json_number(fixed.out, "modes"), 3.0);
+  EXPECT_NE(fixed.out.find("\"predicted_truncation_error\":null"), std::string::npos) << fixed.out;
+  const auto lumped = run_pdamp("run --json --quiet --set structure/modes=auto --set particles/count=0 "
+                                "--set time/min=0.2 --set time/max=0.2");
+  ASSERT_EQ(lumped.exit_code, 0) << lumped.err;
+  EXPECT_NE(lumped.out.find("\"modes\":null"), std::string::npos) << lumped.out;
+  // Refused: auto for solid-modal (not chosen there yet), a K that is not a whole number.
+  for (const std::string bad : {"--set structure/model=solid-modal --set structure/modes=auto",
+                                "--set structure/modes=2.5", "--set structure/modes=0"})
+  {
+    const auto e = run_pdamp("run " + bad);
+    EXPECT_EQ(e.exit_code, 2) << bad << ": " << e.err;
+    EXPECT_EQ(e.err.rfind("pdamp: error: structure/modes = ", 0), 0u) << e.err;
+  }
+}

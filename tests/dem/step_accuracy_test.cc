@@ -1,0 +1,101 @@
+// The step-accuracy rule (dem/step_accuracy.h): the measured envelope read back consistently,
+// the impact-speed bound against its closed form, and the automatic step checked against fresh
+// impacts: at the step chosen for an accuracy, the energy lost per impact is within it.
+#include "dem/impact.h"
+#include "dem/step_accuracy.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+using namespace pdamp::dem;
+
+namespace
+{
+  MaterialParameters law(const char* name, OlsonIncrement increment = OlsonIncrement::midpoint)
+  {
+    MaterialParameters m;
+    m.contact_law     = name;
+    m.olson_increment = increment;
+    return m;
+  }
+} // namespace
+
+TEST(StepAccuracy, PredictedErrorFallsWithStepsAndIsOneWhenUnresolved)
+{
+  for (const auto& m : {law("olson"), law("olson", OlsonIncrement::exact), law("hertz-mindlin")})
+  {
+    EXPECT_EQ(predicted_impact_error(m, 2.9), 1.0) << m.contact_law;
+    double last = 1.0;
+    for (double n = 3.0; n < 1000.0; n *= 1.1)
+    {
+      const double e = predicted_impact_error(m, n);
+      EXPECT_LE(e, last * (1.0 + 1e-12)) << m.contact_law << " at " << n << " steps";
+      EXPECT_GT(e, 0.0);
+      last = e;
+    }
+  }
+}
+
+TEST(StepAccuracy, StepsForAccuracyInvertsThePrediction)
+{
+  for (const auto& m : {law("olson"), law("olson", OlsonIncrement::exact), law("hertz-mindlin")})
+    for (const double a : {0.3, 0.1, 0.03, 0.01, 0.003, 0.001, 1e-4})
+    {
+      const double n = steps_for_accuracy(m, a);
+      // The fewest steps that meet it: the prediction at n is a (to rounding, 1e-9), a little
+      // fewer steps miss it unless n is the table's first entry.
+      EXPECT_LE(predicted_impact_error(m, n), a * (1.0 + 1e-9)) << m.contact_law << " " << a;
+      if (n > 3.0)
+      {
+        EXPECT_GT(predicted_impact_error(m, 0.99 * n), a) << m.contact_law << " " << a;
+      }
+    }
+  EXPECT_THROW(steps_for_accuracy(law("olson"), 0.0), std::invalid_argument);
+  EXPECT_THROW(steps_for_accuracy(law("olson"), 1.0), std::invalid_argument);
+}
+
+TEST(StepAccuracy, LargestImpactSpeedIsTwiceTheCavitySpeedPlusTheFall)
+{
+  // 2 v + sqrt(2 g h): 2 x 0.1 + sqrt(2 x 9.81 x 0.05) = 0.2 + 0.990454...
+  EXPECT_NEAR(largest_impact_speed(0.1, 0.05, 9.81), 0.2 + std::sqrt(0.981), 1e-15);
+  EXPECT_DOUBLE_EQ(largest_impact_speed(0.0, 0.0, 9.81), 0.0);
+  EXPECT_THROW(largest_impact_speed(-1.0, 0.0, 9.81), std::invalid_argument);
+  EXPECT_THROW(largest_impact_speed(0.0, NAN, 9.81), std::invalid_argument);
+}
+
+TEST(StepAccuracy, TheAutomaticStepMeetsTheAccuracyOnFreshImpacts)
+{
+  // Impacts that were not all in the table's measurement (other speeds and sizes): at
+  // t_c / steps_for_accuracy(a) the relative error of 1 - e^2 against a 2.5 ns reference is at
+  // most a: the measured envelope with its margin (dem/step_accuracy.cc) bounds impacts that
+  // were not among those measured.
+  struct Case
+  {
+    const char*    law;
+    OlsonIncrement increment;
+    ImpactTarget   target;
+    double         diameter, speed;
+  };
+  const Case cases[] = {{"olson", OlsonIncrement::midpoint, ImpactTarget::sphere, 0.79e-3, 0.7},
+                        {"olson", OlsonIncrement::midpoint, ImpactTarget::wall, 1.2e-3, 0.2},
+                        {"olson", OlsonIncrement::exact, ImpactTarget::wall, 3.0e-3, 0.08},
+                        {"hertz-mindlin", OlsonIncrement::midpoint, ImpactTarget::sphere, 1.59e-3, 0.5},
+                        {"hertz-mindlin", OlsonIncrement::midpoint, ImpactTarget::wall, 6.35e-3, 0.15}};
+  for (const Case& c : cases)
+    for (const double a : {0.1, 0.03, 0.01, 0.003})
+    {
+      const MaterialParameters m = law(c.law, c.increment);
+      ImpactParameters         ip;
+      ip.target               = c.target;
+      ip.speed                = c.speed;
+      const ImpactResult ref  = run_impact(ip, m, c.diameter, 2.5e-9);
+      const double       dt   = ref.collision_time_s / steps_for_accuracy(m, a);
+      const ImpactResult r    = run_impact(ip, m, c.diameter, dt);
+      const double       loss = 1.0 - ref.restitution * ref.restitution;
+      const double       err  = std::abs((1.0 - r.restitution * r.restitution) - loss) / loss;
+      EXPECT_LE(err, a) << c.law << " " << c.diameter << " m at " << c.speed << " m/s, accuracy " << a
+                        << ", dt " << dt;
+    }
+}
