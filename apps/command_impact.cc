@@ -135,6 +135,13 @@ namespace pdamp
       }
       ResultsFile*            results = run.results();
       const dem::ImpactResult r       = impact_at(p, dt);
+      // Any step runs here (this is the experiment that measures the step's error), but a
+      // coarse one is said to be coarse: at 30 m/s and 2 us the "restitution" is 34.
+      const double predicted = dem::predicted_impact_error(p.material, r.collision_time_s / dt);
+      if (predicted > p.time.accuracy && !run.quiet())
+        std::cerr << "pdamp: warning: time/dt = " << dt << " s resolves this contact (elastic Hertz "
+                  << r.collision_time_s << " s) in " << r.collision_time_s / dt
+                  << " steps: predicted error of the energy lost up to " << 100.0 * predicted << " %\n";
 
       JsonObject summary;
       summary.add("restitution", r.restitution)
@@ -147,7 +154,7 @@ namespace pdamp
         .add("steps", static_cast<unsigned long long>(r.steps))
         .add("dt_s", dt)
         .add("dt_auto", p.time.dt_auto)
-        .add("predicted_dt_error", dem::predicted_impact_error(p.material, r.collision_time_s / dt));
+        .add("predicted_dt_error", predicted);
       run.print_summary(summary);
       if (!run.json() && !run.quiet())
         std::cout << "impact (" << p.material.contact_law << ", " << option_keyword(p.impact.target) << ", "

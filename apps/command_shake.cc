@@ -77,6 +77,7 @@ namespace pdamp
       setup.shake                = p.shake;
       setup.stepper.material     = p.material;
       setup.stepper.inside_size  = inside_size(p);
+      setup.stepper.options.skin_fraction = p.particles.skin;
       setup.settle_s             = p.time.settle;
       dem::Particles   particles = initial_fill(p);
       const StepChoice step      = particles.size() == 0

@@ -49,6 +49,7 @@ namespace pdamp
     setup.material    = p.material;
     setup.inside_size = inside_size(p);
     setup.dt          = p.time.dt;
+    setup.options.skin_fraction = p.particles.skin;
     setup.motion      = rest;
     dem_              = dem::make_stepper(std::move(particles), setup);
 

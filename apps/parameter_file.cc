@@ -97,6 +97,10 @@ namespace pdamp
                         "true: the fill's mass rides as a rigid mass at the cavity centre instead of being "
                         "simulated (the paper's added-mass case)",
                         Patterns::Bool());
+      prm.add_parameter("skin", p.skin,
+                        "Neighbour skin as a fraction of the largest diameter [-]: changes the speed, not the "
+                        "contacts (rebuilt when a sphere has moved half of it)",
+                        Patterns::Double(0.0, 10.0));
       prm.leave_subsection();
     }
 

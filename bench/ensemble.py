@@ -18,8 +18,12 @@ import json
 import math
 import os
 import subprocess
+import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
+from sa import common  # noqa: E402  (the ensemble's start files and statistics, shared)
 
 GAS_CASE = "apps/cases/peers/shake_fill64.prm"
 GAS_START = "apps/cases/peers/data.fill64"
@@ -27,25 +31,8 @@ COUPLED_CASE = "apps/cases/olson2003/spheres64_400mV.prm"
 
 
 def moved_start_file(k, directory):
-    """data.fill64 with sphere 1 moved by k x 1e-13 m along x, coordinates at full precision."""
-    out_lines = []
-    with open(GAS_START) as f:
-        lines = f.read().splitlines()
-    in_atoms = False
-    for line in lines:
-        fields = line.split()
-        if line.strip() == "Atoms":
-            in_atoms = True
-        elif in_atoms and len(fields) == 7:
-            x, y, z = (float(v) for v in fields[4:7])
-            if fields[0] == "1":
-                x += k * 1e-13
-            line = " ".join(fields[:4] + [f"{x:.17g}", f"{y:.17g}", f"{z:.17g}"])
-        out_lines.append(line)
-    path = os.path.join(directory, f"data.fill64.{k}")
-    with open(path, "w") as f:
-        f.write("\n".join(out_lines) + "\n")
-    return path
+    """data.fill64 with sphere 1 moved by k x 1e-13 m along x (scripts/sa/common.py)."""
+    return common.moved_start_file(GAS_START, k, directory)
 
 
 def run(command):
@@ -53,11 +40,7 @@ def run(command):
     return json.loads(out.strip().splitlines()[-1])
 
 
-def stats(values):
-    n = len(values)
-    mean = sum(values) / n
-    sd = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1))
-    return mean, sd / math.sqrt(n)
+stats = common.mean_stderr
 
 
 def main():

@@ -89,7 +89,8 @@ namespace pdamp::dem
     wall_forces(wall_law_, cavity_, lists_.rotated(), lists_.busy_rows(), lists_.walls(), p_, dt_, wrench_, work,
                 chunk_, guard_);
     if (guard_.too_deep)
-      throw std::runtime_error("a contact's overlap passed " + std::to_string(ContactGuard::overlap_fraction * 100.0) +
+      throw std::runtime_error("a contact's overlap passed " +
+                               std::to_string(static_cast<int>(ContactGuard::overlap_fraction * 100.0 + 0.5)) +
                                " % of its effective radius at t = " + std::to_string(time_) +
                                " s: the run went unstable (reduce time/dt)");
   }

@@ -11,6 +11,8 @@ namespace pdamp::dem
   {
     if (!(diameter > 0.0) || !std::isfinite(diameter))
       reject_parameter("particles/diameter", diameter, "must be a positive length");
+    if (!(skin >= 0.0 && skin <= 10.0))
+      reject_parameter("particles/skin", skin, "must lie in [0, 10] (a fraction of the largest diameter)");
   }
 
   void MaterialParameters::validate() const

@@ -74,6 +74,9 @@ namespace pdamp::dem
     unsigned int seed     = 1;        ///< seed of the random initial placement [-]
     std::string  start_file;          ///< LAMMPS data file with start positions; empty: random fill
     bool         rigid = false;       ///< the fill's mass as a rigid mass at the cavity centre (the paper's added-mass case)
+    /// neighbour skin / largest diameter (StepperOptions::skin_fraction): speed only, the
+    /// contacts found are the same (docs/speed-accuracy, chart (d)) [-]
+    double       skin = 0.025;
 
     void validate() const;
   };

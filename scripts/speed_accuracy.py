@@ -4,7 +4,10 @@
     pdamp study speed-accuracy [--quick] [--parts a,b,c,d] [--out docs/speed-accuracy]
     scripts/speed_accuracy.py --pdamp build/apps/pdamp [same options]
 
-Parts: (a) single impacts against dt (scripts/sa/impacts.py). Each part writes its PNGs, its
+Parts: (a) single impacts against dt (scripts/sa/impacts.py); (b) the shaken cavity's power
+against dt, by ensembles (scripts/sa/shaken.py); (c) the coupled beam against the structure
+model and dt (scripts/sa/beam.py); (d) the neighbour skin against cost
+(scripts/sa/skin.py). Each part writes its PNGs, its
 data (JSON) and a markdown table into --out; README.md there lists what was run, with the
 commands and the wall time. --quick runs a subset of each part (fewer steps and speeds), the
 full set states its time in the README.
@@ -17,9 +20,9 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from sa import common, impacts  # noqa: E402
+from sa import beam, common, impacts, shaken, skin  # noqa: E402
 
-PARTS = {"a": impacts}
+PARTS = {"a": impacts, "b": shaken, "c": beam, "d": skin}
 
 
 def main():

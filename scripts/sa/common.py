@@ -7,13 +7,18 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 
 
+def json_line(stdout):
+    """The JSON summary pdamp --json prints (the first line of stdout)."""
+    return json.loads(stdout.strip().splitlines()[0])
+
+
 def pdamp_json(pdamp, args):
-    """Run `pdamp ARGS --json --quiet` and return its JSON summary (the first line of stdout)."""
+    """Run `pdamp ARGS --json --quiet` and return its JSON summary."""
     cmd = [pdamp] + args + ["--json", "--quiet"]
     done = subprocess.run(cmd, capture_output=True, text=True)
     if done.returncode != 0:
         raise RuntimeError("%s: exit %d: %s" % (" ".join(cmd), done.returncode, done.stderr.strip()))
-    return json.loads(done.stdout.strip().splitlines()[0])
+    return json_line(done.stdout)
 
 
 def sets(pairs):
@@ -35,3 +40,37 @@ def markdown_table(header, rows):
     for r in rows:
         lines.append("| " + " | ".join(str(x) for x in r) + " |")
     return "\n".join(lines) + "\n"
+
+
+def moved_start_file(start, k, directory):
+    """A copy of the LAMMPS-style start file `start` (scripts/make_start_files.py) with sphere 1
+    moved by k x 1e-13 m along x, coordinates at full precision: one member of an ensemble of
+    perturbed starts (a chaotic fill forgets a 1e-13 m change within a fraction of a second)."""
+    out_lines = []
+    with open(start) as f:
+        lines = f.read().splitlines()
+    in_atoms = False
+    for line in lines:
+        fields = line.split()
+        if line.strip() == "Atoms":
+            in_atoms = True
+        elif in_atoms and len(fields) == 7:
+            x, y, z = (float(v) for v in fields[4:7])
+            if fields[0] == "1":
+                x += k * 1e-13
+            line = " ".join(fields[:4] + [f"{x:.17g}", f"{y:.17g}", f"{z:.17g}"])
+        out_lines.append(line)
+    path = os.path.join(directory, "%s.%d" % (os.path.basename(start), k))
+    with open(path, "w") as f:
+        f.write("\n".join(out_lines) + "\n")
+    return path
+
+
+def mean_stderr(values):
+    """Mean and its standard error (n - 1 in the variance)."""
+    n = len(values)
+    mean = sum(values) / n
+    if n < 2:
+        return mean, float("nan")
+    var = sum((v - mean) ** 2 for v in values) / (n - 1)
+    return mean, (var / n) ** 0.5

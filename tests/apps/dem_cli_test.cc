@@ -118,3 +118,21 @@ TEST(BenchCommand, CoupledOverheadAgainstTheSameDemSteps)
   EXPECT_TRUE(has_keys(r.out, {"dem_only_us_per_step", "overhead"})) << r.out;
   EXPECT_GT(json_number_after(r.out, "\"coupled\":{", "steps"), 19000.0); // 0.01 s at 0.5 us
 }
+
+TEST(ShakeCommand, TheSkinChangesTheRebuildsNotTheGas)
+{
+  // particles/skin is speed only: the 64-sphere gas (its pairs are summed in key order whatever
+  // the candidate rows) gives the same power to all digits at a third of the default skin, with
+  // more rebuilds (docs/speed-accuracy/skin.md).
+  const std::string gas = "shake --json --quiet '" + peers + "shake_fill64.prm' --set particles/start_file='" + peers +
+                          "data.fill64' --set shake/duration=0.02 --set shake/window=0.02";
+  const auto a = run_pdamp(gas);
+  const auto b = run_pdamp(gas + " --set particles/skin=0.008");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(json_number(a.out, "power_w"), json_number(b.out, "power_w"));
+  EXPECT_GT(json_number(b.out, "neighbour_rebuilds"), json_number(a.out, "neighbour_rebuilds"));
+  const auto bad = run_pdamp("shake --set particles/skin=-1");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("particles/skin"), std::string::npos) << bad.err;
+}

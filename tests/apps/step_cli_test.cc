@@ -135,3 +135,28 @@ TEST(ModesChoice, AutoRecordsKAndItsTruncationError)
     EXPECT_EQ(e.err.rfind("pdamp: error: structure/modes = ", 0), 0u) << e.err;
   }
 }
+
+TEST(ContactGuards, AnOverlapBeyondTenPercentStopsTheRunWithExitOne)
+{
+  // pdamp impact runs any step: at 60 m/s and 2 us the 0.79 mm sphere starts 1.5 steps above the
+  // wall (dem/impact.cc) and is 60 um (15 % of its radius) into it at the second step. (At 30 m/s
+  // it is 7.6 % in and is thrown back: the guard is not a resolution check.)
+  const auto r = run_pdamp("impact --set impact/speed=60 --set time/dt=2e-6 --set particles/diameter=0.79e-3");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("overlap passed 10 % of its effective radius"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("went unstable (reduce time/dt)"), std::string::npos) << r.err;
+}
+
+TEST(ContactGuards, ContactsClosingFasterThanTheStepResolvesAreCountedAndWarnedOf)
+{
+  // The peers' 512 gas (0.79 mm) at 0.6 us: its fastest impact (bound 0.80 m/s, ~2.5 us contact)
+  // gets 4.2 steps, so the step is accepted, but impacts faster than ~0.32 m/s get fewer than 5
+  // (7 of them in the first 0.05 s of shaking; the 1 - cos shake starts at rest).
+  const std::string peers = PDAMP_SOURCE_DIR "/apps/cases/peers/";
+  const auto        r     = run_pdamp("shake --json '" + peers + "shake_fill512.prm' --set particles/start_file='" +
+                                      peers + "data.fill512' --set time/dt=6e-7 --set shake/duration=0.05 "
+                                      "--set shake/window=0.05");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GT(json_number(r.out, "under_resolved_contacts"), 0.0) << r.out;
+  EXPECT_NE(r.err.find("contacts closed faster than time/dt = 6e-07 s resolves"), std::string::npos) << r.err;
+}

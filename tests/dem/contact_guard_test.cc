@@ -55,7 +55,7 @@ TEST(ContactGuard, AnOverlapBeyondTenPercentOfTheRadiusStopsTheRun)
   }
   catch (const std::runtime_error& e)
   {
-    EXPECT_NE(std::string(e.what()).find("overlap passed 10"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("overlap passed 10 %"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("went unstable (reduce time/dt)"), std::string::npos) << e.what();
   }
   // The same impact resolved (10 ns) overlaps ~2.6 % of R at its deepest (Hertz) and runs through.

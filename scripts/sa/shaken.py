@@ -1,0 +1,141 @@
+"""Chart (b): the shaken cavity's mean dissipated power against dt, with ensemble errors.
+
+The peers' scene (apps/cases/peers/shake_fill{64,512}.prm: their box, start files and
+hertz-mindlin law; olson too for the 64 fill in the full run) in two regimes: the 5 g gas and
+the bed riding along at 0.8 g (40 Hz, sin, after 0.1 s of settling, as `pdamp bench --scene
+ride`). A bouncing fill is chaotic, so each dt is an ensemble of N starts (sphere 1 moved by
+k x 1e-13 m) and the chart shows the ensemble mean's difference from the finest step's, with
+the combined standard error as its bar: a difference below the bar is chaos, not dt. Cost is
+the mean wall time of one run. A step the scene cannot resolve (fewer than 3 steps per contact
+at its fastest impact) is refused by pdamp (exit 2) and shown as such.
+"""
+import concurrent.futures
+import math
+import os
+import subprocess
+import tempfile
+
+import numpy as np
+
+from . import common
+
+PEERS = os.path.join(common.ROOT, "apps", "cases", "peers")
+SCENES = {  # name: settings of the shake (the bench's scenes, apps/command_bench.cc)
+    "gas": {"time/settle": 0.02, "shake/form": "one-minus-cos", "shake/amplitude": 7.765318840e-4},
+    "ride": {"time/settle": 0.1, "shake/form": "sin", "shake/amplitude": 0.8 * 9.81 / (2 * math.pi * 40.0) ** 2},
+}
+
+
+def plan(quick):
+    """(law, fill, scene, dts, starts, duration) of each curve."""
+    if quick:
+        return [("hertz-mindlin", 64, s, [5e-7, 2.5e-7, 1.25e-7], 6, 0.05) for s in SCENES]
+    # The 512 bed riding along costs ~35 us a step: 8 starts at 4 steps would be ~40 minutes on
+    # two cores, so the full set leaves it out (its gas is in).
+    curves = []
+    for s in SCENES:
+        curves.append(("hertz-mindlin", 64, s, [1e-6, 5e-7, 2.5e-7, 1.25e-7, 6.25e-8], 16, 0.1))
+        curves.append(("olson", 64, s, [1e-6, 5e-7, 2.5e-7, 1.25e-7, 6.25e-8], 8, 0.1))
+    curves.append(("hertz-mindlin", 512, "gas", [1e-6, 5e-7, 2.5e-7, 1.25e-7], 8, 0.05))
+    return curves
+
+
+def shake(pdamp, law, fill, scene, dt, start, duration):
+    args = ["shake", os.path.join(PEERS, "shake_fill%d.prm" % fill)] + common.sets(dict(SCENES[scene], **{
+        "material/contact_law": law, "time/dt": repr(dt), "particles/start_file": start,
+        "shake/duration": duration, "shake/window": duration}))
+    cmd = [pdamp] + args + ["--json", "--quiet"]
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    if done.returncode == 2:
+        return {"refused": done.stderr.strip()}
+    if done.returncode != 0:
+        raise RuntimeError("%s: exit %d: %s" % (" ".join(cmd), done.returncode, done.stderr.strip()))
+    return common.json_line(done.stdout)
+
+
+def run(pdamp, quick):
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        jobs = []
+        for law, fill, scene, dts, n, duration in plan(quick):
+            starts = [common.moved_start_file(os.path.join(PEERS, "data.fill%d" % fill), k, tmp) for k in range(n)]
+            for dt in dts:
+                for k, start in enumerate(starts):
+                    jobs.append((law, fill, scene, dt, k, start, duration))
+        with concurrent.futures.ThreadPoolExecutor(2) as pool:
+            results = list(pool.map(lambda j: shake(pdamp, j[0], j[1], j[2], j[3], j[5], j[6]), jobs))
+    curves = {}
+    for (law, fill, scene, dt, k, _, duration), r in zip(jobs, results):
+        c = curves.setdefault((law, fill, scene), {"law": law, "fill": fill, "scene": scene, "duration_s": duration,
+                                                  "dt_s": [], "power_w": [], "wall_s": [], "refused": {}})
+        if "refused" in r:
+            c["refused"][repr(dt)] = r["refused"]
+            continue
+        if dt not in c["dt_s"]:
+            c["dt_s"].append(dt)
+            c["power_w"].append([])
+            c["wall_s"].append([])
+        i = c["dt_s"].index(dt)
+        c["power_w"][i].append(r["power_w"])
+        c["wall_s"][i].append(r["us_per_step"] * 1e-6 * r["steps"])
+    return list(curves.values())
+
+
+def summary(c):
+    """Per dt: mean power, its standard error, the difference from the finest dt's mean
+    (relative) and its combined standard error (relative), mean wall time."""
+    stats = [common.mean_stderr(p) for p in c["power_w"]]
+    fine = int(np.argmin(c["dt_s"]))
+    ref, ref_se = stats[fine]
+    out = []
+    for i, dt in enumerate(c["dt_s"]):
+        m, se = stats[i]
+        out.append({"dt_s": dt, "mean_w": m, "stderr_w": se, "difference": (m - ref) / ref,
+                    "combined_stderr": math.hypot(se, ref_se) / ref if i != fine else se / ref,
+                    "wall_s": float(np.mean(c["wall_s"][i]))})
+    return out
+
+
+def plot(rows, out_dir, plt):
+    fig, axes = plt.subplots(1, len(SCENES), figsize=(13, 5))
+    for ax, scene in zip(axes, SCENES):
+        for k, c in enumerate(r for r in rows if r["scene"] == scene):
+            s = [x for x in summary(c) if x["dt_s"] != min(c["dt_s"])]
+            if not s:
+                continue
+            wall = [x["wall_s"] for x in s]
+            diff = [max(abs(x["difference"]), 1e-5) for x in s]
+            bar = [x["combined_stderr"] for x in s]
+            ax.errorbar(wall, diff, yerr=bar, fmt="o-", ms=4, capsize=3, color="C%d" % k,
+                        label="%s, %d spheres (%d starts)" % (c["law"], c["fill"], len(c["power_w"][0])))
+            for x, w, d in zip(s, wall, diff):
+                ax.annotate("%.3g us" % (x["dt_s"] * 1e6), (w, d), fontsize=6, xytext=(3, 3),
+                            textcoords="offset points")
+            for dt in c["refused"]:
+                ax.annotate("dt %s us refused (< 3 steps per contact)" % (float(dt) * 1e6), (0.02, 0.95 - 0.05 * k),
+                            xycoords="axes fraction", fontsize=7, color="C%d" % k)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("wall time of one run [s]")
+        ax.set_title("%s: |mean power - finest dt's| / finest dt's (bars: combined s.e.)" % scene, fontsize=9)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7, loc="lower left")
+    axes[0].set_ylabel("relative difference of the mean dissipated power")
+    fig.suptitle("Shaken cavity (the peers' scene): mean dissipated power against cost; reference: each curve's finest dt")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "shaken_dt.png"), dpi=110)
+    plt.close(fig)
+
+
+def table(rows):
+    out = []
+    for c in rows:
+        for x in summary(c):
+            out.append([c["law"], c["fill"], c["scene"], "%.3g" % (x["dt_s"] * 1e6), len(c["power_w"][0]),
+                        "%.4g +- %.2g" % (x["mean_w"], x["stderr_w"]),
+                        "%+.2f %% +- %.2f %%" % (100 * x["difference"], 100 * x["combined_stderr"]),
+                        "%.2f" % x["wall_s"]])
+        for dt, why in c["refused"].items():
+            out.append([c["law"], c["fill"], c["scene"], "%.3g" % (float(dt) * 1e6), "-", "refused", why.split(": ", 2)[-1][:60], "-"])
+    return common.markdown_table(["law", "fill", "scene", "dt [us]", "starts", "mean power [W]",
+                                  "vs finest dt", "wall per run [s]"], out)
