@@ -37,9 +37,10 @@ TEST(StepChoice, AStepThatCannotResolveTheContactsIsRefusedBeforeWork)
     expect_refused(r, "pdamp: error: time/dt = 2e-06: resolves the fastest contact this scene can produce", h5);
     EXPECT_NE(r.err.find("fewer than 3"), std::string::npos) << r.err;
   }
-  const std::string h5 = dir + "/shake.h5";
-  const auto r = run_pdamp("shake " PDAMP_SOURCE_DIR "/apps/cases/peers/shake_fill64.prm --set time/dt=3e-6 -o '" +
-                           h5 + "'");
+  const std::string h5    = dir + "/shake.h5";
+  const std::string peers = PDAMP_SOURCE_DIR "/apps/cases/peers/";
+  const auto        r     = run_pdamp("shake '" + peers + "shake_fill64.prm' --set particles/start_file='" + peers +
+                                      "data.fill64' --set time/dt=3e-6 -o '" + h5 + "'");
   expect_refused(r, "pdamp: error: time/dt = 3e-06: resolves the fastest contact", h5);
 }
 
