@@ -118,7 +118,7 @@ def plot(rows, out_dir, plt):
             ax.loglog(r["wall_s"], max(e_peak, 1e-6), "x", color="k", ms=5)
         ax.set_xlabel("wall time of the sweep [s]")
         ax.set_ylabel("relative error (o: band mean, x: peak)")
-        ax.set_title("undamped 200mV, %s (%s Hz): against eb, 40 elements" % (band, BANDS[band]), fontsize=9)
+        ax.set_title("undamped 200mV, %s (%s Hz): against %s" % (band, BANDS[band], ref["model"]), fontsize=9)
         ax.grid(True, which="both", alpha=0.3)
     ax = axes[2]
     dts, stats, wall, pred = dt_summary(rows)
