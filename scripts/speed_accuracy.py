@@ -35,7 +35,9 @@ def main():
     parts = [p.strip() for p in a.parts.split(",") if p.strip()]
     for p in parts:
         if p not in PARTS:
-            sys.exit("speed_accuracy.py: --parts = %s: unknown part %s (known: %s)" % (a.parts, p, ",".join(PARTS)))
+            print("speed_accuracy.py: --parts = %s: unknown part %s (known: %s)" % (a.parts, p, ",".join(PARTS)),
+                  file=sys.stderr)
+            sys.exit(2)
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

@@ -33,8 +33,10 @@ def run(pdamp, quick):
         for skin in sorted(set(skins + [DEFAULT_SKIN])):
             best = None
             for _ in range(2):
+                # The start file by full path: the case names it relative to the repository root.
                 r = common.pdamp_json(pdamp, ["shake", os.path.join(PEERS, "shake_fill%d.prm" % fill)] + common.sets(
-                    dict(SCENES[scene], **{"particles/skin": skin})))
+                    dict(SCENES[scene], **{"particles/skin": skin,
+                                           "particles/start_file": os.path.join(PEERS, "data.fill%d" % fill)})))
                 if best is None or r["us_per_step"] < best["us_per_step"]:
                     best = r
             rows.append({"scene": scene, "fill": fill, "skin": skin, "us_per_step": best["us_per_step"],
