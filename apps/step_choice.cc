@@ -21,10 +21,8 @@ namespace pdamp
     c.cavity_speed   = cavity_speed;
     c.impact_speed   = dem::largest_impact_speed(cavity_speed, gap, 9.81);
     c.collision_time = probe.collision_time(c.impact_speed);
-    if (c.automatic)
-      c.dt = std::min(c.collision_time / dem::steps_for_accuracy(p.material, p.time.accuracy), largest_step);
-    else
-      c.dt = p.time.dt;
+    c.auto_dt        = c.collision_time / dem::steps_for_accuracy(p.material, p.time.accuracy);
+    c.dt             = c.automatic ? std::min(c.auto_dt, largest_step) : p.time.dt;
     c.steps_per_contact = c.collision_time / c.dt;
     c.predicted_error   = dem::predicted_impact_error(p.material, c.steps_per_contact);
     if (c.steps_per_contact < dem::min_steps_per_contact)
@@ -32,8 +30,8 @@ namespace pdamp
       std::ostringstream msg;
       msg << "time/dt = " << c.dt << ": resolves the fastest contact this scene can produce (" << c.impact_speed
           << " m/s; elastic Hertz contact " << c.collision_time << " s) in " << c.steps_per_contact
-          << " steps, fewer than " << dem::min_steps_per_contact << " (time/dt = auto picks "
-          << c.collision_time / dem::steps_for_accuracy(p.material, p.time.accuracy) << " s)";
+          << " steps, fewer than " << dem::min_steps_per_contact << " (time/dt = auto picks " << c.auto_dt
+          << " s)";
       throw UsageError(msg.str());
     }
     return c;
@@ -57,7 +55,7 @@ namespace pdamp
               << c.impact_speed << " m/s) in " << c.steps_per_contact
               << " steps: predicted error of the energy lost per impact up to " << 100.0 * c.predicted_error
               << " %, above time/accuracy = " << 100.0 * p.time.accuracy << " % (time/dt = auto picks "
-              << c.collision_time / dem::steps_for_accuracy(p.material, p.time.accuracy) << " s)\n";
+              << c.auto_dt << " s)\n";
   }
 
   void warn_if_under_resolved(const std::uint64_t n_fast_closings, const double dt, const bool quiet)

@@ -24,6 +24,7 @@ namespace pdamp
     double collision_time   = 0.0;   ///< its elastic Hertz contact time, smallest sphere [s]
     double steps_per_contact = 0.0;  ///< collision_time / dt [-]
     double predicted_error  = 0.0;   ///< of the energy lost per impact (dem::predicted_impact_error) [-]
+    double auto_dt          = 0.0;   ///< the step time/dt = auto takes for time/accuracy (before the structure's bound) [s]
   };
 
   /**

@@ -61,6 +61,7 @@ namespace pdamp::dem
     static const StepperSetup& validated(const StepperSetup& setup);
     void                       rebuild();
     void                       contact_forces(ContactWork* work);
+    std::uint32_t              smallest_sphere() const; // index of the smallest radius (p_ not empty)
 
     double                 dt_;
     Eigen::Vector3d        gravity_; // [m/s^2], world frame

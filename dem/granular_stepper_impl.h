@@ -55,10 +55,7 @@ namespace pdamp::dem
     // warn_steps_per_contact steps: the elastic Hertz time goes as v^(-1/5).
     if (p_.size() > 0)
     {
-      std::uint32_t s = 0;
-      for (std::uint32_t i = 1; i < p_.size(); ++i)
-        if (p_.radius[i] < p_.radius[s])
-          s = i;
+      const std::uint32_t s = smallest_sphere();
       const double R = p_.radius[s], m = p_.mass(s), n = warn_steps_per_contact * dt_;
       guard_.fast_pair = std::pow(pair_law_.collision_time(0.5 * R, 0.5 * m, 1.0) / n, 5.0);
       guard_.fast_wall = std::pow(wall_law_.collision_time(R, m, 1.0) / n, 5.0);
@@ -183,14 +180,21 @@ namespace pdamp::dem
   }
 
   template <class Law>
-  double GranularStepper<Law>::collision_time(double speed) const
+  std::uint32_t GranularStepper<Law>::smallest_sphere() const
   {
-    if (p_.size() == 0)
-      return 0.0;
     std::uint32_t s = 0;
     for (std::uint32_t i = 1; i < p_.size(); ++i)
       if (p_.radius[i] < p_.radius[s])
         s = i;
+    return s;
+  }
+
+  template <class Law>
+  double GranularStepper<Law>::collision_time(double speed) const
+  {
+    if (p_.size() == 0)
+      return 0.0;
+    const std::uint32_t s = smallest_sphere();
     const double R = p_.radius[s], m = p_.mass(s);
     return std::min(pair_law_.collision_time(0.5 * R, 0.5 * m, speed), wall_law_.collision_time(R, m, speed));
   }
