@@ -1,8 +1,11 @@
 #include "coupling/frequency_point.h"
 
 #include "core/constants.h"
+#include "dem/ledger_guard.h"
 
 #include <chrono>
+#include <stdexcept>
+#include <string>
 #include <cmath>
 #include <vector>
 
@@ -22,6 +25,18 @@ namespace pdamp::coupling
       d.dissipated_friction_pw = (a.dissipated_friction_pw - b.dissipated_friction_pw) * scale;
       d.coupling_mismatch      = (a.coupling_mismatch - b.coupling_mismatch) * scale;
       return d;
+    }
+
+    /** @brief The ledgers checked at a cycle end (dem/ledger_guard.h): the particles' to its
+     * tolerance, the structure's for finite energies (its step is stable by construction). */
+    void check_ledgers(const fem::Structure& structure, const dem::DemStepper* particles, const double time_s)
+    {
+      if (particles != nullptr)
+        dem::check_ledger(particles->ledger(), time_s);
+      const fem::StructureEnergies s = structure.energies();
+      if (!std::isfinite(s.kinetic + s.strain + s.dissipated + s.drive_work + s.wrench_work))
+        throw std::runtime_error("the structure went unstable (non-finite energy) at t = " + std::to_string(time_s) +
+                                 " s: reduce time/dt");
     }
 
     double wrapped(const double phase)
@@ -73,7 +88,10 @@ namespace pdamp::coupling
       if (setup.on_step)
         setup.on_step(t, structure);
       if (detector.n_cycles() + 1 != at_cycle_end.size())
+      {
         at_cycle_end.push_back(coupled.energies());
+        check_ledgers(structure, particles, t);
+      }
       if (setup.on_progress && t >= next_report)
       {
         setup.on_progress(t / setup.steady.max_time);
@@ -95,6 +113,7 @@ namespace pdamp::coupling
     r.steps = particles != nullptr ? coupled.dem_steps()
                                    : static_cast<std::uint64_t>(std::llround(coupled.time() / coupled.structure_step()));
     r.total = coupled.energies();
+    check_ledgers(structure, particles, coupled.time());
     if (e.n_cycles > 0)
       r.per_cycle = difference(at_cycle_end[e.first_cycle + e.n_cycles], at_cycle_end[e.first_cycle], 1.0 / e.n_cycles);
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

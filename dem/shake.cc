@@ -2,6 +2,7 @@
 
 #include "dem/contact_kinematics.h"
 #include "dem/contact_law_registry.h"
+#include "dem/ledger_guard.h"
 #include "dem/settle.h"
 
 #include <chrono>
@@ -90,6 +91,9 @@ namespace pdamp::dem
     {
       stepper->step(shake_motion(setup.shake, (static_cast<double>(k) - static_cast<double>(n_settle)) * dt));
       after_step(k);
+      // The ledger, every 10000 steps (a ledger sums over every sphere and contact) and at the end.
+      if ((k - n_settle) % 10000 == 0 || k == n_total)
+        check_ledger(stepper->ledger(), stepper->time());
       if ((k - n_settle) % 100 == 1)
       {
         contacts_sum += static_cast<double>(stepper->n_touching_pairs() + stepper->n_touching_walls());

@@ -15,6 +15,7 @@ pdamp_add_test(test_dem
           contact_kernels_test.cc
           step_accuracy_test.cc
           contact_guard_test.cc
+          ledger_guard_test.cc
   LIBS pd::dem)
 
 # Long studies (ctest -L long): the 512-sphere bed at 10 g, 10^5 spheres.

@@ -1,0 +1,50 @@
+#pragma once
+/**
+ * @file ledger_guard.h
+ * @brief The particles' energy ledger as a run-time check (docs/speed-accuracy/README.md,
+ * "Run-time guards"): wall work - change of mechanical energy - dissipated must close, relative
+ * to the energy the particles turned over, or the run stops (exit 1 in the CLI, results so far
+ * kept).
+ *
+ * Why it closes: contact work is the trapezoidal work over each step's displacement, and
+ * velocity Verlet's kinetic-energy change differs from it by dt^2 / (8 m) (F_{n+1}^2 - F_n^2)
+ * per step, a sum that telescopes to the forces at the two ends of the run (dem/energy_ledger.h).
+ * Measured (lumped, 400mV, 38 Hz, 0.2 s, `pdamp run ... --json`, |residual + coupling mismatch|
+ * over the coupled turnover, which bounds the particles' part): 6e-8 for 512 spheres at 0.74 us
+ * (3.06 steps per contact, the refusal's edge), 4e-8 for 64 at 1.4 us (3.3 steps), 1.4e-7 /
+ * 2.0e-7 for 1 / 64 spheres with 8 sub-steps; the peers' 64 gas in `shake`: 1e-20 J. A blow-up
+ * that stays finite ends with large forces (the boundary term grows as F^2), a bookkeeping error
+ * leaks a fixed fraction; non-finite energies always fail.
+ *
+ * The structure's own ledger is not held to this tolerance: its central differences leave a
+ * bounded O((omega Dt)^2) term (fem/structure.h) that reaches 8e-6 of the turnover for the
+ * lumped model alone at its automatic step at 38 Hz (21 us) and grows as 1/f^2 below the
+ * resonance, while its stability is guaranteed up front (the stable-step refusal); the coupled
+ * run checks that its energies are finite (coupling/frequency_point.cc).
+ */
+#include "dem/energy_ledger.h"
+
+namespace pdamp::dem
+{
+  /// Largest accepted |residual| / turnover: 500x the largest legitimate value measured (2e-7,
+  /// above), and still a leak of 0.01 % of the energy turned over.
+  inline constexpr double ledger_tolerance = 1e-4;
+
+  /**
+   * @brief |error| / turnover, +infinity when either is not finite.
+   * @param[in] error    a ledger's residual [J]
+   * @param[in] turnover sum of the magnitudes of its terms (input, stored change, dissipated)
+   *                     [J]; 0 gives 0 for a zero error
+   */
+  double relative_ledger_error(double error, double turnover);
+
+  /** @brief The particles' turnover: |wall work| + |mechanical change| + dissipated [J]. */
+  double turnover(const EnergyLedger& l);
+
+  /**
+   * @brief Throws std::runtime_error ("energy ledger at t = ... the run went unstable") when
+   * the ledger's relative residual passes ledger_tolerance.
+   * @param[in] time_s the run's time, for the message [s]
+   */
+  void check_ledger(const EnergyLedger& l, double time_s);
+} // namespace pdamp::dem
