@@ -5,6 +5,8 @@
 #include "apps/run_context.h"
 #include "apps/structure_builder.h"
 #include "apps/uff_export.h"
+#include "fem/central_difference_structure.h"
+#include "fem/stability_probe.h"
 
 #include <CLI/CLI.hpp>
 
@@ -13,6 +15,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -131,6 +134,16 @@ namespace pdamp
       results.write_integers("mesh/refinement", {static_cast<int>(s.mesh.refinement)}, "1");
       results.set_attribute("mesh", "source", s.mesh.source);
     }
+    /** @brief The case's structure as it is stepped, its explicit step limit measured. */
+    fem::StableStepMeasurement measure_case_stable_step(const CaseParameters& p, const fem::StructureInputs& c)
+    {
+      const std::unique_ptr<fem::Structure> s  = make_case_structure(p, c);
+      auto* const                           cd = dynamic_cast<fem::CentralDifferenceStructure*>(s.get());
+      if (cd == nullptr)
+        throw UsageError("--measure-stability: structure/model = " + p.structure.model +
+                         " is not stepped by central differences");
+      return fem::measure_stable_step(*cd);
+    }
   } // namespace
 
   void register_modes_command(CLI::App& app, const std::string& command_line)
@@ -140,7 +153,11 @@ namespace pdamp
     add_common_options(*command, *options);
     auto uff = std::make_shared<std::string>();
     add_uff_option(*command, *uff);
-    command->callback([options, command_line, uff] {
+    auto measure = std::make_shared<bool>(false);
+    command->add_flag("--measure-stability", *measure,
+                      "also measure the largest stable explicit step by bisection on free vibration from a random "
+                      "state (fem/stability_probe.h), against the computed one");
+    command->callback([options, command_line, uff, measure] {
       RunContext run(*options, "modes", command_line);
       // -o FILE.h5 of a solid also writes the mode shapes on the mesh beside it (FILE_shapes.h5
       // + FILE_shapes.xdmf): deal.II's DataOut writes its own file.
@@ -148,6 +165,7 @@ namespace pdamp
       const bool   solid   = is_solid_model(run.parameters().structure.model);
       const std::string shapes = results != nullptr && solid ? shapes_stem(results->path()) : std::string();
       CaseModes report;
+      std::optional<fem::StableStepMeasurement> probe;
       // UFF mode shapes are written at the beam's nodes; the solid's shapes go to XDMF (-o).
       if (!uff->empty() && solid)
         throw UsageError("--uff = " + *uff + ": mode shapes in UFF are written for the beam models (lumped, eb, "
@@ -158,6 +176,8 @@ namespace pdamp
         fem::StructureInputs c = structure_inputs(run.parameters());
         (void)resolve_modes(c, run.parameters().sweep.frequency_list());
         report = describe_case_modes(run.parameters(), c, shapes);
+        if (*measure)
+          probe = measure_case_stable_step(run.parameters(), c);
       }
       catch (const std::invalid_argument& e)
       {
@@ -186,7 +206,16 @@ namespace pdamp
           .add("explicit_stable_step_s", s.explicit_stable_step)
           .add("power_iterations", static_cast<unsigned long long>(s.power_iterations));
       }
+      if (probe)
+        summary.add("measured_stable_step_s", probe->measured_s)
+          .add("measured_unstable_step_s", probe->unstable_s)
+          .add("stable_step_ratio", probe->measured_s / probe->computed_s)
+          .add("stability_trials", static_cast<unsigned long long>(probe->trials));
       run.print_summary(summary);
+      if (probe && !run.json() && !run.quiet())
+        std::cout << "measured stable step " << probe->measured_s << " s (unstable at " << probe->unstable_s
+                  << " s; " << probe->measured_s / probe->computed_s << " x the computed " << probe->computed_s
+                  << " s, " << probe->trials << " trials)\n";
       if (!run.json() && !run.quiet())
       {
         if (report.solid)
@@ -206,6 +235,11 @@ namespace pdamp
         results->write("modes/modal_masses", mm, "kg");
         results->write("modes/effective_masses", me, "kg");
         results->write_scalar("modes/stable_step", report.stable_step(), "s");
+        if (probe)
+        {
+          results->write_scalar("modes/measured_stable_step", probe->measured_s, "s");
+          results->write_scalar("modes/measured_unstable_step", probe->unstable_s, "s");
+        }
         results->set_attribute("modes", "model", report.model());
         if (report.solid)
           write_solid(*results, *report.solid, shapes);

@@ -14,6 +14,7 @@ add_library(pdamp_fem
   drive_calibration.cc
   harmonic_fit.cc
   modal_truncation.cc
+  stability_probe.cc
   steady_state.cc
 )
 add_library(pd::fem ALIAS pdamp_fem)

@@ -18,6 +18,7 @@
  * motion = A q) and its transpose for loads. The dense LinearStructure (lumped, Euler-Bernoulli,
  * modal) and the sparse SolidExplicitStructure are the two.
  */
+#include "fem/stability_probe.h"
 #include "fem/structure.h"
 
 #include <Eigen/Core>
@@ -117,6 +118,8 @@ namespace pdamp::fem
     }
 
   private:
+    /// The probe steps beyond stable_step() on purpose (fem/stability_probe.h).
+    friend StableStepMeasurement measure_stable_step(CentralDifferenceStructure&, unsigned int, double, double);
     void   check_step(double dt) const;
     double drive_value(double t) const;
     double phase_at(double t) const;

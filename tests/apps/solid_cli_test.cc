@@ -143,3 +143,16 @@ TEST(SolidModesCommand, VerticalBendingSelection)
   EXPECT_NE(bad.err.find("mode_selection"), std::string::npos) << bad.err;
   EXPECT_NE(bad.err.find("vertical"), std::string::npos) << bad.err;
 }
+
+// The full solid's step limit measured (`modes --measure-stability`, ~8 s on refinement 0)
+// against its computed 2/omega_max: omega_max is found by power iteration, never below SLEPc's
+// and at most 2e-3 above (fem/solid/solid_explicit_structure.h), so the computed step is
+// conservative by at most 2e-3: the measured one is 1 to 1.002 times it (measured 1.0003).
+TEST(SolidModesCommand, MeasuredStableStepOfTheFullSolidIsAtLeastTheComputedOne)
+{
+  const auto r = run_pdamp("modes --json --measure-stability --set structure/model=solid" + coarse);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const double ratio = json_number(r.out, "measured_unstable_step_s") / json_number(r.out, "stable_step_s");
+  EXPECT_GE(ratio, 1.0) << r.out;
+  EXPECT_LE(json_number(r.out, "stable_step_ratio"), 1.002) << r.out;
+}

@@ -69,3 +69,18 @@ TEST(RunCommand, StepAboveStableStepRefused)
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("pdamp: error: time/dt = 2e-06"), std::string::npos) << r.err;
 }
+
+// `modes --measure-stability`: the step limit measured by bisection (fem/stability_probe.h)
+// brackets the computed 2/omega_max to 1e-4 (the bisection's resolution) and is stored in JSON.
+TEST(ModesCommand, MeasuredStableStepMatchesTheComputedOne)
+{
+  for (const std::string model : {"eb", "eb-modal"})
+  {
+    const auto r = run_pdamp("modes '" + cases + "bare_beam.prm' --json --measure-stability --set structure/modes=4 "
+                             "--set structure/model=" + model);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NEAR(json_number(r.out, "stable_step_ratio"), 1.0, 1e-4) << model << ": " << r.out;
+    EXPECT_LE(json_number(r.out, "measured_stable_step_s"), json_number(r.out, "stable_step_s")) << r.out;
+    EXPECT_GE(json_number(r.out, "measured_unstable_step_s"), json_number(r.out, "stable_step_s")) << r.out;
+  }
+}
