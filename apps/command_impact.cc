@@ -11,6 +11,8 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <limits>
+#include <string>
 #include <iostream>
 #include <memory>
 
@@ -31,12 +33,25 @@ namespace pdamp
       }
     }
 
-    /// The results of a step list, one value per step.
+    /// The results of a step list, one value per step; a step whose impact failed (a run-time
+    /// guard stopped it) has NaN values (null in JSON) and its message in `failure`.
     struct ImpactSeries
     {
       std::vector<double> dt, restitution, contact_time, max_force, max_overlap, tangential_restitution,
         rebound_spin, steps, wall_time;
+      std::vector<std::string> failure;
       double collision_time = 0.0;
+
+      void add_failure(const double step, const std::string& why, const double seconds)
+      {
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        dt.push_back(step);
+        for (auto* v : {&restitution, &contact_time, &max_force, &max_overlap, &tangential_restitution, &rebound_spin,
+                        &steps})
+          v->push_back(nan);
+        wall_time.push_back(seconds);
+        failure.push_back(why);
+      }
 
       void add(const double step, const dem::ImpactResult& r, const double seconds)
       {
@@ -49,6 +64,7 @@ namespace pdamp
         rebound_spin.push_back(r.rebound_spin_rad_s);
         steps.push_back(static_cast<double>(r.steps));
         wall_time.push_back(seconds);
+        failure.emplace_back();
         collision_time = r.collision_time_s;
       }
     };
@@ -69,12 +85,32 @@ namespace pdamp
       {
         throw UsageError(e.what());
       }
+      // A step list is a convergence and stability experiment: a step whose impact a guard stops
+      // (dem/contact_guard.h) is a result of it, recorded, and the list goes on; the command then
+      // exits 1 with the first failure's message, after writing everything.
+      std::size_t n_failed = 0;
+      std::string first_failure;
       for (const double dt : steps)
       {
-        const auto              start = std::chrono::steady_clock::now();
-        const dem::ImpactResult r     = impact_at(p, dt);
-        s.add(dt, r, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        const auto start   = std::chrono::steady_clock::now();
+        auto       seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+        try
+        {
+          const dem::ImpactResult r = dem::run_impact(p.impact, p.material, p.particles.diameter, dt);
+          s.add(dt, r, seconds());
+        }
+        catch (const std::runtime_error& e)
+        {
+          s.add_failure(dt, e.what(), seconds());
+          if (n_failed++ == 0)
+            first_failure = std::string("impact at time/dt = ") + std::to_string(dt) + " s: " + e.what();
+        }
       }
+      if (s.collision_time == 0.0) // every step failed: no estimate (null in JSON)
+        s.collision_time = std::numeric_limits<double>::quiet_NaN();
+      std::vector<double> predicted;
+      for (const double dt : s.dt)
+        predicted.push_back(dem::predicted_impact_error(p.material, s.collision_time / dt));
       JsonObject summary;
       summary.add("dt_s", s.dt)
         .add("restitution", s.restitution)
@@ -85,7 +121,13 @@ namespace pdamp
         .add("rebound_spin_rad_s", s.rebound_spin)
         .add("steps", s.steps)
         .add("wall_time_s", s.wall_time)
-        .add("hertz_collision_time_s", s.collision_time);
+        .add("failure", s.failure)
+        .add("predicted_error", predicted)
+        .add("hertz_collision_time_s", s.collision_time)
+        // What a run of this impact's speed would refuse (below 3 steps per contact) and what
+        // time/dt = auto would take for time/accuracy (apps/step_choice.h).
+        .add("refused_above_dt_s", s.collision_time / dem::min_steps_per_contact)
+        .add("auto_dt_s", s.collision_time / dem::steps_for_accuracy(p.material, p.time.accuracy));
       run.print_summary(summary);
       if (!run.json() && !run.quiet())
         for (std::size_t k = 0; k < s.dt.size(); ++k)
@@ -105,6 +147,8 @@ namespace pdamp
         results->write("dt_list/wall_time", s.wall_time, "s");
         results->write_scalar("summary/hertz_collision_time", s.collision_time, "s");
       }
+      if (n_failed > 0)
+        throw RunFailure(first_failure + (n_failed > 1 ? " (and " + std::to_string(n_failed - 1) + " more steps)" : ""));
     }
   } // namespace
 

@@ -7,7 +7,8 @@
 Parts: (a) single impacts against dt (scripts/sa/impacts.py); (b) the shaken cavity's power
 against dt, by ensembles (scripts/sa/shaken.py); (c) the coupled beam against the structure
 model and dt (scripts/sa/beam.py); (d) the neighbour skin against cost
-(scripts/sa/skin.py). Each part writes its PNGs, its
+(scripts/sa/skin.py); (e) where the methods fail: DEM step limits and failure modes, the
+structures' measured step limits, multi-rate coupling (scripts/sa/stability.py). Each part writes its PNGs, its
 data (JSON) and a markdown table into --out; README.md there lists what was run, with the
 commands and the wall time. --quick runs a subset of each part (fewer steps and speeds), the
 full set states its time in the README.
@@ -20,9 +21,9 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from sa import beam, common, impacts, shaken, skin  # noqa: E402
+from sa import beam, common, impacts, shaken, skin, stability  # noqa: E402
 
-PARTS = {"a": impacts, "b": shaken, "c": beam, "d": skin}
+PARTS = {"a": impacts, "b": shaken, "c": beam, "d": skin, "e": stability}
 
 
 def main():

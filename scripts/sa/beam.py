@@ -9,6 +9,15 @@ eb-modal K = 8); cost is the wall time of the sweep command (model build include
 (c2) dt, the 64-sphere damper at 400mV on the lumped model: the band mean over 36-40 Hz of a
 fixed drive time per point, for N fills (particles/seed = 1..N), as an ensemble mean with its
 standard error, against the finest dt's.
+(c3) Run length, start and stopping rule, the 1-sphere damper at 200mV on the lumped model (cheap:
+~0.35 s of wall time per simulated second and point), 36:40:1 Hz, fills particles/seed = 1..N:
+fixed drive times from rest (`time/start = rest`, the beam rings up with its 0.2 % damping, time
+constant ~2 s) and from the linear steady state (the default), and the steady-state rule from
+rest (`steady/tolerance`: the batch means' standard error relative to the amplitude; time/min 2
+s, time/max 30 s), each band mean against the longest fixed run from the steady state.
+(c4) The full solid at one point (38 Hz, undamped 200mV, the Gmsh-free generated mesh at
+refinement 0, its stable step 0.14 us), against solid-modal K = 1, 2, 4, 8 of the same mesh, all
+from the linear steady state over the same drive time: what the modal reduction leaves out.
 """
 import os
 import subprocess
@@ -19,7 +28,9 @@ import numpy as np
 from . import common
 
 CASES = os.path.join(common.ROOT, "apps", "cases", "olson2003")
-BANDS = {"mode 1": "36:40:0.1", "mode 2": "230:250:0.5"}
+# The full run's grids: 21 points per band (the band mean is the same integral for every model,
+# so a coarser grid costs half and compares as well; --quick takes 5 points).
+BANDS = {"mode 1": "36:40:0.2", "mode 2": "230:250:1"}
 # eb, 40 elements: its stable step is 0.36 us, so it steps at 0.25 us (~8 s a point). --quick
 # takes eb-modal K = 8 of the 40-element beam instead (its 9th mode is at 3.6 kHz).
 REFERENCE = ("eb 40 elements", {"structure/model": "eb", "beam/elements": 40, "time/dt": 2.5e-7})
@@ -62,7 +73,8 @@ def run(pdamp, quick):
     rows = []
     # (c1) models
     for band, grid in BANDS.items():
-        g = grid if not quick else grid.rsplit(":", 1)[0] + ":" + str(float(grid.rsplit(":", 1)[1]) * 5)
+        lo, hi, _ = grid.split(":")
+        g = grid if not quick else "%s:%s:%g" % (lo, hi, (float(hi) - float(lo)) / 4)
         reference = QUICK_REFERENCE if quick else REFERENCE
         for k, (name, settings) in enumerate([reference] + model_plan(quick)):
             if band == "mode 2" and name == "lumped":
@@ -73,8 +85,8 @@ def run(pdamp, quick):
     # (c2) dt, damped
     # --quick: 0.5 s of drive and at most 0.3 s of settling (the fill may not be fully at rest).
     dts = [5e-7, 2.5e-7] if quick else [5e-7, 2.5e-7, 1.25e-7]
-    seeds = range(1, 3 if quick else 5)
-    drive = 0.5 if quick else 2.0
+    seeds = range(1, 3 if quick else 4)
+    drive = 0.5 if quick else 1.0
     settle = {"time/settle_max": 0.3} if quick else {}
     for dt in dts:
         for seed in seeds:
@@ -83,6 +95,56 @@ def run(pdamp, quick):
                 "time/min": drive, "time/max": drive, "particles/seed": seed}))
             rows.append(dict({"part": "dt", "dt_s": dt, "seed": seed, "drive_s": drive, "wall_s": wall,
                               "predicted_dt_error": r["predicted_dt_error"]}, **band_numbers(r)))
+    rows += run_length_rows(pdamp, quick)
+    rows += solid_rows(pdamp, quick)
+    return rows
+
+
+# (c3): fixed drive times from rest and from the linear steady state, and the stopping rule's
+# tolerances from rest; the longest fixed run from the steady state is the reference.
+RUN_LENGTHS = {True: [1.0, 2.0, 4.0], False: [1.0, 2.0, 4.0, 8.0, 16.0]}
+TOLERANCES = {True: [0.05, 0.02], False: [0.05, 0.02, 0.01, 0.005]}
+
+
+def run_length_plan(quick):
+    plan = []
+    for start in ("rest", "steady"):
+        for t in RUN_LENGTHS[quick]:
+            plan.append(("%s, fixed %g s" % (start, t), {"time/start": start, "time/min": t, "time/max": t}))
+    for tol in TOLERANCES[quick]:
+        plan.append(("rest, steady/tolerance %g" % tol, {"time/start": "rest", "time/min": 2.0, "time/max": 30.0,
+                                                         "steady/tolerance": tol}))
+    return plan
+
+
+def run_length_rows(pdamp, quick):
+    rows = []
+    base = {"structure/model": "lumped", "sweep/frequencies": "36:40:1"}
+    for seed in range(1, 3 if quick else 5):
+        for rule, settings in run_length_plan(quick):
+            r, wall = timed_sweep(pdamp, "one_sphere_200mV", dict(base, **settings, **{"particles/seed": seed}))
+            rows.append(dict({"part": "run length", "rule": rule, "seed": seed, "wall_s": wall,
+                              "drive_s": float(np.mean(r["simulated_time_s"])),
+                              "converged": int(sum(bool(c) for c in r["converged"]))}, **band_numbers(r)))
+    return rows
+
+
+# (c4): one point; the full solid's 0.08 s (three cycles) at 0.12 us is ~3 minutes, --quick 0.03 s.
+def solid_rows(pdamp, quick):
+    rows = []
+    drive = 0.03 if quick else 0.08
+    base = {"solid/refinement": 0, "drive/frequency": 38, "time/min": drive, "time/max": drive}
+    plan = [("solid (full), dt 0.12 us", {"structure/model": "solid", "time/dt": 1.2e-7})]
+    for k in ([1, 2] if quick else [1, 2, 4, 8]):
+        plan.append(("solid-modal K=%d" % k, {"structure/model": "solid-modal", "structure/modes": k,
+                                              "structure/mode_selection": "vertical-bending"}))
+    for k, (name, settings) in enumerate(plan):
+        start = time.time()
+        r = common.pdamp_json(pdamp, ["run", os.path.join(CASES, "undamped_200mV.prm")] +
+                              common.sets(dict(base, **settings)))
+        rows.append({"part": "solid", "model": name, "reference": k == 0, "wall_s": time.time() - start,
+                     "tip_amplitude_m": r["tip_amplitude_m"], "tip_phase_rad": r["tip_phase_rad"],
+                     "drive_s": drive})
     return rows
 
 
@@ -144,6 +206,78 @@ def plot(rows, out_dir, plt):
     fig.tight_layout()
     fig.savefig(os.path.join(out_dir, "beam.png"), dpi=110)
     plt.close(fig)
+    plot_run_length_and_solid(rows, out_dir, plt)
+
+
+def run_length_summary(rows):
+    """Per rule (in plan order): ensemble mean and s.e. of the band mean, mean wall and drive time,
+    and the reference (the longest fixed run's ensemble)."""
+    mine = [r for r in rows if r["part"] == "run length"]
+    rules = list(dict.fromkeys(r["rule"] for r in mine))
+    out = {}
+    for rule in rules:
+        these = [r for r in mine if r["rule"] == rule]
+        out[rule] = {"stats": common.mean_stderr([r["band_mean_m"] for r in these]),
+                     "wall_s": float(np.mean([r["wall_s"] for r in these])),
+                     "drive_s": float(np.mean([r["drive_s"] for r in these])),
+                     "converged": sum(r.get("converged", 0) for r in these), "n": len(these)}
+    fixed = [k for k in rules if k.startswith("steady, fixed")]
+    return out, fixed[-1]
+
+
+def solid_summary(rows):
+    mine = [r for r in rows if r["part"] == "solid"]
+    ref = [r for r in mine if r["reference"]][0]
+    return ref, [(r, abs(r["tip_amplitude_m"] / ref["tip_amplitude_m"] - 1.0),
+                  abs(r["tip_phase_rad"] - ref["tip_phase_rad"])) for r in mine if not r["reference"]]
+
+
+def plot_run_length_and_solid(rows, out_dir, plt):
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5))
+    ax = axes[0]
+    out, ref_rule = run_length_summary(rows)
+    ref, ref_se = out[ref_rule]["stats"]
+    labels = {"rest, fixed": "from rest, fixed drive time", "steady, fixed": "from the steady state, fixed drive time",
+              "rest, steady/": "from rest, steady-state rule (time/min 2 s)"}
+    for kind, marker in (("rest, fixed", "o-"), ("steady, fixed", "^-"), ("rest, steady/", "s-")):
+        xs, ys, es, names = [], [], [], []
+        for rule, o in out.items():
+            if not rule.startswith(kind) or rule == ref_rule:
+                continue
+            m, se = o["stats"]
+            xs.append(o["wall_s"])
+            ys.append(max(abs(m / ref - 1.0), 1e-5))
+            es.append(np.hypot(se, ref_se) / ref)
+            names.append("%s (%.1f s of drive)" % (rule, o["drive_s"]))
+        if xs:
+            ax.errorbar(xs, ys, yerr=es, fmt=marker, capsize=3, label=labels[kind])
+            for x, y, n in zip(xs, ys, names):
+                ax.annotate(n, (x, y), fontsize=7, xytext=(4, 2), textcoords="offset points")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("wall time of the 5-point sweep [s]")
+    ax.set_ylabel("|band mean - reference| / reference (bars: combined s.e.)")
+    ax.set_title("1 sphere, 200mV, lumped, 36-40 Hz, %d fills: reference %s" % (out[ref_rule]["n"], ref_rule),
+                 fontsize=9)
+    ax.legend(fontsize=8)
+    ax.grid(True, which="both", alpha=0.3)
+    ax = axes[1]
+    ref_solid, others = solid_summary(rows)
+    for r, e_amp, e_phase in others:
+        ax.loglog(r["wall_s"], max(e_amp, 1e-6), "o")
+        ax.annotate("%s (phase %.1e rad)" % (r["model"], e_phase), (r["wall_s"], max(e_amp, 1e-6)), fontsize=7,
+                    xytext=(4, 2), textcoords="offset points")
+    ax.axvline(ref_solid["wall_s"], color="k", ls="--", lw=0.8)
+    ax.annotate("full solid: %.0f s" % ref_solid["wall_s"], (ref_solid["wall_s"], 1e-5), fontsize=7, rotation=90,
+                xytext=(-10, 0), textcoords="offset points")
+    ax.set_xlabel("wall time of the point [s]")
+    ax.set_ylabel("|tip amplitude / full solid's - 1|")
+    ax.set_title("undamped 200mV at 38 Hz, solid refinement 0, %.2f s of drive: against %s"
+                 % (ref_solid["drive_s"], ref_solid["model"]), fontsize=9)
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "beam_run_length_solid.png"), dpi=110)
+    plt.close(fig)
 
 
 def table(rows):
@@ -168,4 +302,25 @@ def table(rows):
     text += "\n64 spheres, 400mV, lumped, 36:40:1 Hz, fixed drive time per point, fills particles/seed = 1..N:\n\n"
     text += common.markdown_table(["dt [us]", "predicted per-impact error", "band mean [mm]", "vs finest dt",
                                    "wall per sweep [s]"], t)
+    out, ref_rule = run_length_summary(rows)
+    ref = out[ref_rule]["stats"][0]
+    t = []
+    for rule, o in out.items():
+        m, se = o["stats"]
+        t.append([rule, "%.2f" % o["drive_s"], "%d / %d" % (o["converged"], 5 * o["n"]) if "tolerance" in rule
+                  else "-", "%.5g +- %.2g" % (m * 1e3, se * 1e3), "%+.2f %%" % (100 * (m / ref - 1.0)),
+                  "%.1f" % o["wall_s"]])
+    text += "\n1 sphere, 200mV, lumped, 36:40:1 Hz, fills particles/seed = 1..%d, against %s:\n\n" % (
+        out[ref_rule]["n"], ref_rule)
+    text += common.markdown_table(["rule", "mean drive per point [s]", "points converged", "band mean [mm]",
+                                   "vs reference", "wall per sweep [s]"], t)
+    ref_solid, others = solid_summary(rows)
+    t = [[ref_solid["model"] + " (reference)", "%.6g" % (ref_solid["tip_amplitude_m"] * 1e3),
+          "%.5f" % ref_solid["tip_phase_rad"], "-", "%.1f" % ref_solid["wall_s"]]]
+    for r, e_amp, e_phase in others:
+        t.append([r["model"], "%.6g" % (r["tip_amplitude_m"] * 1e3), "%.5f" % r["tip_phase_rad"], "%.2g" % e_amp,
+                  "%.1f" % r["wall_s"]])
+    text += "\nUndamped 200mV at 38 Hz, solid refinement 0, %.2f s of drive from the linear steady state:\n\n" % (
+        ref_solid["drive_s"])
+    text += common.markdown_table(["model", "tip amplitude [mm]", "phase [rad]", "amplitude error", "wall [s]"], t)
     return text

@@ -105,6 +105,29 @@ TEST(ImpactCommand, DtListGivesOneValuePerStep)
   EXPECT_EQ(bad.err.rfind("pdamp: error: --dt-list = 1e-8, x: ", 0), 0u) << bad.err;
 }
 
+TEST(ContactGuards, ASphereThroughTheWallStopsTheImpactWithExitOneAndTheListKeepsItsResults)
+{
+  // --dt-list is the stability experiment (scripts/sa/stability.py): the 0.79 mm sphere at the
+  // default impact speed (t_c 2.8 us) is resolved at 0.1 us; at 30 us (11 t_c) its first overlap
+  // is met with a force that throws it back far faster than it came (the energy a coarse step
+  // creates), and within 4 steps it is out of the 40 R box (`left the cavity`, checked at every
+  // list rebuild). The failed step's values are null, its message is in `failure`, and the
+  // command exits 1 with the first failure's message on one line.
+  const auto r = run_pdamp("impact --json --set particles/diameter=0.79e-3 --dt-list '1e-7, 3e-5'");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.err.rfind("pdamp: error: impact at time/dt = 0.000030 s: sphere 0 left the cavity at t = ", 0), 0u)
+    << r.err;
+  EXPECT_NE(r.err.find("the run went unstable (reduce time/dt)"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+  EXPECT_NE(r.out.find("\"restitution\":[0.9"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(",null]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"failure\":[\"\",\"sphere 0 left the cavity"), std::string::npos) << r.out;
+  // What a run would refuse (t_c / 3) and what auto would take (t_c / n(3 %)), for this impact.
+  const double t_c = json_number(r.out, "hertz_collision_time_s");
+  EXPECT_NEAR(json_number(r.out, "refused_above_dt_s"), t_c / 3.0, 1e-9 * t_c);
+  EXPECT_LT(json_number(r.out, "auto_dt_s"), t_c / 13.0) << r.out; // 3 % needs 13 or more steps (chart (a))
+}
+
 TEST(ModesChoice, AutoRecordsKAndItsTruncationError)
 {
   // Near the first resonance one mode does (the others' share is ~5e-4 of the peak); the
