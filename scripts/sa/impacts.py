@@ -53,6 +53,8 @@ def run(pdamp, quick):
                                  "speed_m_s": v, "reference_dt_s": REFERENCE_DT,
                                  "reference": {k: ref[k][0] for k in ("restitution", "contact_time_s", "max_force_n")},
                                  "collision_time_estimate_s": out["hertz_collision_time_s"],
+                                 # steps per contact time/dt = auto takes (time/accuracy 3 %)
+                                 "auto_steps_per_contact": out["hertz_collision_time_s"] / out["auto_dt_s"],
                                  "dt_s": out["dt_s"], "restitution": out["restitution"],
                                  "contact_time_s": out["contact_time_s"], "max_force_n": out["max_force_n"],
                                  "wall_time_s": out["wall_time_s"]})
@@ -129,6 +131,13 @@ def plot(rows, out_dir, plt):
         for k, d in enumerate(DIAMETERS):
             ax.plot([], [], ".", color="C%d" % k, label="%.2f mm" % (d * 1e3))
         ax.axhline(0.01, color="k", lw=0.6, ls=":")
+        autos = [r["auto_steps_per_contact"] for r in mine if "auto_steps_per_contact" in r]
+        if autos:
+            # Where time/dt = auto lands: the envelope's 3 % knee, with the 1.25 margin.
+            ax.axvline(autos[0], color="r", lw=1.0, ls="--")
+            ax.axhline(0.03, color="r", lw=0.6, ls=":")
+            ax.annotate("time/dt = auto (3 %%): %.1f steps" % autos[0], (autos[0], 1e-7), fontsize=7, rotation=90,
+                        xytext=(3, 0), textcoords="offset points", color="r", va="bottom")
         ax.set_title(label(law, increment), fontsize=10)
         ax.set_xlabel("steps per contact, t_c / dt (t_c: elastic Hertz estimate)")
         ax.grid(True, which="both", alpha=0.3)

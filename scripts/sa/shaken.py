@@ -42,7 +42,7 @@ def plan(quick):
 
 def shake(pdamp, law, fill, scene, dt, start, duration):
     args = ["shake", os.path.join(PEERS, "shake_fill%d.prm" % fill)] + common.sets(dict(SCENES[scene], **{
-        "material/contact_law": law, "time/dt": repr(dt), "particles/start_file": start,
+        "material/contact_law": law, "time/dt": dt if dt == "auto" else repr(dt), "particles/start_file": start,
         "shake/duration": duration, "shake/window": duration}))
     cmd = [pdamp] + args + ["--json", "--quiet"]
     done = subprocess.run(cmd, capture_output=True, text=True)
@@ -78,6 +78,10 @@ def run(pdamp, quick):
         i = c["dt_s"].index(dt)
         c["power_w"][i].append(r["power_w"])
         c["wall_s"][i].append(r["us_per_step"] * 1e-6 * r["steps"])
+    # The step time/dt = auto takes for each curve's scene (time/accuracy 3 %), for the chart.
+    for (law, fill, scene), c in curves.items():
+        a = shake(pdamp, law, fill, scene, "auto", os.path.join(PEERS, "data.fill%d" % fill), 1e-3)
+        c["auto_dt_s"] = a["dt_s"]
     return list(curves.values())
 
 
@@ -111,6 +115,13 @@ def plot(rows, out_dir, plt):
             for x, w, d in zip(s, wall, diff):
                 ax.annotate("%.3g us" % (x["dt_s"] * 1e6), (w, d), fontsize=6, xytext=(3, 3),
                             textcoords="offset points")
+            if "auto_dt_s" in c:
+                # Where time/dt = auto lands, on this curve's cost axis (cost ~ 1/dt).
+                near = min(s, key=lambda x: abs(math.log(x["dt_s"] / c["auto_dt_s"])))
+                w_auto = near["wall_s"] * near["dt_s"] / c["auto_dt_s"]
+                ax.axvline(w_auto, color="C%d" % k, ls="--", lw=0.8)
+                ax.annotate("auto %.3g us" % (c["auto_dt_s"] * 1e6), (w_auto, 0.6), xycoords=("data", "axes fraction"),
+                            rotation=90, fontsize=6, color="C%d" % k, xytext=(2, 0), textcoords="offset points")
             for dt in c["refused"]:
                 ax.annotate("dt %s us refused (< 3 steps per contact)" % (float(dt) * 1e6), (0.02, 0.95 - 0.05 * k),
                             xycoords="axes fraction", fontsize=7, color="C%d" % k)
@@ -137,5 +148,7 @@ def table(rows):
                         "%.2f" % x["wall_s"]])
         for dt, why in c["refused"].items():
             out.append([c["law"], c["fill"], c["scene"], "%.3g" % (float(dt) * 1e6), "-", "refused", why.split(": ", 2)[-1][:60], "-"])
+        if "auto_dt_s" in c:
+            out.append([c["law"], c["fill"], c["scene"], "auto: %.3g" % (c["auto_dt_s"] * 1e6), "-", "-", "-", "-"])
     return common.markdown_table(["law", "fill", "scene", "dt [us]", "starts", "mean power [W]",
                                   "vs finest dt", "wall per run [s]"], out)

@@ -1,0 +1,113 @@
+"""Part (f): what `time/dt = auto` and `structure/modes = auto` choose for the validation cases, the
+error they predict, and what auto costs against the fixed defaults.
+
+Per damped case (apps/cases/olson2003/{one_sphere,spheres64,spheres512}_{200,400}mV.prm, lumped):
+one point at 37.5 Hz at the fixed 0.5 us and at `time/dt = auto`, the same short settling
+(time/settle_max 0.1 s) and drive (0.1 s; --quick 0.03 s), giving the step, its predicted
+per-impact error and the wall time per DEM step of the drive. Every case (structure-only ones
+too) on eb-modal with `structure/modes = auto` over its own frequency grid gives K and its
+predicted truncation error. The validation set's wall time with auto is then each curve's
+measured point time in the committed lumped set (docs/olson2003/set/lumped/*.h5, `wall_time`,
+2930 s of wall on 2 ranks for 5503 s of point time) times the case's measured cost ratio per
+simulated second, (us per step at auto / dt auto) / (us per step at 0.5 us / 0.5 us): the same
+simulated time per point is assumed (the stopping rule's length does not follow dt). Curves
+without particles keep the fixed step (auto has no contact to resolve).
+"""
+import os
+
+from . import common
+
+CASES = os.path.join(common.ROOT, "apps", "cases", "olson2003")
+SET = os.path.join(common.ROOT, "docs", "olson2003", "set", "lumped")
+CURVES = ["undamped", "added_mass", "one_sphere", "spheres64", "spheres512"]
+LEVELS = ["200mV", "400mV"]
+
+
+def point_time(case):
+    import h5py
+    path = os.path.join(SET, case + ".h5")
+    if not os.path.exists(path):
+        return None
+    with h5py.File(path, "r") as f:
+        return float(f["sweep/wall_time"][:].sum())
+
+
+def run(pdamp, quick):
+    rows = []
+    drive = 0.03 if quick else 0.1
+    for curve in CURVES:
+        for level in LEVELS:
+            case = "%s_%s" % (curve, level)
+            prm = os.path.join(CASES, case + ".prm")
+            k = common.pdamp_json(pdamp, ["sweep", prm] + common.sets({
+                "structure/model": "eb-modal", "structure/modes": "auto", "particles/count": 0,
+                "time/min": 0.01, "time/max": 0.01}))
+            row = {"case": case, "modes": k["modes"], "predicted_truncation_error": k["predicted_truncation_error"],
+                   "fixed_point_time_s": point_time(case)}
+            if curve in ("one_sphere", "spheres64", "spheres512"):
+                for name, dt in (("fixed", "5e-07"), ("auto", "auto")):
+                    r = common.pdamp_json(pdamp, ["run", prm] + common.sets({
+                        "structure/model": "lumped", "drive/frequency": 37.5, "time/dt": dt, "time/settle_max": 0.1,
+                        "time/min": drive, "time/max": drive}))
+                    row[name] = {"dt_s": r["dt_s"], "predicted_dt_error": r["predicted_dt_error"],
+                                 "steps_per_contact": r["steps_per_contact"],
+                                 "us_per_step": 1e6 * r["wall_time_s"] / r["steps"]}
+                f, a = row["fixed"], row["auto"]
+                row["cost_ratio"] = (a["us_per_step"] / a["dt_s"]) / (f["us_per_step"] / f["dt_s"])
+            else:
+                row["cost_ratio"] = 1.0
+            rows.append(row)
+    return rows
+
+
+def totals(rows):
+    fixed = sum(r["fixed_point_time_s"] for r in rows if r["fixed_point_time_s"] is not None)
+    auto = sum(r["fixed_point_time_s"] * r["cost_ratio"] for r in rows if r["fixed_point_time_s"] is not None)
+    return fixed, auto
+
+
+def plot(rows, out_dir, plt):
+    fig, ax = plt.subplots(figsize=(9, 4.5))
+    names = [r["case"] for r in rows if r["fixed_point_time_s"] is not None]
+    fixed = [r["fixed_point_time_s"] for r in rows if r["fixed_point_time_s"] is not None]
+    auto = [r["fixed_point_time_s"] * r["cost_ratio"] for r in rows if r["fixed_point_time_s"] is not None]
+    x = range(len(names))
+    ax.bar([i - 0.2 for i in x], fixed, 0.4, label="fixed 0.5 us (measured, docs/olson2003/set)")
+    ax.bar([i + 0.2 for i in x], auto, 0.4, label="time/dt = auto (measured cost ratio x measured point time)")
+    ax.set_yscale("log")
+    ax.set_xticks(list(x))
+    ax.set_xticklabels(names, rotation=30, ha="right", fontsize=7)
+    ax.set_ylabel("point time of the curve [s], lumped")
+    f, a = totals(rows)
+    ax.set_title("validation set, lumped: %.0f s of point time fixed, %.0f s with auto (%.1fx)" % (f, a, a / f),
+                 fontsize=9)
+    ax.legend(fontsize=7)
+    ax.grid(True, which="both", axis="y", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "auto_cost.png"), dpi=110)
+    plt.close(fig)
+
+
+def table(rows):
+    t = []
+    for r in rows:
+        if "fixed" in r:
+            f, a = r["fixed"], r["auto"]
+            dt = "%.3g (%.1f steps, %.2g) / %.3g (%.1f steps, %.2g)" % (
+                f["dt_s"] * 1e6, f["steps_per_contact"], f["predicted_dt_error"], a["dt_s"] * 1e6,
+                a["steps_per_contact"], a["predicted_dt_error"])
+            cost = "%.2f / %.2f" % (f["us_per_step"], a["us_per_step"])
+        else:
+            dt, cost = "0.5 (no particles)", "-"
+        t.append([r["case"], dt, cost, "%.2f" % r["cost_ratio"], "%d (%.2g)" % (r["modes"], r["predicted_truncation_error"]),
+                  "-" if r["fixed_point_time_s"] is None else "%.0f" % r["fixed_point_time_s"],
+                  "-" if r["fixed_point_time_s"] is None else "%.0f" % (r["fixed_point_time_s"] * r["cost_ratio"])])
+    f, a = totals(rows)
+    text = common.markdown_table(["case", "dt [us] fixed / auto (steps per contact, predicted per-impact error)",
+                                  "us per step fixed / auto", "cost ratio per simulated s",
+                                  "eb-modal K = auto (truncation error)", "point time fixed [s]",
+                                  "point time auto [s]"], t)
+    text += ("\nThe lumped validation set: %.0f s of point time at the fixed 0.5 us (2930 s of wall on 2 ranks), "
+             "%.0f s with time/dt = auto (%.1fx; about %.0f s = %.1f h of wall on 2 ranks at the same balance).\n"
+             % (f, a, a / f, a * 2930.0 / f, a * 2930.0 / f / 3600.0))
+    return text
