@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <stdexcept>
+#include <string>
 
 using namespace pdamp::dem;
 
@@ -97,5 +99,49 @@ TEST(StepAccuracy, TheAutomaticStepMeetsTheAccuracyOnFreshImpacts)
       const double       err  = std::abs((1.0 - r.restitution * r.restitution) - loss) / loss;
       EXPECT_LE(err, a) << c.law << " " << c.diameter << " m at " << c.speed << " m/s, accuracy " << a
                         << ", dt " << dt;
+    }
+}
+
+TEST(StepAccuracy, TheAutomaticStepSitsAtTheKneeNotFinerThanNeeded)
+{
+  // The other side of the previous test: auto must not buy its accuracy with a step far finer
+  // than needed. Over a spread of impacts (laws, targets, sizes 0.79-6.35 mm, 0.05-1 m/s), the
+  // worst error at the automatic step is at least a third of the accuracy asked for: the
+  // envelope is the worst measured impact times a 1.25 margin, and the error falls about as
+  // (steps)^-1.5, so a third is at most ~2x more steps than the worst impact needs
+  // (docs/speed-accuracy, chart (e1): auto between the 1 % and 3 % steps of every impact).
+  // Measured worst / accuracy: olson 0.62, 0.52, 0.63, hertz-mindlin 0.77, 0.55, 0.87 for 10, 3, 1 %.
+  struct Case
+  {
+    const char*    law;
+    OlsonIncrement increment;
+    ImpactTarget   target;
+    double         diameter, speed;
+  };
+  const Case cases[] = {{"olson", OlsonIncrement::midpoint, ImpactTarget::wall, 0.79e-3, 1.0},
+                        {"olson", OlsonIncrement::midpoint, ImpactTarget::sphere, 0.79e-3, 0.5},
+                        {"olson", OlsonIncrement::exact, ImpactTarget::wall, 1.59e-3, 0.05},
+                        {"olson", OlsonIncrement::midpoint, ImpactTarget::wall, 6.35e-3, 0.2},
+                        {"hertz-mindlin", OlsonIncrement::midpoint, ImpactTarget::wall, 0.79e-3, 1.0},
+                        {"hertz-mindlin", OlsonIncrement::midpoint, ImpactTarget::sphere, 1.59e-3, 0.1}};
+  for (const double a : {0.1, 0.03, 0.01})
+    for (const char* name : {"olson", "hertz-mindlin"})
+    {
+      double worst = 0.0;
+      for (const Case& c : cases)
+      {
+        if (std::string(c.law) != name)
+          continue;
+        const MaterialParameters m = law(c.law, c.increment);
+        ImpactParameters         ip;
+        ip.target              = c.target;
+        ip.speed               = c.speed;
+        const ImpactResult ref = run_impact(ip, m, c.diameter, 2.5e-9);
+        const ImpactResult r   = run_impact(ip, m, c.diameter, ref.collision_time_s / steps_for_accuracy(m, a));
+        const double       loss = 1.0 - ref.restitution * ref.restitution;
+        worst = std::max(worst, std::abs((1.0 - r.restitution * r.restitution) - loss) / loss);
+      }
+      EXPECT_GE(worst, a / 3.0) << name << ", accuracy " << a;
+      EXPECT_LE(worst, a) << name << ", accuracy " << a;
     }
 }
