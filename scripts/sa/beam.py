@@ -43,7 +43,7 @@ MODEL_RUN = {"time/min": 0.5, "time/max": 0.5}
 
 def model_plan(quick):
     models = [("lumped", {"structure/model": "lumped"})]
-    for k in ([1, 2] if quick else [1, 2, 4, 8]):
+    for k in ([1, 2] if quick else [1, 2, 3, 4, 8]):
         models.append(("eb-modal K=%d" % k, {"structure/model": "eb-modal", "structure/modes": k}))
     for n in ([10] if quick else [10, 20]):
         models.append(("eb %d elements" % n, {"structure/model": "eb", "beam/elements": n}))
@@ -69,19 +69,23 @@ def band_numbers(r):
             "peak_hz": float(r["frequency_hz"][int(np.argmax(a))])}
 
 
-def run(pdamp, quick):
+def model_rows(pdamp, quick, models):
+    """(c1) rows of `models` ((name, settings) pairs) in both bands; the reference first."""
     rows = []
-    # (c1) models
     for band, grid in BANDS.items():
         lo, hi, _ = grid.split(":")
         g = grid if not quick else "%s:%s:%g" % (lo, hi, (float(hi) - float(lo)) / 4)
-        reference = QUICK_REFERENCE if quick else REFERENCE
-        for k, (name, settings) in enumerate([reference] + model_plan(quick)):
+        for name, settings in models:
             if band == "mode 2" and name == "lumped":
                 continue  # one mode: nothing to say about the second
             r, wall = timed_sweep(pdamp, "undamped_200mV", dict(settings, **MODEL_RUN, **{"sweep/frequencies": g}))
-            rows.append(dict({"part": "models", "band": band, "model": name, "wall_s": wall, "reference": k == 0},
-                             **band_numbers(r)))
+            rows.append(dict({"part": "models", "band": band, "model": name, "wall_s": wall,
+                              "reference": name == (QUICK_REFERENCE if quick else REFERENCE)[0]}, **band_numbers(r)))
+    return rows
+
+
+def run(pdamp, quick):
+    rows = model_rows(pdamp, quick, [QUICK_REFERENCE if quick else REFERENCE] + model_plan(quick))
     # (c2) dt, damped
     # --quick: 0.5 s of drive and at most 0.3 s of settling (the fill may not be fully at rest).
     dts = [5e-7, 2.5e-7] if quick else [5e-7, 2.5e-7, 1.25e-7]
@@ -97,6 +101,23 @@ def run(pdamp, quick):
                               "predicted_dt_error": r["predicted_dt_error"]}, **band_numbers(r)))
     rows += run_length_rows(pdamp, quick)
     rows += solid_rows(pdamp, quick)
+    rows += auto_rows(pdamp, quick)
+    return rows
+
+
+def auto_rows(pdamp, quick):
+    """What the automatic choices pick for these scenes: K (eb-modal, structure/modes = auto over
+    each band's grid) and the 64 damper's dt (time/dt = auto at 400mV over 36-40 Hz)."""
+    rows = []
+    for band, grid in BANDS.items():
+        r, _ = timed_sweep(pdamp, "undamped_200mV", {"structure/model": "eb-modal", "structure/modes": "auto",
+                                                     "sweep/frequencies": grid, "time/min": 0.01, "time/max": 0.01})
+        rows.append({"part": "auto", "band": band, "modes": r["modes"],
+                     "predicted_truncation_error": r["predicted_truncation_error"]})
+    r, _ = timed_sweep(pdamp, "spheres64_400mV", {"structure/model": "lumped", "sweep/frequencies": "36:40:1",
+                                                  "time/dt": "auto", "time/settle_max": 0.05, "time/min": 0.01,
+                                                  "time/max": 0.01})
+    rows.append({"part": "auto", "band": "dt", "dt_s": r["dt_s"], "predicted_dt_error": r["predicted_dt_error"]})
     return rows
 
 
@@ -178,6 +199,13 @@ def plot(rows, out_dir, plt):
             ax.annotate(r["model"], (r["wall_s"], max(e_mean, 1e-6)), fontsize=7, xytext=(4, 2),
                         textcoords="offset points")
             ax.loglog(r["wall_s"], max(e_peak, 1e-6), "x", color="k", ms=5)
+        for a in [r for r in rows if r["part"] == "auto" and r["band"] == band]:
+            picked = [x for x in out if x[0]["model"] == "eb-modal K=%d" % a["modes"]]
+            if picked:
+                r0, e0 = picked[0][0], max(picked[0][1], 1e-6)
+                ax.loglog(r0["wall_s"], e0, "o", ms=14, mfc="none", mec="r")
+            ax.annotate("structure/modes = auto: K = %d (predicted %.1g)" % (a["modes"], a["predicted_truncation_error"]),
+                        (0.02, 0.02), xycoords="axes fraction", fontsize=7, color="r")
         ax.set_xlabel("wall time of the sweep [s]")
         ax.set_ylabel("relative error (o: band mean, x: peak)")
         ax.set_title("undamped 200mV, %s (%s Hz): against %s" % (band, BANDS[band], ref["model"]), fontsize=9)
@@ -194,6 +222,14 @@ def plot(rows, out_dir, plt):
         ax.errorbar(wall[dt], max(d, 1e-5), yerr=np.hypot(se, ref_se) / ref, fmt="o", capsize=3)
         ax.annotate("dt %.3g us (predicted per-impact error %.0f %%)" % (dt * 1e6, 100 * pred[dt]),
                     (wall[dt], max(d, 1e-5)), fontsize=7, xytext=(4, 2), textcoords="offset points")
+    for a in [r for r in rows if r["part"] == "auto" and r["band"] == "dt"]:
+        # cost ~ 1/dt: where auto's step lands on this axis
+        coarse = max(dts)
+        w_auto = wall[coarse] * coarse / a["dt_s"]
+        ax.axvline(w_auto, color="r", ls="--", lw=0.8)
+        ax.annotate("time/dt = auto: %.3g us (predicted %.0f %%)" % (a["dt_s"] * 1e6, 100 * a["predicted_dt_error"]),
+                    (w_auto, 0.05), xycoords=("data", "axes fraction"), rotation=90, fontsize=7, color="r",
+                    xytext=(2, 0), textcoords="offset points")
     n = len([r for r in rows if r["part"] == "dt" and r["dt_s"] == fine])
     ax.set_xscale("log")
     ax.set_yscale("log")
@@ -314,6 +350,17 @@ def table(rows):
         out[ref_rule]["n"], ref_rule)
     text += common.markdown_table(["rule", "mean drive per point [s]", "points converged", "band mean [mm]",
                                    "vs reference", "wall per sweep [s]"], t)
+    t = []
+    for a in [r for r in rows if r["part"] == "auto"]:
+        if a["band"] == "dt":
+            t.append(["64 spheres, 400mV, 36:40:1 Hz", "time/dt = auto: %.3g us" % (a["dt_s"] * 1e6),
+                      "%.2g per impact" % a["predicted_dt_error"]])
+        else:
+            t.append(["undamped 200mV, %s (%s Hz)" % (a["band"], BANDS[a["band"]]), "structure/modes = auto: K = %d"
+                      % a["modes"], "%.2g of the band's peak receptance" % a["predicted_truncation_error"]])
+    if t:
+        text += "\nWhat the automatic choices pick for these scenes:\n\n"
+        text += common.markdown_table(["scene", "choice", "predicted error"], t)
     ref_solid, others = solid_summary(rows)
     t = [[ref_solid["model"] + " (reference)", "%.6g" % (ref_solid["tip_amplitude_m"] * 1e3),
           "%.5f" % ref_solid["tip_phase_rad"], "-", "%.1f" % ref_solid["wall_s"]]]

@@ -61,3 +61,25 @@ TEST(ContactGuard, AnOverlapBeyondTenPercentOfTheRadiusStopsTheRun)
   // The same impact resolved (10 ns) overlaps ~2.6 % of R at its deepest (Hertz) and runs through.
   EXPECT_NO_THROW((void)floor_impact(30.0, 1e-8, 400));
 }
+
+TEST(ContactGuard, NonFiniteMotionStopsTheRunAtTheStep)
+{
+  // A NaN velocity (what a blow-up leaves) reaches the step's displacement check: the run stops
+  // there with a message instead of binning a NaN position (dem/granular_stepper_impl.h).
+  StepperSetup s;
+  s.dt          = 1e-7;
+  s.inside_size = Eigen::Vector3d::Constant(6e-3);
+  Particles p;
+  p.add(Eigen::Vector3d::Zero(), Eigen::Vector3d(std::nan(""), 0.0, 0.0), 0.395e-3, s.material.density);
+  GranularStepper<OlsonLaw> st(p, s);
+  try
+  {
+    st.step(pdamp::CavityMotion{});
+    FAIL() << "a NaN velocity was stepped";
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_EQ(std::string(e.what()).rfind("DEM went unstable (non-finite particle motion) at t = ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("reduce time/dt"), std::string::npos) << e.what();
+  }
+}
