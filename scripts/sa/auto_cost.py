@@ -12,6 +12,10 @@ measured point time in the committed lumped set (docs/olson2003/set/lumped/*.h5,
 simulated second, (us per step at auto / dt auto) / (us per step at 0.5 us / 0.5 us): the same
 simulated time per point is assumed (the stopping rule's length does not follow dt). Curves
 without particles keep the fixed step (auto has no contact to resolve).
+Where the fill changes nothing: the 64 and 512 fills at 200mV at 34 and 36 Hz (cavity
+acceleration ~0.02-0.05 g, far below the 1 g at which spheres leave the floor), simulated by DEM
+against `particles/rigid = true` (the fill's mass carried rigidly), both from the linear steady
+state over the same drive: the amplitude difference and the cost the rigid fill saves.
 """
 import os
 
@@ -35,7 +39,8 @@ def point_time(case):
 def run(pdamp, quick):
     rows = []
     drive = 0.03 if quick else 0.1
-    for curve in CURVES:
+    # --quick: the 512 fill's points left out (at auto a tenth of a second of its drive is a minute)
+    for curve in [c for c in CURVES if not (quick and c == "spheres512")]:
         for level in LEVELS:
             case = "%s_%s" % (curve, level)
             prm = os.path.join(CASES, case + ".prm")
@@ -57,16 +62,39 @@ def run(pdamp, quick):
             else:
                 row["cost_ratio"] = 1.0
             rows.append(row)
+    rows += ride_along_rows(pdamp, quick)
     return rows
 
 
+def ride_along_rows(pdamp, quick):
+    rows = []
+    drive = 0.1 if quick else 0.5
+    for case in ("spheres64_200mV",) if quick else ("spheres64_200mV", "spheres512_200mV"):
+        for f in (34.0, 36.0):
+            out = {"case": case, "part": "ride", "frequency_hz": f}
+            for name, rigid in (("dem", "false"), ("rigid", "true")):
+                r = common.pdamp_json(pdamp, ["run", os.path.join(CASES, case + ".prm")] + common.sets({
+                    "structure/model": "lumped", "drive/frequency": f, "particles/rigid": rigid,
+                    "time/min": drive, "time/max": drive}))
+                out[name] = {"tip_amplitude_m": r["tip_amplitude_m"], "wall_s": r["wall_time_s"],
+                             "settle_s": r["settle_time_s"]}
+            rows.append(out)
+    return rows
+
+
+def curve_rows(rows):
+    return [r for r in rows if r.get("part") != "ride"]
+
+
 def totals(rows):
+    rows = curve_rows(rows)
     fixed = sum(r["fixed_point_time_s"] for r in rows if r["fixed_point_time_s"] is not None)
     auto = sum(r["fixed_point_time_s"] * r["cost_ratio"] for r in rows if r["fixed_point_time_s"] is not None)
     return fixed, auto
 
 
 def plot(rows, out_dir, plt):
+    rows = curve_rows(rows)
     fig, ax = plt.subplots(figsize=(9, 4.5))
     names = [r["case"] for r in rows if r["fixed_point_time_s"] is not None]
     fixed = [r["fixed_point_time_s"] for r in rows if r["fixed_point_time_s"] is not None]
@@ -89,6 +117,8 @@ def plot(rows, out_dir, plt):
 
 
 def table(rows):
+    ride = [r for r in rows if r.get("part") == "ride"]
+    rows = curve_rows(rows)
     t = []
     for r in rows:
         if "fixed" in r:
@@ -110,4 +140,14 @@ def table(rows):
     text += ("\nThe lumped validation set: %.0f s of point time at the fixed 0.5 us (2930 s of wall on 2 ranks), "
              "%.0f s with time/dt = auto (%.1fx; about %.0f s = %.1f h of wall on 2 ranks at the same balance).\n"
              % (f, a, a / f, a * 2930.0 / f, a * 2930.0 / f / 3600.0))
+    t = []
+    for r in ride:
+        d, g = r["dem"], r["rigid"]
+        t.append([r["case"], "%g" % r["frequency_hz"], "%.6g" % (d["tip_amplitude_m"] * 1e3),
+                  "%.6g" % (g["tip_amplitude_m"] * 1e3), "%.2g" % (d["tip_amplitude_m"] / g["tip_amplitude_m"] - 1.0),
+                  "%.2f / %.3f" % (d["wall_s"], g["wall_s"]), "%.1f" % (d["wall_s"] / max(g["wall_s"], 1e-9))])
+    if t:
+        text += "\nWhere the fill changes nothing: riding along below 1 g, DEM against particles/rigid = true:\n\n"
+        text += common.markdown_table(["case", "f [Hz]", "tip amplitude DEM [mm]", "rigid fill [mm]", "DEM / rigid - 1",
+                                       "wall of the point DEM / rigid [s]", "cost saved [x]"], t)
     return text

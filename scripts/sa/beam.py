@@ -3,12 +3,12 @@
 (c1) Structure models, the undamped 200mV case (apps/cases/olson2003/undamped_200mV.prm, 0.5 s
 of drive per point from the linear steady state): the band mean and the peak of the tip
 amplitude over the first resonance (36-40 Hz) and, where the model has it, the second (230-250
-Hz), for lumped, eb-modal K = 1, 2, 4, 8, eb with 10 and 20 elements and (full run) solid-modal
+Hz), for lumped, eb-modal K = 1, 2, 3, 4, 8, eb with 10 and 20 elements and (full run) solid-modal
 K = 1, 2, 4, 8 (vertical-bending modes), each against eb with 40 elements (--quick: against its
 eb-modal K = 8); cost is the wall time of the sweep command (model build included).
 (c2) dt, the 64-sphere damper at 400mV on the lumped model: the band mean over 36-40 Hz of a
 fixed drive time per point, for N fills (particles/seed = 1..N), as an ensemble mean with its
-standard error, against the finest dt's.
+standard error, against the finest dt's; the automatic choices (K, dt) for these scenes are marked.
 (c3) Run length, start and stopping rule, the 1-sphere damper at 200mV on the lumped model (cheap:
 ~0.35 s of wall time per simulated second and point), 36:40:1 Hz, fills particles/seed = 1..N:
 fixed drive times from rest (`time/start = rest`, the beam rings up with its 0.2 % damping, time
@@ -87,10 +87,10 @@ def model_rows(pdamp, quick, models):
 def run(pdamp, quick):
     rows = model_rows(pdamp, quick, [QUICK_REFERENCE if quick else REFERENCE] + model_plan(quick))
     # (c2) dt, damped
-    # --quick: 0.5 s of drive and at most 0.3 s of settling (the fill may not be fully at rest).
+    # --quick: 0.25 s of drive and at most 0.3 s of settling (the fill may not be fully at rest).
     dts = [5e-7, 2.5e-7] if quick else [5e-7, 2.5e-7, 1.25e-7]
     seeds = range(1, 3 if quick else 4)
-    drive = 0.5 if quick else 1.0
+    drive = 0.25 if quick else 1.0
     settle = {"time/settle_max": 0.3} if quick else {}
     for dt in dts:
         for seed in seeds:
@@ -194,9 +194,11 @@ def plot(rows, out_dir, plt):
     fig, axes = plt.subplots(1, 3, figsize=(16, 5))
     for ax, band in zip(axes[:2], BANDS):
         ref, out = models_summary(rows, band)
-        for r, e_mean, e_peak, _ in out:
+        for k, (r, e_mean, e_peak, _) in enumerate(out):
             ax.loglog(r["wall_s"], max(e_mean, 1e-6), "o", ms=6)
-            ax.annotate(r["model"], (r["wall_s"], max(e_mean, 1e-6)), fontsize=7, xytext=(4, 2),
+            # solid-modal's points sit together (their distance from eb is the continuum's, not K's):
+            # stagger the labels so that each stays legible
+            ax.annotate(r["model"], (r["wall_s"], max(e_mean, 1e-6)), fontsize=7, xytext=(4, 2 - 9 * (k % 4)),
                         textcoords="offset points")
             ax.loglog(r["wall_s"], max(e_peak, 1e-6), "x", color="k", ms=5)
         for a in [r for r in rows if r["part"] == "auto" and r["band"] == band]:
@@ -304,11 +306,11 @@ def plot_run_length_and_solid(rows, out_dir, plt):
         ax.annotate("%s (phase %.1e rad)" % (r["model"], e_phase), (r["wall_s"], max(e_amp, 1e-6)), fontsize=7,
                     xytext=(4, 2), textcoords="offset points")
     ax.axvline(ref_solid["wall_s"], color="k", ls="--", lw=0.8)
-    ax.annotate("full solid: %.0f s" % ref_solid["wall_s"], (ref_solid["wall_s"], 1e-5), fontsize=7, rotation=90,
-                xytext=(-10, 0), textcoords="offset points")
+    ax.annotate("full solid: %.0f s" % ref_solid["wall_s"], (ref_solid["wall_s"], 0.3), fontsize=7, rotation=90,
+                xycoords=("data", "axes fraction"), xytext=(-10, 0), textcoords="offset points")
     ax.set_xlabel("wall time of the point [s]")
     ax.set_ylabel("|tip amplitude / full solid's - 1|")
-    ax.set_title("undamped 200mV at 38 Hz, solid refinement 0, %.2f s of drive: against %s"
+    ax.set_title("undamped 200mV, 38 Hz, solid refinement 0, %.2f s of drive:\nsolid-modal against %s"
                  % (ref_solid["drive_s"], ref_solid["model"]), fontsize=9)
     ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()

@@ -14,9 +14,9 @@ target_compile_definitions(test_apps PRIVATE
   PDAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_apps pdamp)
 
-# The speed-accuracy study's quick parts (a) and (d) end to end through `pdamp study` (~100 s:
+# The speed-accuracy study's quick parts (a), (d) and (e) end to end through `pdamp study` (~160 s:
 # a study run on purpose, ctest -L long), from the build directory, not the repository root.
 add_test(NAME speed_accuracy_quick
-         COMMAND $<TARGET_FILE:pdamp> study speed-accuracy --quick --parts a,d
+         COMMAND $<TARGET_FILE:pdamp> study speed-accuracy --quick --parts a,d,e
                  --out ${CMAKE_CURRENT_BINARY_DIR}/speed-accuracy)
 set_tests_properties(speed_accuracy_quick PROPERTIES LABELS long TIMEOUT 900)
