@@ -23,6 +23,11 @@ namespace pdamp::dem
     double dissipated_friction_pp = 0.0; ///< by particle-particle friction
     double dissipated_friction_pw = 0.0; ///< by particle-wall friction
     double initial_mechanical     = 0.0; ///< mechanical() at the start of the run
+    /// The residual velocity Verlet leaves besides round-off, bounded by its end terms
+    /// dt^2/8 sum (|F|^2/m + |T|^2/I) now plus at the start (F the total force, gravity
+    /// included): the sum over steps of (F_{n+1}^2 - F_n^2) telescopes. Large only while
+    /// stiff contacts are loaded at a coarse step (dem/ledger_guard.h).
+    double verlet_end_terms       = 0.0;
 
     /** @brief Kinetic + gravitational + stored elastic energy. */
     double mechanical() const noexcept

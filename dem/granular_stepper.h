@@ -56,6 +56,8 @@ namespace pdamp::dem
     std::uint64_t              n_fast_closings() const override { return guard_.fast_closings; }
 
   private:
+    /** @brief dt^2/8 sum (|F|^2/m + |T|^2/I) at the current step (energy_ledger.h) [J]. */
+    double verlet_end_term() const;
     friend struct StepperInspection; // tests: contact tables, forced rebuild, reordering
 
     static const StepperSetup& validated(const StepperSetup& setup);
@@ -76,6 +78,7 @@ namespace pdamp::dem
     ContactChunk           chunk_; // scratch of the contact loops
     ContactGuard           guard_; // overlap and fast-closing checks of the contact loops
     double                 time_ = 0.0, initial_mechanical_ = 0.0;
+    double                 initial_end_term_ = 0.0; ///< verlet_end_term() at the start
     std::uint64_t          n_steps_ = 0;
   };
 

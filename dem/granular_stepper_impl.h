@@ -65,6 +65,7 @@ namespace pdamp::dem
     std::fill(p_.torque_world.begin(), p_.torque_world.end(), Eigen::Vector3d::Zero());
     contact_forces(nullptr);
     initial_mechanical_ = ledger().mechanical();
+    initial_end_term_   = verlet_end_term();
   }
 
   template <class Law>
@@ -176,7 +177,20 @@ namespace pdamp::dem
     L.dissipated_friction_pp = work_.tangential_pp - u.tangential_pp;
     L.dissipated_friction_pw = work_.tangential_pw - u.tangential_pw;
     L.initial_mechanical     = initial_mechanical_;
+    L.verlet_end_terms       = verlet_end_term() + initial_end_term_;
     return L;
+  }
+
+  template <class Law>
+  double GranularStepper<Law>::verlet_end_term() const
+  {
+    double sum = 0.0;
+    for (std::uint32_t i = 0; i < p_.size(); ++i)
+    {
+      const Eigen::Vector3d F = p_.force_world[i] + p_.mass(i) * gravity_;
+      sum += F.squaredNorm() * p_.inv_mass[i] + p_.torque_world[i].squaredNorm() * p_.inv_inertia[i];
+    }
+    return 0.125 * dt_ * dt_ * sum;
   }
 
   template <class Law>

@@ -8,13 +8,16 @@
  *
  * Why it closes: contact work is the trapezoidal work over each step's displacement, and
  * velocity Verlet's kinetic-energy change differs from it by dt^2 / (8 m) (F_{n+1}^2 - F_n^2)
- * per step, a sum that telescopes to the forces at the two ends of the run (dem/energy_ledger.h).
- * Measured (lumped, 400mV, 38 Hz, 0.2 s, `pdamp run ... --json`, |residual + coupling mismatch|
- * over the coupled turnover, which bounds the particles' part): 6e-8 for 512 spheres at 0.74 us
- * (3.06 steps per contact, the refusal's edge), 4e-8 for 64 at 1.4 us (3.3 steps), 1.4e-7 /
- * 2.0e-7 for 1 / 64 spheres with 8 sub-steps; the peers' 64 gas in `shake`: 1e-20 J. A blow-up
- * that stays finite ends with large forces (the boundary term grows as F^2), a bookkeeping error
- * leaks a fixed fraction; non-finite energies always fail.
+ * per step (F the total force; torques alike), a sum that telescopes to its end terms
+ * (EnergyLedger::verlet_end_terms). The guard allows twice those and `ledger_tolerance` of the
+ * turnover beyond them. Measured (the peers' 64 gas, hertz-mindlin, 1 us, 5 steps per fastest
+ * contact, checked every 10000 steps): the residual is the end terms to 4 digits (|residual| /
+ * end terms 0.9966-1.0000 at the largest checks, up to 6.7e-4 of the turnover while a stiff
+ * contact was loaded); what is left beyond them is round-off. Coupled (lumped, 400mV, 38 Hz, 0.2
+ * s, `pdamp run ... --json`, at the end): |residual + coupling mismatch| / turnover 6e-8 for 512
+ * spheres at 0.74 us (3.06 steps per contact, the refusal's edge), 4e-8 for 64 at 1.4 us, 1.4e-7 /
+ * 2.0e-7 for 1 / 64 spheres with 8 sub-steps. A blow-up that stays finite, or a bookkeeping error,
+ * leaks beyond the end terms; non-finite energies always fail.
  *
  * The structure's own ledger is not held to this tolerance: its central differences leave a
  * bounded O((omega Dt)^2) term (fem/structure.h) that reaches 8e-6 of the turnover for the
@@ -26,8 +29,8 @@
 
 namespace pdamp::dem
 {
-  /// Largest accepted |residual| / turnover: 500x the largest legitimate value measured (2e-7,
-  /// above), and still a leak of 0.01 % of the energy turned over.
+  /// Largest accepted excess of |residual| over twice the end terms, relative to the turnover:
+  /// round-off is ~1e-14 of it (above); 1e-4 still catches a leak of 0.01 % of the energy turned over.
   inline constexpr double ledger_tolerance = 1e-4;
 
   /**
@@ -43,7 +46,8 @@ namespace pdamp::dem
 
   /**
    * @brief Throws std::runtime_error ("energy ledger at t = ... the run went unstable") when
-   * the ledger's relative residual passes ledger_tolerance.
+   * the residual beyond twice the ledger's verlet_end_terms passes ledger_tolerance of the
+   * turnover.
    * @param[in] time_s the run's time, for the message [s]
    */
   void check_ledger(const EnergyLedger& l, double time_s);

@@ -45,6 +45,18 @@ TEST(LedgerGuard, AResidualWithinTheTolerancePasses)
   EXPECT_NO_THROW(check_ledger(ledger(1.2e-3), 0.1));
 }
 
+TEST(LedgerGuard, TheIntegratorsEndTermsAreAllowedWhateverTheTurnover)
+{
+  // A loaded stiff contact at a coarse step: the residual is velocity Verlet's end term
+  // (energy_ledger.h), here 40 % of the turnover, and nothing beyond it: accepted. The same
+  // residual with end terms of only a tenth of it is a leak: refused.
+  EnergyLedger l = ledger(1.2e-3 - 0.4 * 2.4e-3);
+  l.verlet_end_terms = 0.4 * 2.4e-3 * 1.0000001;
+  EXPECT_NO_THROW(check_ledger(l, 0.1));
+  l.verlet_end_terms = 0.04 * 2.4e-3;
+  EXPECT_THROW(check_ledger(l, 0.1), std::runtime_error);
+}
+
 TEST(LedgerGuard, AResidualBeyondTheToleranceOrNotFiniteStopsTheRunWithTheMessage)
 {
   for (const double dissipated : {1.2e-3 - 2.0 * ledger_tolerance * 2.4e-3, std::numeric_limits<double>::quiet_NaN()})
@@ -58,6 +70,7 @@ TEST(LedgerGuard, AResidualBeyondTheToleranceOrNotFiniteStopsTheRunWithTheMessag
     {
       const std::string what = e.what();
       EXPECT_EQ(what.rfind("energy ledger at t = 0.25 s: residual ", 0), 0u) << what;
+      EXPECT_NE(what.find("beyond twice the integrator's end terms"), std::string::npos) << what;
       EXPECT_NE(what.find("(limit 0.0001): the run went unstable (reduce time/dt)"), std::string::npos) << what;
       EXPECT_EQ(what.find('\n'), std::string::npos) << what;
     }

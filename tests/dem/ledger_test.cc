@@ -150,3 +150,34 @@ TEST(DemLedger, RelaxingBranchEnergyIsStoredNotDissipated)
     EXPECT_LT(std::abs(L.residual()), 1e-4 * kinetic0);
   }
 }
+
+// The ledger's residual is velocity Verlet's telescoped end terms and round-off, nothing else
+// (dem/ledger_guard.h): a frictional bed shaken at 5 g at a coarse 1 us (5 steps per fastest
+// contact of these 1.59 mm spheres), sampled every 0.1 ms, keeps |residual| within its end terms
+// plus 1e-12 of the turnover at every sample, although mid-contact the end terms reach 1.3 % of
+// the turnover.
+TEST(DemLedger, ResidualIsTheIntegratorsEndTermsAtACoarseStep)
+{
+  ShakeSetup s;
+  s.stepper.material.contact_law = "hertz-mindlin";
+  s.stepper.dt                   = 1e-6;
+  s.settle_s                     = 0.01;
+  s.shake.duration               = 0.03;
+  s.shake.window                 = 0.03;
+  ParticlesParameters pp;
+  Particles p = random_fill(pp, s.stepper.material, s.stepper.inside_size);
+  double    worst = -1.0, largest_end = 0.0;
+  s.sample_interval_s = 1e-4;
+  s.on_sample = [&](const ShakeSample& x) {
+    const double turn = std::abs(x.ledger.work_walls) + std::abs(x.ledger.mechanical() - x.ledger.initial_mechanical) +
+                        std::abs(x.ledger.dissipated());
+    if (turn < 1e-8) // the first samples, before the fill has fallen: nothing turned over yet
+      return;
+    worst       = std::max(worst, (std::abs(x.ledger.residual()) - x.ledger.verlet_end_terms) / turn);
+    largest_end = std::max(largest_end, x.ledger.verlet_end_terms / turn);
+  };
+  (void)run_shake(s, p);
+  EXPECT_LT(worst, 1e-12);
+  // Measured 1.3 %: a guard on the raw residual at 1e-4 would have stopped this sound run.
+  EXPECT_GT(largest_end, 1e-4);
+}
