@@ -16,6 +16,11 @@ restitution is 0 and what is left at a finite step is the chatter (hertz-mindlin
 spring converges to its own value instead).
 (e3) The structure models' explicit step limit by bisection (`pdamp modes --measure-stability`,
 fem/stability_probe.h) against the computed 2/omega_max.
+(e3b) The structure models' step against accuracy: the undamped 200mV case at 38 Hz (on the
+resonance's flank, where a period error shows most), structure only, 10 s of drive from the
+linear steady state, stepped at Dt = time/substeps x 1 us (time/dt = 1 us): the tip amplitude
+against the model's own at its automatic step (omega Dt = 0.005 at the drive); the step where
+the error passes 1 % against the stable step.
 (e4) Multi-rate coupling (`time/substeps`): the coupling mismatch (the energy the multi-rate
 quadrature loses or creates) over the dissipated energy, against the sub-steps per structure
 step, for a 1-sphere and the 64-sphere damper (lumped, 400mV, 38 Hz); the eb beam's (20
@@ -160,6 +165,30 @@ def structure_rows(pdamp, quick):
     return rows
 
 
+STRUCTURE_STEPS = {  # model: (settings, structure steps in us)
+    "lumped": ({"structure/model": "lumped"}, [20, 50, 100, 200, 500, 1000, 2000, 4000]),
+    "eb-modal K=2": ({"structure/model": "eb-modal", "structure/modes": 2}, [20, 50, 100, 200, 500, 1000]),
+    "eb 10 elements": ({"structure/model": "eb", "beam/elements": 10}, [1, 2, 4, 5]),
+}
+
+
+def structure_step_rows(pdamp, quick):
+    rows = []
+    drive = 3.0 if quick else 10.0
+    for name, (settings, steps) in STRUCTURE_STEPS.items():
+        base = dict(settings, **{"drive/frequency": 38, "time/min": drive, "time/max": drive})
+        args = ["run", os.path.join(CASES, "undamped_200mV.prm")]
+        ref = common.pdamp_json(pdamp, args + common.sets(base))
+        stable = common.pdamp_json(pdamp, ["modes", os.path.join(CASES, "undamped_200mV.prm")] +
+                                   common.sets(settings))["stable_step_s"]
+        for n in (steps[::2] if quick else steps):
+            r = common.pdamp_json(pdamp, args + common.sets(dict(base, **{"time/dt": 1e-6, "time/substeps": n})))
+            rows.append({"model": name, "step_s": n * 1e-6, "stable_s": stable, "tip_amplitude_m": r["tip_amplitude_m"],
+                         "reference_m": ref["tip_amplitude_m"], "reference_step_s": ref["simulated_time_s"] / ref["steps"],
+                         "error": abs(r["tip_amplitude_m"] / ref["tip_amplitude_m"] - 1.0), "wall_s": r["wall_time_s"]})
+    return rows
+
+
 def substep_rows(pdamp, quick):
     rows = []
     counts = [1, 2, 4, 8] if quick else [1, 2, 4, 8, 16, 32]
@@ -185,6 +214,7 @@ def substep_rows(pdamp, quick):
 def run(pdamp, quick):
     return {"impacts": impact_rows(pdamp, quick), "tau1": tau1_rows(pdamp, quick),
             "chatter": chatter_rows(pdamp, quick), "structures": structure_rows(pdamp, quick),
+            "structure_steps": structure_step_rows(pdamp, quick),
             "substeps": substep_rows(pdamp, quick)}
 
 
@@ -282,8 +312,8 @@ def plot(rows, out_dir, plt):
     fig.savefig(os.path.join(out_dir, "stability_failure_modes.png"), dpi=110)
     plt.close(fig)
 
-    # (e3) + (e4)
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    # (e3) + (e3b) + (e4)
+    fig, axes = plt.subplots(1, 3, figsize=(18, 4.8))
     ax = axes[0]
     st = rows["structures"]
     y = np.arange(len(st))
@@ -297,6 +327,20 @@ def plot(rows, out_dir, plt):
     ax.set_title("structure models: explicit step limit by bisection", fontsize=9)
     ax.grid(True, alpha=0.3)
     ax = axes[1]
+    for k, name in enumerate(STRUCTURE_STEPS):
+        mine = [r for r in rows.get("structure_steps", []) if r["model"] == name]
+        if not mine:
+            continue
+        ax.loglog([r["step_s"] for r in mine], [max(r["error"], 1e-9) for r in mine], "o-", color="C%d" % k,
+                  label="%s (stable step %.3g s)" % (name, mine[0]["stable_s"]))
+        ax.axvline(mine[0]["stable_s"], color="C%d" % k, ls=":", lw=1.2)
+    ax.axhline(0.01, color="k", lw=0.6, ls="--")
+    ax.set_xlabel("structure step Dt [s] (dotted: each model's stable step)")
+    ax.set_ylabel("|tip amplitude / at omega Dt = 0.005 - 1|")
+    ax.set_title("structure only, 200mV at 38 Hz, 10 s from the steady state", fontsize=9)
+    ax.legend(fontsize=7)
+    ax.grid(True, which="both", alpha=0.3)
+    ax = axes[2]
     for case in ("one_sphere_400mV", "spheres64_400mV"):
         mine = [r for r in rows["substeps"] if r["case"] == case]
         ax.loglog([r["substeps"] for r in mine], [max(abs(r["mismatch_j"]) / r["dissipated_j"], 1e-12) for r in mine],
@@ -344,6 +388,14 @@ def table(rows):
     text += "\nStructure models, `pdamp modes CASE --measure-stability` (undamped_200mV):\n\n"
     text += common.markdown_table(["model", "computed 2/omega_max [s]", "largest stable [s]", "first unstable [s]",
                                    "stable / computed", "trials"], t)
+    t = [[r["model"], fmt(r["step_s"]), fmt(r["stable_s"]), "%.3g" % (r["step_s"] * 2 * 3.141592653589793 * 38),
+          "%.6g" % (r["tip_amplitude_m"] * 1e3), "%.2g" % r["error"], "%.2f" % r["wall_s"]]
+         for r in rows.get("structure_steps", [])]
+    if t:
+        text += ("\nStructure step against accuracy (undamped 200mV, 38 Hz, structure only, from the steady state; "
+                 "reference: the model at its automatic step, omega Dt = 0.005):\n\n")
+        text += common.markdown_table(["model", "Dt [us]", "stable step [us]", "omega Dt at 38 Hz", "tip amplitude [mm]",
+                                       "error", "wall [s]"], t)
     t = []
     for r in rows["substeps"]:
         if "exit_code" in r:
