@@ -29,6 +29,7 @@ add_library(pdamp_app STATIC
   mpi_session.cc
   parameter_file.cc
   particle_snapshots.cc
+  platform_info.cc
   point_summary.cc
   progress.cc
   results_file.cc

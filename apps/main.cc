@@ -1,6 +1,7 @@
 // The pdamp program: subcommands registered from apps/command_*.cc, one error policy for all.
 //   exit 0: done; 1: the run failed (unstable, diverged; results so far are kept); 2: bad input.
 #include "apps/build_info.h"
+#include "apps/platform_info.h"
 #include "apps/commands.h"
 #include "apps/parameter_file.h"
 #include "apps/results_file.h"
@@ -22,7 +23,9 @@ int main(int argc, char** argv)
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("pdamp ") + build_info::version() + " (" +
                                       build_info::git_commit() + (build_info::git_dirty() ? ", dirty" : "") + ", " +
-                                      build_info::build_type() + ")");
+                                      build_info::build_type() + ", " + platform_info::compiler() +
+                                      "; CPU " + platform_info::cpu_features() + ", kernels " +
+                                      platform_info::kernel_clone() + ")");
   register_params_command(app, command_line);
   register_modes_command(app, command_line);
   register_run_command(app, command_line);

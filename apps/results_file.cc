@@ -2,6 +2,7 @@
 #include "apps/results_file.h"
 
 #include "apps/build_info.h"
+#include "apps/platform_info.h"
 #include "apps/parameter_file.h"
 
 #include <deal.II/base/hdf5.h>
@@ -101,6 +102,9 @@ namespace pdamp
     f.set_attribute("git_commit", std::string(build_info::git_commit()));
     f.set_attribute("git_dirty", build_info::git_dirty());
     f.set_attribute("build_type", std::string(build_info::build_type()));
+    f.set_attribute("compiler", platform_info::compiler());
+    f.set_attribute("cpu_features", platform_info::cpu_features());
+    f.set_attribute("kernel_clone", platform_info::kernel_clone());
     f.set_attribute("command", record.command);
     f.set_attribute("command_line", record.command_line);
     f.set_attribute("parameters", record.parameters_prm);

@@ -27,6 +27,18 @@ TEST(ResultsFile, RootAttributesDescribeTheRun)
   EXPECT_TRUE(std::regex_match(file.get_attribute<std::string>("git_commit"), std::regex("[0-9a-f]{40}|unknown")));
   (void)file.get_attribute<bool>("git_dirty"); // present; either value is legitimate
   EXPECT_FALSE(file.get_attribute<std::string>("build_type").empty());
+  // The compiler and the CPU features the kernels ran with (apps/platform_info.h): the
+  // multi-versioned kernels take their AVX2 clone exactly when the CPU has AVX2.
+  EXPECT_TRUE(std::regex_match(file.get_attribute<std::string>("compiler"), std::regex("(GCC|Clang) \\d+\\.\\d+\\.\\d+")))
+    << file.get_attribute<std::string>("compiler");
+  const std::string cpu   = file.get_attribute<std::string>("cpu_features");
+  const std::string clone = file.get_attribute<std::string>("kernel_clone");
+  EXPECT_FALSE(cpu.empty());
+  EXPECT_TRUE(clone == "avx2" || clone == "default" || clone == "none") << clone;
+  if (clone != "none")
+  {
+    EXPECT_EQ(clone == "avx2", cpu.find(" avx2") != std::string::npos) << cpu << " / " << clone;
+  }
   EXPECT_EQ(file.get_attribute<std::string>("command"), "params");
   EXPECT_NE(file.get_attribute<std::string>("command_line").find("--set beam/elements=12 --seed 5"),
             std::string::npos);
