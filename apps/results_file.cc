@@ -8,7 +8,9 @@
 #include <deal.II/base/hdf5.h>
 
 #include <ctime>
+#include <cstdio>
 #include <fstream>
+#include <unistd.h>
 #include <map>
 
 namespace pdamp
@@ -86,6 +88,15 @@ namespace pdamp
       file.flush();
     }
   };
+
+  void check_results_path(const std::string& path)
+  {
+    const std::string probe = path + ".probe." + std::to_string(static_cast<long>(getpid()));
+    const bool        ok    = static_cast<bool>(std::ofstream(probe));
+    std::remove(probe.c_str());
+    if (!ok)
+      throw UsageError("-o '" + path + "': cannot create the results file");
+  }
 
   ResultsFile::ResultsFile(const std::string& path, const RunRecord& record)
   {

@@ -22,13 +22,22 @@ namespace pdamp
     unsigned int seed = 0;       ///< seed of every random choice in the run
   };
 
+  /**
+   * @brief Whether a results file can be created at `path`, asked before any work starts (a
+   * sweep writes its file only after its first point): a probe file beside it is created and
+   * removed (named after the process, so that MPI ranks asking at once do not collide).
+   * @throws UsageError ("-o 'PATH': cannot create the results file") when it cannot.
+   */
+  void check_results_path(const std::string& path);
+
   /** @brief A new HDF5 results file (an existing one is replaced). */
   class ResultsFile
   {
   public:
     /**
      * @brief Create the file and write the root attributes: program, version, git_commit,
-     * git_dirty, build_type, command, command_line, parameters, seed, created_utc.
+     * git_dirty, build_type, compiler, cpu_features, kernel_clone, command, command_line,
+     * parameters, seed, created_utc.
      * @throws UsageError when the file cannot be created.
      */
     ResultsFile(const std::string& path, const RunRecord& record);

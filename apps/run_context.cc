@@ -31,6 +31,10 @@ namespace pdamp
     if (options_.seed)
       file_.set("particles/seed=" + std::to_string(*options_.seed));
     file_.validate();
+    // An output that cannot be written is bad input: found now, before any work (a sweep writes
+    // its file only after its first point).
+    if (!options_.output.empty())
+      check_results_path(options_.output);
   }
 
   ResultsFile* RunContext::results()

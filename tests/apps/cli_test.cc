@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <regex>
+#include <string>
+#include <vector>
 
 using namespace pdamp::testing;
 
@@ -153,3 +155,30 @@ INSTANTIATE_TEST_SUITE_P(
              "time/settle_max = 0.1"},
     BadInput{"unwritable_output", nullptr, "-o DIR/no/such/dir.h5", "-o"}),
   [](const ::testing::TestParamInfo<BadInput>& param_info) { return std::string(param_info.param.name); });
+
+// An output that cannot be written is refused before any work (issue 14): every subcommand that
+// writes -o checks it after parsing, before a structure is built or a fill settles (a sweep would
+// otherwise find out after its first point), with one line, exit 2, and no file left behind.
+TEST(OutputPath, AnUnwritableOutputIsRefusedBeforeAnyWork)
+{
+  const std::string olson = PDAMP_SOURCE_DIR "/apps/cases/olson2003/";
+  const std::string peers = PDAMP_SOURCE_DIR "/apps/cases/peers/";
+  const std::string bad   = "/nonexistent_pdamp_dir/results.h5";
+  const std::vector<std::string> commands = {
+    "sweep '" + olson + "spheres64_200mV.prm'", "run '" + olson + "spheres64_200mV.prm'",
+    "shake '" + peers + "shake_fill64.prm' --set particles/start_file='" + peers + "data.fill64'", "modes", "impact",
+    "params"};
+  for (const std::string& command : commands)
+  {
+    const auto r = run_pdamp(command + " -o '" + bad + "'");
+    EXPECT_EQ(r.exit_code, 2) << command << ": " << r.err;
+    EXPECT_TRUE(is_one_error_line(r.err)) << command << ": " << r.err; // no settling warning before it
+    EXPECT_NE(r.err.find("-o '" + bad + "': cannot create the results file"), std::string::npos) << r.err;
+  }
+  // A writable one leaves no probe behind.
+  const std::string dir = scratch_dir("output_probe");
+  const auto        ok  = run_pdamp("params -o '" + dir + "/p.h5'");
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const auto listing = run_shell("ls -A '" + dir + "'");
+  EXPECT_EQ(listing.out, "p.h5\n");
+}
