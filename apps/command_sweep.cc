@@ -81,6 +81,13 @@ namespace pdamp
 
       SweepResults                                results(coupling::plan_sweep(p.sweep.frequency_list(), p.sweep.mode));
       const std::vector<std::vector<std::size_t>> branches = coupling::points_by_branch(results.plan());
+      // More ranks than units of work (points of a fresh sweep, branches of a continuation): the
+      // extra ranks would only build their structure and fill, then wait. Said before any work
+      // (a warning, not progress: printed under --quiet too).
+      if (rank == 0 && n_ranks > branches.size())
+        std::cerr << "pdamp: warning: " << n_ranks << " MPI ranks for " << branches.size()
+                  << (p.sweep.mode == "fresh" ? " points" : " branches") << ": "
+                  << n_ranks - branches.size() << " of them will have nothing to do\n";
       // One structure + fill per rank for the whole sweep (for the solid, its modes are ~2 s), built
       // before any point so that a bad case fails at once, on every rank alike. A fresh point
       // resets its whole state, so the branches a rank takes do not see each other.

@@ -239,3 +239,18 @@ TEST(SweepCommand, BadModeExitsTwoNamingIt)
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("sweep/mode"), std::string::npos) << r.err;
 }
+
+// More MPI ranks than points: warned of before any work (issue 14), and the sweep still runs
+// (the numbers are a serial run's; the third rank builds its structure and waits).
+TEST(SweepCommand, MoreRanksThanPointsIsWarnedOf)
+{
+  const auto r = run_pdamp_mpi(3, "sweep --quiet " PDAMP_SOURCE_DIR "/apps/cases/olson2003/undamped_200mV.prm "
+                                  "--set 'sweep/frequencies=37, 38' --set time/min=0.05 --set time/max=0.05");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("pdamp: warning: 3 MPI ranks for 2 points: 1 of them will have nothing to do"), std::string::npos)
+    << r.err;
+  const auto two = run_pdamp_mpi(2, "sweep --quiet " PDAMP_SOURCE_DIR "/apps/cases/olson2003/undamped_200mV.prm "
+                                    "--set 'sweep/frequencies=37, 38' --set time/min=0.05 --set time/max=0.05");
+  EXPECT_EQ(two.exit_code, 0) << two.err;
+  EXPECT_EQ(two.err.find("MPI ranks for"), std::string::npos) << two.err;
+}
