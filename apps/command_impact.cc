@@ -40,7 +40,7 @@ namespace pdamp
       std::vector<double> dt, restitution, contact_time, max_force, max_overlap, tangential_restitution,
         rebound_spin, steps, wall_time;
       std::vector<std::string> failure;
-      double collision_time = 0.0;
+      double collision_time = std::numeric_limits<double>::quiet_NaN(); ///< NaN (null) until a step succeeds
 
       void add_failure(const double step, const std::string& why, const double seconds)
       {
@@ -106,8 +106,6 @@ namespace pdamp
             first_failure = std::string("impact at time/dt = ") + std::to_string(dt) + " s: " + e.what();
         }
       }
-      if (s.collision_time == 0.0) // every step failed: no estimate (null in JSON)
-        s.collision_time = std::numeric_limits<double>::quiet_NaN();
       std::vector<double> predicted;
       for (const double dt : s.dt)
         predicted.push_back(dem::predicted_impact_error(p.material, s.collision_time / dt));

@@ -104,6 +104,8 @@ namespace pdamp
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     // deal.II's wrapper neither checks H5Fcreate nor may it be destroyed during stack
     // unwinding (it aborts), so whether the file can be created is asked first.
+    // The path itself, not a probe beside it (check_results_path): an existing read-only file
+    // passes the probe but not H5Fcreate. It is replaced anyway, so truncating it here is safe.
     if (!std::ofstream(path))
       throw UsageError("-o '" + path + "': cannot create the results file");
     impl_ = std::make_unique<Impl>(path);

@@ -111,9 +111,7 @@ def plot(rows, out_dir, plt):
                  fontsize=9)
     ax.legend(fontsize=7)
     ax.grid(True, which="both", axis="y", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "auto_cost.png"), dpi=110)
-    plt.close(fig)
+    common.save_figure(fig, out_dir, "auto_cost.png", plt)
 
 
 def table(rows):

@@ -241,9 +241,7 @@ def plot(rows, out_dir, plt):
                  fontsize=9)
     ax.grid(True, which="both", alpha=0.3)
     fig.suptitle("Coupled beam: tip response against the structure model and against dt")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "beam.png"), dpi=110)
-    plt.close(fig)
+    common.save_figure(fig, out_dir, "beam.png", plt)
     plot_run_length_and_solid(rows, out_dir, plt)
 
 
@@ -313,9 +311,7 @@ def plot_run_length_and_solid(rows, out_dir, plt):
     ax.set_title("undamped 200mV, 38 Hz, solid refinement 0, %.2f s of drive:\nsolid-modal against %s"
                  % (ref_solid["drive_s"], ref_solid["model"]), fontsize=9)
     ax.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "beam_run_length_solid.png"), dpi=110)
-    plt.close(fig)
+    common.save_figure(fig, out_dir, "beam_run_length_solid.png", plt)
 
 
 def table(rows):

@@ -35,6 +35,13 @@ def write_json(path, data):
         f.write("\n")
 
 
+def save_figure(fig, out_dir, name, plt):
+    """Lay out, write out_dir/name at the charts' resolution and free the figure."""
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, name), dpi=110)
+    plt.close(fig)
+
+
 def markdown_table(header, rows):
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for r in rows:

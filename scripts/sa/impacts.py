@@ -9,7 +9,6 @@ time and of the peak normal force, each relative to the reference. The same erro
 plotted against the steps per contact, t_c / dt, where the sizes and speeds collapse: that
 curve is what `time/dt = auto` reads (docs/speed-accuracy/README.md).
 """
-import os
 
 import numpy as np
 
@@ -115,9 +114,7 @@ def plot(rows, out_dir, plt):
     axes[0][0].legend(fontsize=7)
     fig.suptitle("Single impacts, 0.79 mm steel sphere: error against the step "
                  "(reference: the same impact at dt = %g s; dotted: 1 %%)" % REFERENCE_DT)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "impacts_dt.png"), dpi=110)
-    plt.close(fig)
+    common.save_figure(fig, out_dir, "impacts_dt.png", plt)
 
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.8), sharey=True)
     bins = np.logspace(0.3, 3, 40)
@@ -144,9 +141,7 @@ def plot(rows, out_dir, plt):
     axes[0].set_ylabel("relative error of 1 - e$^2$")
     axes[0].legend(fontsize=8)
     fig.suptitle("Energy lost per impact: error against steps per contact (walls and pairs, 0.05-1 m/s)")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "impacts_steps_per_contact.png"), dpi=110)
-    plt.close(fig)
+    common.save_figure(fig, out_dir, "impacts_steps_per_contact.png", plt)
 
 
 ENVELOPE_STEPS = [3, 4, 5, 6, 8, 10, 13, 16, 20, 25, 32, 40, 50, 64, 80, 100, 128]

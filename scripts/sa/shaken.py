@@ -54,7 +54,6 @@ def shake(pdamp, law, fill, scene, dt, start, duration):
 
 
 def run(pdamp, quick):
-    rows = []
     with tempfile.TemporaryDirectory() as tmp:
         jobs = []
         for law, fill, scene, dts, n, duration in plan(quick):
@@ -133,9 +132,7 @@ def plot(rows, out_dir, plt):
         ax.legend(fontsize=7, loc="lower left")
     axes[0].set_ylabel("relative difference of the mean dissipated power")
     fig.suptitle("Shaken cavity (the peers' scene): mean dissipated power against cost; reference: each curve's finest dt")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "shaken_dt.png"), dpi=110)
-    plt.close(fig)
+    common.save_figure(fig, out_dir, "shaken_dt.png", plt)
 
 
 def table(rows):

@@ -69,9 +69,7 @@ def plot(rows, out_dir, plt):
     a.set_ylabel("us per step / that at the default skin")
     b.set_ylabel("neighbour rebuilds per 1000 steps")
     fig.suptitle("Neighbour skin against cost (dotted: the default 0.025); the contacts are the same at every skin")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "skin.png"), dpi=110)
-    plt.close(fig)
+    common.save_figure(fig, out_dir, "skin.png", plt)
 
 
 def table(rows):

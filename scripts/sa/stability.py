@@ -250,9 +250,7 @@ def plot(rows, out_dir, plt):
     axes[-1].legend(fontsize=6, ncol=1, loc="lower left")
     fig.suptitle("Where the DEM step fails: the largest stable step, the step of 1 % and 3 % energy-loss error, "
                  "what runs refuse and what auto takes")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "stability_dem.png"), dpi=110)
-    plt.close(fig)
+    common.save_figure(fig, out_dir, "stability_dem.png", plt)
 
     # (e2) failure modes.
     fig, axes = plt.subplots(1, 3, figsize=(17, 5))
@@ -308,9 +306,7 @@ def plot(rows, out_dir, plt):
     ax.set_title("0.79 mm, 0.5 m/s, oblique: Coulomb sign chatter once slip stops", fontsize=9)
     ax.legend(fontsize=7)
     ax.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "stability_failure_modes.png"), dpi=110)
-    plt.close(fig)
+    common.save_figure(fig, out_dir, "stability_failure_modes.png", plt)
 
     # (e3) + (e3b) + (e4)
     fig, axes = plt.subplots(1, 3, figsize=(18, 4.8))
@@ -350,9 +346,7 @@ def plot(rows, out_dir, plt):
     ax.set_title("multi-rate coupling, lumped, 38 Hz, 0.2 s at dt 0.5 us", fontsize=9)
     ax.legend(fontsize=7)
     ax.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "stability_structures.png"), dpi=110)
-    plt.close(fig)
+    common.save_figure(fig, out_dir, "stability_structures.png", plt)
 
 
 def fmt(x, scale=1e6, digits=3):

@@ -22,6 +22,28 @@ namespace
     m.olson_increment = increment;
     return m;
   }
+
+  /// An impact the step rule is checked on: law, load increment, target, diameter [m], speed [m/s].
+  struct Case
+  {
+    const char*    law;
+    OlsonIncrement increment;
+    ImpactTarget   target;
+    double         diameter, speed;
+  };
+
+  /// Relative error of 1 - e^2 at t_c / steps_for_accuracy(accuracy), against the impact at 2.5 ns.
+  double loss_error_at_auto_step(const Case& c, const double accuracy)
+  {
+    const MaterialParameters m = law(c.law, c.increment);
+    ImpactParameters         ip;
+    ip.target              = c.target;
+    ip.speed               = c.speed;
+    const ImpactResult ref = run_impact(ip, m, c.diameter, 2.5e-9);
+    const ImpactResult r   = run_impact(ip, m, c.diameter, ref.collision_time_s / steps_for_accuracy(m, accuracy));
+    const double       loss = 1.0 - ref.restitution * ref.restitution;
+    return std::abs((1.0 - r.restitution * r.restitution) - loss) / loss;
+  }
 } // namespace
 
 TEST(StepAccuracy, PredictedErrorFallsWithStepsAndIsOneWhenUnresolved)
@@ -73,13 +95,6 @@ TEST(StepAccuracy, TheAutomaticStepMeetsTheAccuracyOnFreshImpacts)
   // t_c / steps_for_accuracy(a) the relative error of 1 - e^2 against a 2.5 ns reference is at
   // most a: the measured envelope with its margin (dem/step_accuracy.cc) bounds impacts that
   // were not among those measured.
-  struct Case
-  {
-    const char*    law;
-    OlsonIncrement increment;
-    ImpactTarget   target;
-    double         diameter, speed;
-  };
   const Case cases[] = {{"olson", OlsonIncrement::midpoint, ImpactTarget::sphere, 0.79e-3, 0.7},
                         {"olson", OlsonIncrement::midpoint, ImpactTarget::wall, 1.2e-3, 0.2},
                         {"olson", OlsonIncrement::exact, ImpactTarget::wall, 3.0e-3, 0.08},
@@ -87,19 +102,8 @@ TEST(StepAccuracy, TheAutomaticStepMeetsTheAccuracyOnFreshImpacts)
                         {"hertz-mindlin", OlsonIncrement::midpoint, ImpactTarget::wall, 6.35e-3, 0.15}};
   for (const Case& c : cases)
     for (const double a : {0.1, 0.03, 0.01, 0.003})
-    {
-      const MaterialParameters m = law(c.law, c.increment);
-      ImpactParameters         ip;
-      ip.target               = c.target;
-      ip.speed                = c.speed;
-      const ImpactResult ref  = run_impact(ip, m, c.diameter, 2.5e-9);
-      const double       dt   = ref.collision_time_s / steps_for_accuracy(m, a);
-      const ImpactResult r    = run_impact(ip, m, c.diameter, dt);
-      const double       loss = 1.0 - ref.restitution * ref.restitution;
-      const double       err  = std::abs((1.0 - r.restitution * r.restitution) - loss) / loss;
-      EXPECT_LE(err, a) << c.law << " " << c.diameter << " m at " << c.speed << " m/s, accuracy " << a
-                        << ", dt " << dt;
-    }
+      EXPECT_LE(loss_error_at_auto_step(c, a), a)
+        << c.law << " " << c.diameter << " m at " << c.speed << " m/s, accuracy " << a;
 }
 
 TEST(StepAccuracy, TheAutomaticStepSitsAtTheKneeNotFinerThanNeeded)
@@ -109,15 +113,8 @@ TEST(StepAccuracy, TheAutomaticStepSitsAtTheKneeNotFinerThanNeeded)
   // worst error at the automatic step is at least a third of the accuracy asked for: the
   // envelope is the worst measured impact times a 1.25 margin, and the error falls about as
   // (steps)^-1.5, so a third is at most ~2x more steps than the worst impact needs
-  // (docs/speed-accuracy, chart (e1): auto between the 1 % and 3 % steps of every impact).
+  // (docs/speed-accuracy, chart (e1): auto at or below every impact's 3 % step, above its 1 % step for most).
   // Measured worst / accuracy: olson 0.62, 0.52, 0.63, hertz-mindlin 0.77, 0.55, 0.87 for 10, 3, 1 %.
-  struct Case
-  {
-    const char*    law;
-    OlsonIncrement increment;
-    ImpactTarget   target;
-    double         diameter, speed;
-  };
   const Case cases[] = {{"olson", OlsonIncrement::midpoint, ImpactTarget::wall, 0.79e-3, 1.0},
                         {"olson", OlsonIncrement::midpoint, ImpactTarget::sphere, 0.79e-3, 0.5},
                         {"olson", OlsonIncrement::exact, ImpactTarget::wall, 1.59e-3, 0.05},
@@ -132,14 +129,7 @@ TEST(StepAccuracy, TheAutomaticStepSitsAtTheKneeNotFinerThanNeeded)
       {
         if (std::string(c.law) != name)
           continue;
-        const MaterialParameters m = law(c.law, c.increment);
-        ImpactParameters         ip;
-        ip.target              = c.target;
-        ip.speed               = c.speed;
-        const ImpactResult ref = run_impact(ip, m, c.diameter, 2.5e-9);
-        const ImpactResult r   = run_impact(ip, m, c.diameter, ref.collision_time_s / steps_for_accuracy(m, a));
-        const double       loss = 1.0 - ref.restitution * ref.restitution;
-        worst = std::max(worst, std::abs((1.0 - r.restitution * r.restitution) - loss) / loss);
+        worst = std::max(worst, loss_error_at_auto_step(c, a));
       }
       EXPECT_GE(worst, a / 3.0) << name << ", accuracy " << a;
       EXPECT_LE(worst, a) << name << ", accuracy " << a;
