@@ -146,7 +146,10 @@ namespace pdamp
         results->write_scalar("summary/hertz_collision_time", s.collision_time, "s");
       }
       if (n_failed > 0)
+      {
+        run.close_results(); // what it holds is complete: closed before the exception, not in it
         throw RunFailure(first_failure + (n_failed > 1 ? " (and " + std::to_string(n_failed - 1) + " more steps)" : ""));
+      }
     }
   } // namespace
 

@@ -62,6 +62,12 @@ namespace pdamp
 
     /** @brief The results file of `-o`, created on first use; nullptr without `-o`. */
     ResultsFile* results();
+    /**
+     * @brief Close the results file of `-o` now (a later results() makes a new one). Call it
+     * before throwing with the file open: deal.II's HDF5 objects abort the program when they
+     * are destroyed during stack unwinding (issue 15 asks for the general fix).
+     */
+    void close_results() { results_.reset(); }
     /** @brief The path of `-o` (empty without it). */
     const std::string& output_path() const { return options_.output; }
     /** @brief What every results file of this run records (command, parameters, seed). */

@@ -3,6 +3,8 @@
 // line, no results file); `time/dt = auto` picks a step that meets time/accuracy and says so.
 #include "run_pdamp.h"
 
+#include <deal.II/base/hdf5.h>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -126,6 +128,24 @@ TEST(ContactGuards, ASphereThroughTheWallStopsTheImpactWithExitOneAndTheListKeep
   const double t_c = json_number(r.out, "hertz_collision_time_s");
   EXPECT_NEAR(json_number(r.out, "refused_above_dt_s"), t_c / 3.0, 1e-9 * t_c);
   EXPECT_LT(json_number(r.out, "auto_dt_s"), t_c / 13.0) << r.out; // 3 % needs 13 or more steps (chart (a))
+}
+
+TEST(ContactGuards, AFailedStepOfAListWithOutputLeavesAReadableFileAndNoAbort)
+{
+  // With -o the list's file is written, then closed before the exit-1 error (deal.II's HDF5
+  // objects abort when destroyed during stack unwinding): one error line, the file readable
+  // with the failed step as NaN.
+  const std::string dir = scratch_dir("impact_list_failure");
+  const auto r = run_pdamp("impact --quiet --set particles/diameter=0.79e-3 --dt-list '1e-7, 3e-5' -o '" + dir +
+                           "/i.h5'");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.err.rfind("pdamp: error: impact at time/dt = 0.000030 s: ", 0), 0u) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line, no abort: " << r.err;
+  dealii::HDF5::File file(dir + "/i.h5", dealii::HDF5::File::FileAccessMode::open);
+  const auto         e = file.open_dataset("dt_list/restitution").read<std::vector<double>>();
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_GT(e[0], 0.9);
+  EXPECT_TRUE(std::isnan(e[1]));
 }
 
 TEST(ModesChoice, AutoRecordsKAndItsTruncationError)
