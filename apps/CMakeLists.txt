@@ -13,6 +13,7 @@ add_custom_target(pdamp_build_info
 
 add_library(pdamp_app STATIC
   case_parameters.cc
+  checkpointing.cc
   structure_builder.cc
   command_bench.cc
   command_impact.cc

@@ -161,9 +161,8 @@ namespace pdamp
       RunContext run(*options, "modes", command_line);
       // -o FILE.h5 of a solid also writes the mode shapes on the mesh beside it (FILE_shapes.h5
       // + FILE_shapes.xdmf): deal.II's DataOut writes its own file.
-      ResultsFile* results = run.results();
-      const bool   solid   = is_solid_model(run.parameters().structure.model);
-      const std::string shapes = results != nullptr && solid ? shapes_stem(results->path()) : std::string();
+      const bool        solid  = is_solid_model(run.parameters().structure.model);
+      const std::string shapes = !run.output_path().empty() && solid ? shapes_stem(run.output_path()) : std::string();
       CaseModes report;
       std::optional<fem::StableStepMeasurement> probe;
       // UFF mode shapes are written at the beam's nodes; the solid's shapes go to XDMF (-o).
@@ -183,6 +182,8 @@ namespace pdamp
       {
         throw UsageError(e.what());
       }
+      // The results file only once the structure is built: a missing or unreadable mesh leaves none.
+      ResultsFile* results = run.results();
       const auto f  = to_std(report.modes().frequencies_hz());
       const auto mm = cavity_modal_masses(report.modes());
       const auto me = to_std(report.modes().effective_masses());

@@ -1,6 +1,7 @@
 // `pdamp run`: the structure with the damper at its tip, driven at drive/frequency until steady
 // state (coupling/frequency_point.h). Without particles (particles/count = 0, or
 // particles/rigid) it is the structure alone.
+#include "apps/checkpointing.h"
 #include "apps/commands.h"
 #include "apps/damped_structure.h"
 #include "apps/point_summary.h"
@@ -35,13 +36,17 @@ namespace pdamp
                    "Snapshots of -o (beam, particles; XDMF): the last this many drive cycles, 20 per cycle; 0: none")
       ->check(CLI::Range(0u, 1000u))
       ->capture_default_str();
-    command->callback([options, command_line, uff, export_options] {
+    auto checkpoint_options = std::make_shared<CheckpointOptions>();
+    add_checkpoint_options(*command, *checkpoint_options);
+    command->callback([options, command_line, uff, export_options, checkpoint_options] {
       RunContext            run(*options, "run", command_line);
       const CaseParameters& p = run.parameters();
-      // The case is checked in full (structure, fill, step) before the results file exists.
+      // The case is checked in full (structure, fill, step, restart file) before the results
+      // file exists.
       DampedStructure coupled(p, {p.drive.frequency});
       if (!run.quiet())
         warn_if_coarse(coupled.step_choice(), p);
+      Checkpointer checkpointer(*checkpoint_options, run);
       ResultsFile* results = run.results();
       Progress              progress("run " + p.structure.model + " at " + JsonObject::number(p.drive.frequency) +
                                        " Hz",
@@ -59,12 +64,38 @@ namespace pdamp
         if (!uff->empty())
           write_run_uff(*uff, *series, tip_rest, p.structure.model, p.drive.frequency);
       };
+      // The archive: the series first (whether there are any must agree), then the point's state.
+      const auto save_series = [&](StateArchive& a) {
+        a.expect_equal(series.has_value(), "time series (-o or --uff given)");
+        if (series)
+          series->checkpoint(a);
+      };
+      std::optional<StateArchive> restored;
+      PointCheckpoint             checkpoint;
+      if (checkpointer.restarting())
+      {
+        restored.emplace(checkpointer.restored());
+        save_series(*restored);
+        checkpoint.restore = &*restored;
+      }
+      checkpoint.at_cycle_end = [&](const std::function<void(StateArchive&)>& save_point) {
+        checkpointer.poll(
+          [&](StateArchive& a) {
+            save_series(a);
+            save_point(a);
+          },
+          [&] {
+            if (series) // a signal: the series so far are kept, as after a failure
+              write_series();
+          });
+      };
       coupling::PointResult r;
       try
       {
         r = coupled.run(p.drive.frequency, true, [&](const double f) { progress.update(f); },
                         series ? std::function<void(double, const fem::Structure&)>(on_step)
-                               : std::function<void(double, const fem::Structure&)>());
+                               : std::function<void(double, const fem::Structure&)>(),
+                        checkpoint);
       }
       catch (const RunFailure&)
       {
@@ -92,6 +123,7 @@ namespace pdamp
         write_point(*results, "summary", r);
       if (!r.converged && !run.quiet())
         std::cerr << "pdamp: warning: not steady within time/max = " << p.time.max << " s\n";
+      checkpointer.finished();
     });
   }
 } // namespace pdamp

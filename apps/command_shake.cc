@@ -1,5 +1,6 @@
 // `pdamp shake`: the fill settles in the cavity at rest, then the cavity follows z(t)
 // (dem/shake.h). Time series and particle snapshots go to the results file.
+#include "apps/checkpointing.h"
 #include "apps/commands.h"
 #include "apps/fill.h"
 #include "apps/particle_snapshots.h"
@@ -15,6 +16,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 
 namespace pdamp
 {
@@ -44,6 +46,13 @@ namespace pdamp
         n_contacts.push_back(static_cast<int>(s.n_contacts));
       }
 
+      /** @brief Save or restore the samples so far (core/state_archive.h). */
+      void checkpoint(StateArchive& a)
+      {
+        a(time, z, vz, fx, fy, fz, work_walls, dissipated_normal, dissipated_pp, dissipated_pw, kinetic, residual,
+          n_contacts);
+      }
+
       void write(ResultsFile& f) const
       {
         f.write("series/time", time, "s");
@@ -68,7 +77,9 @@ namespace pdamp
     auto* command = app.add_subcommand("shake", "The fill in the cavity on a prescribed vertical motion z(t)");
     auto  options = std::make_shared<CommonOptions>();
     add_common_options(*command, *options);
-    command->callback([options, command_line] {
+    auto checkpoint_options = std::make_shared<CheckpointOptions>();
+    add_checkpoint_options(*command, *checkpoint_options);
+    command->callback([options, command_line, checkpoint_options] {
       RunContext            run(*options, "shake", command_line);
       const CaseParameters& p = run.parameters();
 
@@ -88,11 +99,40 @@ namespace pdamp
       setup.stepper.dt           = step.dt;
       if (!run.quiet())
         warn_if_coarse(step, p);
+      Checkpointer checkpointer(*checkpoint_options, run);
       ResultsFile* results       = run.results();
       setup.sample_interval_s    = results != nullptr ? p.shake.sample_interval : 0.0;
 
       Series            series;
       ParticleSnapshots snapshots(p.shake.snapshot_interval);
+      const auto        write_series = [&] {
+        if (results != nullptr)
+        {
+          series.write(*results);
+          snapshots.write(*results);
+        }
+      };
+      // The archive: the samples first, then the shake's state (dem/shake.h).
+      const auto save_samples = [&](StateArchive& a) {
+        a.expect_equal(results != nullptr, "samples (-o given)");
+        series.checkpoint(a);
+        snapshots.checkpoint(a);
+      };
+      std::optional<StateArchive> restored;
+      if (checkpointer.restarting())
+      {
+        restored.emplace(checkpointer.restored());
+        save_samples(*restored);
+        setup.restore = &*restored;
+      }
+      setup.at_checkpoint = [&](const std::function<void(StateArchive&)>& save_shake) {
+        checkpointer.poll(
+          [&](StateArchive& a) {
+            save_samples(a);
+            save_shake(a);
+          },
+          write_series);
+      };
       setup.on_sample = [&](const dem::ShakeSample& s) {
         series.add(s);
         if (s.particles != nullptr)
@@ -106,14 +146,21 @@ namespace pdamp
       {
         r = dem::run_shake(setup, std::move(particles));
       }
+      catch (const Interrupted&)
+      {
+        throw; // the samples and the checkpoint are written
+      }
+      catch (const RunFailure&)
+      {
+        throw; // a checkpoint that cannot be written
+      }
+      catch (const std::invalid_argument& e)
+      {
+        throw UsageError(e.what()); // a restart file for another case
+      }
       catch (const std::exception& e)
       {
-        // Whatever was sampled before the failure is kept.
-        if (results != nullptr)
-        {
-          series.write(*results);
-          snapshots.write(*results);
-        }
+        write_series(); // whatever was sampled before the failure is kept
         throw RunFailure(std::string("shake: ") + e.what());
       }
       progress.finish();
@@ -146,8 +193,7 @@ namespace pdamp
                   << " us/step\n";
       if (results != nullptr)
       {
-        series.write(*results);
-        snapshots.write(*results);
+        write_series();
         results->write_scalar("summary/power", r.power_w, "W");
         results->write_scalar("summary/power_normal", r.power_by_mechanism_w.normal_w, "W");
         results->write_scalar("summary/power_friction_pp", r.power_by_mechanism_w.friction_pp_w, "W");
@@ -157,6 +203,7 @@ namespace pdamp
         results->write_scalar("summary/energy_residual", r.energy_residual_j, "J");
         results->write_scalar("summary/us_per_step", r.us_per_step, "us");
       }
+      checkpointer.finished();
     });
   }
 } // namespace pdamp

@@ -5,6 +5,7 @@
 // builds its structure + fill once and sends each point it finishes to rank 0, which rewrites the
 // results file whenever it has new points, so an interrupted sweep keeps every point finished. A
 // rank with nothing left to do waits by polling and sleeping, not in a spinning MPI call.
+#include "apps/checkpointing.h"
 #include "apps/commands.h"
 #include "apps/damped_structure.h"
 #include "apps/mpi_session.h"
@@ -19,6 +20,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cstdio>
 #include <exception>
 #include <iostream>
 #include <memory>
@@ -49,10 +51,17 @@ namespace pdamp
     /** @brief How a rank's share of the sweep ended, ordered so that the worst wins a max over ranks. */
     enum class Ending : int
     {
-      done     = 0,
-      unstable = 1, ///< a point threw RunFailure
-      error    = 2, ///< anything else (a results file that cannot be written, bad input)
+      done        = 0,
+      interrupted = 1, ///< SIGINT or SIGTERM: the checkpoints are written
+      unstable    = 2, ///< a point threw RunFailure
+      error       = 3, ///< anything else (a results file that cannot be written, bad input)
     };
+
+    /// A branch's checkpoint file: the sweep's checkpoint path + `.branch<b>`.
+    std::string branch_path(const Checkpointer& c, const std::size_t branch)
+    {
+      return c.path() + ".branch" + std::to_string(branch);
+    }
 
     /** @brief What each rank reports for the summary, in the order of the gathered numbers. */
     constexpr std::size_t n_account_fields = 4; // points, busy, cpu, wall
@@ -65,7 +74,9 @@ namespace pdamp
     add_common_options(*command, *options);
     auto uff = std::make_shared<std::string>();
     add_uff_option(*command, *uff);
-    command->callback([options, command_line, uff] {
+    auto checkpoint_options = std::make_shared<CheckpointOptions>();
+    add_checkpoint_options(*command, *checkpoint_options);
+    command->callback([options, command_line, uff, checkpoint_options] {
       // The rank's accounts cover the command, from here: the CPU the program spent loading its
       // libraries before (~0.4 s) is not the sweep's.
       const Clock::time_point started      = Clock::now();
@@ -97,6 +108,32 @@ namespace pdamp
       const double          tip_force   = structure.tip_force();
       const Eigen::Vector3d cavity_rest = structure.structure().attachment_motion().position_world;
 
+      // Checkpoints (README "Checkpoint and restart"): the sweep's file holds the finished
+      // points (rank 0 writes it with the results file); a branch in progress has its own file,
+      // written by the rank that runs it at its cycle ends and between its points. Started again
+      // with the same command, the sweep takes the finished points from the sweep's file and
+      // continues each branch from its file.
+      Checkpointer checkpointer(*checkpoint_options, run, true);
+      const bool   checkpointing = checkpointer.periodic() || checkpointer.restarting();
+      std::size_t  n_resumed     = 0; // points taken from the sweep's checkpoint
+      if (checkpointer.restarting())
+      {
+        StateArchive                     a = checkpointer.restored();
+        std::vector<std::vector<double>> finished;
+        a(finished);
+        a.expect_end();
+        for (const auto& numbers : finished)
+          (void)results.set_packed(numbers);
+        n_resumed = finished.size();
+      }
+      const auto save_finished = [&](StateArchive& a) {
+        std::vector<std::vector<double>> finished;
+        for (std::size_t k = 0; k < results.plan().size(); ++k)
+          if (results.result(k))
+            finished.push_back(results.packed(k));
+        a(finished);
+      };
+
       Progress progress("sweep " + p.structure.model + " (" + std::to_string(results.plan().size()) + " points" +
                           (n_ranks > 1 ? ", " + std::to_string(n_ranks) + " ranks" : "") + ")",
                         run.quiet() || run.json() || rank != 0);
@@ -104,9 +141,12 @@ namespace pdamp
       // Rank 0's file: rewritten whenever it holds points it has not written yet.
       std::size_t n_written     = 0;
       const auto  write_results = [&] {
-        if (rank != 0 || run.output_path().empty() || results.n_done() == n_written)
+        if (rank != 0 || results.n_done() == n_written)
           return;
-        results.write(run.output_path(), run.record(), p.structure.model, tip_force);
+        if (!run.output_path().empty())
+          results.write(run.output_path(), run.record(), p.structure.model, tip_force);
+        if (checkpointing)
+          checkpointer.write(save_finished);
         n_written = results.n_done();
       };
 
@@ -154,27 +194,94 @@ namespace pdamp
           progress.update((static_cast<double>(results.n_done()) + f) / static_cast<double>(results.plan().size()));
         };
 
+        // A point finished here (or found in its branch's file): to rank 0, which writes it.
+        const auto deliver = [&](const std::size_t k) {
+          if (rank == 0)
+          {
+            receive_points();
+            write_results();
+          }
+          else
+            messages.send(results.packed(k));
+          ++n_mine; // counted once sent: rank 0 waits for this many of this rank's points
+        };
         std::optional<Clock::time_point> point_started;
         try
         {
           while (const std::optional<std::size_t> branch = queue.take())
-            for (const std::size_t k : branches[*branch])
+          {
+            const std::vector<std::size_t>& points = branches[*branch];
+            const std::string               path   = branch_path(checkpointer, *branch);
+            // The branch's file: the points of the branch finished (packed), the next one, and
+            // the state, inside that point (in_point) or before it.
+            std::uint64_t                    next     = 0;
+            bool                             in_point = false;
+            std::vector<std::vector<double>> branch_done;
+            std::optional<StateArchive>      resume;
+            if (const auto bytes = checkpointing ? checkpointer.read_if_present(path) : std::nullopt)
             {
-              point_started = Clock::now();
+              resume.emplace(StateArchive::for_loading(*bytes));
+              (*resume)(next, in_point, branch_done);
+              for (const auto& numbers : branch_done) // finished, perhaps not yet written by rank 0
+                deliver(results.set_packed(numbers));
+              if (!in_point)
+              {
+                structure.checkpoint(*resume);
+                resume->expect_end();
+              }
+            }
+            else
+            {
+              bool all_done = true;
+              for (const std::size_t k : points)
+                all_done = all_done && results.result(k).has_value();
+              if (all_done)
+                continue; // finished before the sweep was stopped
+            }
+            const auto save_branch = [&](StateArchive& a, const std::uint64_t j, const bool inside) {
+              std::uint64_t at = j;
+              bool          in = inside;
+              a(at, in, branch_done);
+            };
+            for (std::uint64_t j = next; j < points.size(); ++j)
+            {
+              const std::size_t k = points[j];
+              point_started       = Clock::now();
               const coupling::SweepPoint& s = results.plan()[k];
-              const coupling::PointResult r = structure.run(s.frequency, s.fresh_start, on_progress);
+              PointCheckpoint             checkpoint;
+              if (resume && in_point && j == next)
+                checkpoint.restore = &*resume;
+              if (checkpointing)
+                checkpoint.at_cycle_end = [&](const std::function<void(StateArchive&)>& save_point) {
+                  checkpointer.poll(
+                    [&](StateArchive& a) {
+                      save_branch(a, j, true);
+                      save_point(a);
+                    },
+                    {}, path);
+                };
+              const coupling::PointResult r = structure.run(s.frequency, s.fresh_start, on_progress, {}, checkpoint);
               busy_s += seconds_since(*point_started);
               point_started.reset();
               results.set(k, r);
-              if (rank == 0)
-              {
-                receive_points();
-                write_results();
-              }
-              else
-                messages.send(results.packed(k));
-              ++n_mine; // counted once sent: rank 0 waits for this many of this rank's points
+              branch_done.push_back(results.packed(k));
+              // Between the points of a continuation: the state the next one starts from.
+              if (checkpointing && j + 1 < points.size())
+                checkpointer.write(
+                  [&](StateArchive& a) {
+                    save_branch(a, j + 1, false);
+                    structure.checkpoint(a);
+                  },
+                  path);
+              deliver(k);
             }
+            if (checkpointing)
+              std::remove(path.c_str()); // its points are delivered
+          }
+        }
+        catch (const Interrupted&)
+        {
+          ending = Ending::interrupted; // its branch's file is written; rank 0 writes the rest below
         }
         catch (const RunFailure& e)
         {
@@ -193,7 +300,7 @@ namespace pdamp
 
         // Every rank has stopped taking work once this returns (it is the end of the slowest).
         const auto worst = static_cast<Ending>(max_over_ranks_idly(static_cast<int>(ending), while_waiting));
-        if (ending == Ending::done && worst != Ending::done)
+        if (ending == Ending::done && worst != Ending::done && worst != Ending::interrupted)
           failure =
             worst == Ending::unstable ? "another rank's point went unstable" : "another rank stopped with an error";
         accounts = gather_from_ranks_idly(
@@ -225,13 +332,19 @@ namespace pdamp
         std::rethrow_exception(error);
       if (!failure.empty())
         throw RunFailure(failure + " (the results file keeps the " + std::to_string(n_done) + " points finished)");
+      if (ending == Ending::interrupted)
+        checkpointer.throw_interrupted();
+      // Complete: the results file supersedes the checkpoint.
+      if (rank == 0 && checkpointing && results.n_done() == results.plan().size())
+        std::remove(checkpointer.path().c_str());
 
       JsonObject summary = results.summary();
       structure.add_resolution(summary);
       summary.add("model", p.structure.model)
         .add("mode", p.sweep.mode)
         .add("tip_force_n", tip_force)
-        .add("ranks", static_cast<unsigned long long>(n_ranks));
+        .add("ranks", static_cast<unsigned long long>(n_ranks))
+        .add("resumed_points", static_cast<unsigned long long>(n_resumed));
       // Each rank's share: points computed, seconds in them, and the process's CPU seconds and
       // the wall seconds of the command (both up to the end of its wait for the others' work).
       const char* account_keys[n_account_fields] = {"rank_points", "rank_busy_s", "rank_cpu_s", "rank_wall_s"};

@@ -1,5 +1,6 @@
 #include "apps/damped_structure.h"
 
+#include "apps/checkpointing.h"
 #include "apps/fill.h"
 #include "apps/run_context.h"
 #include "apps/structure_builder.h"
@@ -90,9 +91,36 @@ namespace pdamp
       .add("predicted_truncation_error", modal ? modes_.truncation_error : none);
   }
 
+  coupling::PointResult DampedStructure::finish(coupling::PointRun& point)
+  {
+    point.run();
+    coupling::PointResult r = point.result();
+    if (dem_ != nullptr)
+      r.fast_closings = dem_->n_fast_closings() - fast_before_;
+    r.settle_time_s           = settling_.time_s;
+    r.settle_kinetic_energy_j = settling_.kinetic_energy_j;
+    return r;
+  }
+
+  void DampedStructure::checkpoint(StateArchive& a)
+  {
+    a(settling_, used_, fast_before_);
+    bool settled = settled_ != nullptr;
+    a.expect_equal(dem_ != nullptr, "fill (simulated or not)");
+    a(settled);
+    if (a.loading() && settled && settled_ == nullptr)
+      settled_ = dem_->clone(); // its state follows
+    if (settled)
+      settled_->checkpoint(a);
+    if (dem_ != nullptr)
+      dem_->checkpoint(a);
+    structure_->checkpoint(a);
+  }
+
   coupling::PointResult DampedStructure::run(const double frequency, const bool fresh,
                                              const std::function<void(double)>&                      progress,
-                                             const std::function<void(double, const fem::Structure&)>& on_step)
+                                             const std::function<void(double, const fem::Structure&)>& on_step,
+                                             const PointCheckpoint& checkpoint)
   {
     coupling::PointSetup setup;
     setup.drive               = fem::HarmonicDrive{force_, frequency};
@@ -105,8 +133,26 @@ namespace pdamp
     setup.steady.max_time     = p_.time.max;
     setup.on_progress         = progress;
     setup.on_step             = on_step;
+    if (checkpoint.at_cycle_end)
+      setup.at_cycle_end = [this, &checkpoint](const std::function<void(StateArchive&)>& save_point) {
+        checkpoint.at_cycle_end([this, &save_point](StateArchive& a) {
+          this->checkpoint(a);
+          save_point(a);
+        });
+      };
     try
     {
+      if (checkpoint.restore != nullptr)
+      {
+        // The state, settled bed included, is the checkpoint's: the point is built on the
+        // fresh structure and fill as a first run builds it, then everything is overwritten.
+        used_ = true;
+        coupling::PointRun point(*structure_, dem_.get(), setup);
+        this->checkpoint(*checkpoint.restore);
+        point.checkpoint(*checkpoint.restore);
+        checkpoint.restore->expect_end();
+        return finish(point);
+      }
       if (dem_ != nullptr && settled_ == nullptr)
       {
         // Once per case, with the structure at rest (its weight and the fill's are left out
@@ -125,18 +171,22 @@ namespace pdamp
       else if (setup.start != coupling::PointStart::continued && used_ && settled_ != nullptr)
         dem_ = settled_->clone(); // the structure needs no rebuild: a fresh start resets its whole state
 
-      used_                   = true;
-      const std::uint64_t fast_before = dem_ != nullptr ? dem_->n_fast_closings() : 0;
-      coupling::PointResult r = coupling::run_frequency_point(*structure_, dem_.get(), setup);
-      if (dem_ != nullptr)
-        r.fast_closings = dem_->n_fast_closings() - fast_before;
-      r.settle_time_s           = settling_.time_s;
-      r.settle_kinetic_energy_j = settling_.kinetic_energy_j;
-      return r;
+      used_        = true;
+      fast_before_ = dem_ != nullptr ? dem_->n_fast_closings() : 0;
+      coupling::PointRun point(*structure_, dem_.get(), setup);
+      return finish(point);
     }
     catch (const std::invalid_argument& e)
     {
       throw UsageError(e.what());
+    }
+    catch (const Interrupted&)
+    {
+      throw; // a signal, not a failure: the checkpoint is written
+    }
+    catch (const RunFailure&)
+    {
+      throw; // a checkpoint that cannot be written
     }
     catch (const std::runtime_error& e)
     {

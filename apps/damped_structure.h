@@ -19,6 +19,17 @@
 
 namespace pdamp
 {
+  /** @brief Checkpoints inside a point (`--checkpoint-every`, `--restart`). */
+  struct PointCheckpoint
+  {
+    /// Restart: an archive positioned at this point's part (the caller's own part read first);
+    /// the settling is not redone, the state is that of the checkpoint. nullptr: a fresh run.
+    StateArchive* restore = nullptr;
+    /// At each drive-cycle end: called with a function that appends this structure's and the
+    /// point's state to an archive (the caller writes its own part first). May be empty.
+    std::function<void(const std::function<void(StateArchive&)>& save)> at_cycle_end;
+  };
+
   /**
    * @brief Structure + fill of one case. The fill settles once (the first point asks for it)
    * and the settled bed is kept: every fresh point starts from a copy of it (same seed, same
@@ -45,7 +56,8 @@ namespace pdamp
      * @throws RunFailure when the run goes unstable
      */
     coupling::PointResult run(double frequency, bool fresh, const std::function<void(double)>& progress = {},
-                              const std::function<void(double, const fem::Structure&)>& on_step = {});
+                              const std::function<void(double, const fem::Structure&)>& on_step = {},
+                              const PointCheckpoint& checkpoint = {});
 
     /** @brief How the fill's settling ended (all zero without a simulated fill, or before the
      * first point). */
@@ -61,6 +73,12 @@ namespace pdamp
     /** @brief The JSON keys of the run's resolution: the step's (add_step_choice) and `modes`,
      * `predicted_truncation_error` (both null for a model without modes to choose). */
     void add_resolution(JsonObject& summary) const;
+    /**
+     * @brief Save or restore the state between points (the settled bed, the fill, the structure,
+     * the settling's report): a sweep's continuation branch resumes from it.
+     */
+    void checkpoint(StateArchive& a);
+
     /** @brief True when particles are simulated. */
     bool has_particles() const { return dem_ != nullptr; }
     /** @brief The structure (for its time series). */
@@ -70,6 +88,9 @@ namespace pdamp
     const dem::DemStepper* fill() const { return dem_.get(); }
 
   private:
+    /// Run a built point to its end and report, with the fill's and settling's figures.
+    coupling::PointResult finish(coupling::PointRun& point);
+
     CaseParameters                   p_;
     double                           force_ = 0.0;
     StepChoice                       step_;
@@ -79,5 +100,6 @@ namespace pdamp
     std::unique_ptr<dem::DemStepper> settled_; ///< the settled bed every fresh point copies
     coupling::SettleReport           settling_;
     bool                             used_ = false; ///< a point has run on structure_ / dem_
+    std::uint64_t                    fast_before_ = 0; ///< the fill's fast closings when the point began
   };
 } // namespace pdamp

@@ -1,6 +1,7 @@
 // The pdamp program: subcommands registered from apps/command_*.cc, one error policy for all.
 //   exit 0: done; 1: the run failed (unstable, diverged; results so far are kept); 2: bad input.
 #include "apps/build_info.h"
+#include "apps/checkpointing.h"
 #include "apps/platform_info.h"
 #include "apps/commands.h"
 #include "apps/parameter_file.h"
@@ -46,21 +47,31 @@ int main(int argc, char** argv)
   }
   catch (const CLI::ParseError& e)
   {
+    RunContext::close_abandoned_results();
     std::cerr << "pdamp: error: " << e.what() << '\n';
     return 2;
   }
   catch (const UsageError& e)
   {
+    RunContext::close_abandoned_results(); // a results file open when the error came is closed here
     std::cerr << "pdamp: error: " << e.what() << '\n';
     return 2;
   }
+  catch (const Interrupted& e)
+  {
+    RunContext::close_abandoned_results(); // a results file open when the signal came is closed here
+    std::cerr << "pdamp: " << e.what() << '\n';
+    return 128 + e.signal_number; // 130 for SIGINT, 143 for SIGTERM, as a shell reports them
+  }
   catch (const RunFailure& e)
   {
+    RunContext::close_abandoned_results(); // a results file open when the error came is closed here
     std::cerr << "pdamp: error: " << e.what() << '\n';
     return 1;
   }
   catch (const std::exception& e)
   {
+    RunContext::close_abandoned_results(); // a results file open when the error came is closed here
     std::cerr << "pdamp: error: internal: " << e.what() << '\n';
     return 1;
   }

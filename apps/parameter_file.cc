@@ -2,6 +2,7 @@
 // includes parameter_handler.h (deal.II headers cost ~13 s a file to compile).
 #include "apps/parameter_file.h"
 
+#include "core/invalid_parameter.h"
 #include "core/named_options.h"
 #include "dem/contact_law_registry.h"
 
@@ -283,18 +284,7 @@ namespace pdamp
     {
       std::ostringstream info;
       e.print_info(info);
-      std::string text;
-      for (const char c : info.str())
-        if (c == '\n' || c == '\t' || c == ' ')
-        {
-          if (!text.empty() && text.back() != ' ')
-            text += ' ';
-        }
-        else
-          text += c;
-      while (!text.empty() && text.back() == ' ')
-        text.pop_back();
-      return text;
+      return pdamp::one_line(info.str());
     }
   } // namespace
 
@@ -339,6 +329,9 @@ namespace pdamp
 
   void ParameterFile::set(const std::string& assignment)
   {
+    // A case file's value is one line, so an override is too (and the messages echo it).
+    if (assignment.find_first_of("\n\r") != std::string::npos)
+      throw UsageError("--set: an override must be one line, this one holds a line break");
     const auto eq = assignment.find('=');
     const auto slash = assignment.rfind('/', eq);
     if (eq == std::string::npos || slash == std::string::npos || slash == 0 || slash + 1 == eq)

@@ -7,6 +7,7 @@
  * `radius`, shows the spheres at their size). Rows are ordered by stable particle id, so a sphere
  * keeps its row however the stepper reorders its arrays.
  */
+#include "core/state_archive.h"
 #include "apps/results_file.h"
 #include "dem/particles.h"
 
@@ -50,6 +51,9 @@ namespace pdamp
     std::size_t size() const { return time_.size(); }
     /** @brief Time of snapshot k [s]. */
     double time(const std::size_t k) const { return time_[k]; }
+
+    /** @brief Save or restore the snapshots taken (core/state_archive.h). */
+    void checkpoint(StateArchive& a) { a(interval_, max_kept_, time_, radius_, position_, velocity_); }
 
   private:
     double                           interval_;

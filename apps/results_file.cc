@@ -89,13 +89,14 @@ namespace pdamp
     }
   };
 
-  void check_results_path(const std::string& path)
+  void check_results_path(const std::string& path, const std::string& option)
   {
     const std::string probe = path + ".probe." + std::to_string(static_cast<long>(getpid()));
     const bool        ok    = static_cast<bool>(std::ofstream(probe));
     std::remove(probe.c_str());
     if (!ok)
-      throw UsageError("-o '" + path + "': cannot create the results file");
+      throw UsageError(option + " '" + path + "': cannot create " +
+                       (option == "-o" ? "the results file" : "this file"));
   }
 
   ResultsFile::ResultsFile(const std::string& path, const RunRecord& record)

@@ -28,7 +28,7 @@ namespace pdamp
    * removed (named after the process, so that MPI ranks asking at once do not collide).
    * @throws UsageError ("-o 'PATH': cannot create the results file") when it cannot.
    */
-  void check_results_path(const std::string& path);
+  void check_results_path(const std::string& path, const std::string& option = "-o");
 
   /** @brief A new HDF5 results file (an existing one is replaced). */
   class ResultsFile

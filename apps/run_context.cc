@@ -2,10 +2,29 @@
 
 #include <CLI/CLI.hpp>
 
+#include <exception>
 #include <iostream>
 
 namespace pdamp
 {
+  namespace
+  {
+    /// The results file of a RunContext that an exception destroyed, until main() closes it.
+    std::unique_ptr<ResultsFile>& abandoned_results()
+    {
+      static std::unique_ptr<ResultsFile> file;
+      return file;
+    }
+  } // namespace
+
+  RunContext::~RunContext()
+  {
+    if (results_ && std::uncaught_exceptions() > 0)
+      abandoned_results() = std::move(results_);
+  }
+
+  void RunContext::close_abandoned_results() { abandoned_results().reset(); }
+
   void add_common_options(CLI::App& command, CommonOptions& options)
   {
     command.add_option("CASE.prm", options.case_file, "Case file (deal.II .prm); without it: built-in defaults");

@@ -54,6 +54,21 @@ namespace pdamp
      * @param[in] command_line the whole command line, stored in the results file
      */
     RunContext(const CommonOptions& options, std::string command, std::string command_line);
+    /**
+     * @brief Closes the results file, except while an exception unwinds the stack: deal.II's
+     * HDF5::File aborts the program (MPI_Abort) when it is destroyed then, so the open file is
+     * handed to close_abandoned_results(), which main() calls once the exception is caught.
+     */
+    ~RunContext();
+    RunContext(const RunContext&)            = delete;
+    RunContext& operator=(const RunContext&) = delete;
+
+    /**
+     * @brief Close a results file left open by a RunContext that an exception destroyed; what
+     * it holds stays readable (every write is complete when it returns). Call it in a catch
+     * handler, not while unwinding.
+     */
+    static void close_abandoned_results();
 
     const CaseParameters& parameters() const { return file_.values(); }
     const ParameterFile&  parameter_file() const { return file_; }
@@ -64,8 +79,7 @@ namespace pdamp
     ResultsFile* results();
     /**
      * @brief Close the results file of `-o` now (a later results() makes a new one). Call it
-     * before throwing with the file open: deal.II's HDF5 objects abort the program when they
-     * are destroyed during stack unwinding (issue 15 asks for the general fix).
+     * when what it holds is final, before a command goes on to fail in another way.
      */
     void close_results() { results_.reset(); }
     /** @brief The path of `-o` (empty without it). */

@@ -59,6 +59,13 @@ namespace pdamp
     const std::vector<double>& tip_displacement() const { return tip_z_; }
     const std::vector<double>& tip_acceleration() const { return tip_a_; }
     const std::vector<double>& drive_force() const { return force_; }
+    /** @brief Save or restore what was recorded so far (core/state_archive.h). */
+    void checkpoint(StateArchive& a)
+    {
+      a(n_steps_, every_, snapshot_every_, max_snapshots_, sample_interval_, time_, tip_z_, tip_a_, force_, beam_x_,
+        snapshot_time_, beam_w_, particles_);
+    }
+
     /** @brief Spacing of the samples, m structure steps [s] (0 before the first step). */
     double sample_interval() const { return sample_interval_; }
     /** @brief Number of snapshots kept. */

@@ -20,6 +20,7 @@ namespace pdamp
     Eigen::Matrix3d rotation_world         = Eigen::Matrix3d::Identity(); ///< columns: cavity axes in world [-]
     Eigen::Vector3d velocity_world         = Eigen::Vector3d::Zero();     ///< of the inside centre [m/s]
     Eigen::Vector3d angular_velocity_world = Eigen::Vector3d::Zero();     ///< [rad/s]
+    static constexpr bool checkpoint_bitwise = true; ///< copied bit for bit by core/state_archive.h
   };
 
   /** @brief Load the particles exert on the cavity (world frame, SI). */
@@ -27,5 +28,6 @@ namespace pdamp
   {
     Eigen::Vector3d force_world  = Eigen::Vector3d::Zero(); ///< [N]
     Eigen::Vector3d moment_world = Eigen::Vector3d::Zero(); ///< about the inside centre [N m]
+    static constexpr bool checkpoint_bitwise = true; ///< copied bit for bit by core/state_archive.h
   };
 } // namespace pdamp

@@ -8,9 +8,30 @@
  */
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 namespace pdamp
 {
+  /**
+   * @brief `text` on one line: runs of newlines, tabs and spaces become one space, none at the
+   * ends (deal.II's exception texts span several lines; pdamp's messages are one line).
+   */
+  inline std::string one_line(const std::string& text)
+  {
+    std::string line;
+    for (const char c : text)
+      if (c == '\n' || c == '\t' || c == ' ' || c == '\r')
+      {
+        if (!line.empty() && line.back() != ' ')
+          line += ' ';
+      }
+      else
+        line += c;
+    while (!line.empty() && line.back() == ' ')
+      line.pop_back();
+    return line;
+  }
+
   /**
    * @brief Throw std::invalid_argument naming the entry and its value.
    * @param[in] entry `section/key` as in the case file

@@ -76,6 +76,15 @@ namespace pdamp::coupling
     /** @brief Energies since the stepper was built (O(contacts) for the DEM part). */
     CoupledEnergies energies() const;
 
+    /** @brief Save or restore its own state; the structure's and the DEM's are their owners'
+     * to save (core/state_archive.h). */
+    void checkpoint(StateArchive& a)
+    {
+      a.expect_equal(dt_, "DEM step time/dt");
+      a.expect_equal(n_sub_, "time/substeps");
+      a(t0_, dem_steps_, impulse_, structure_start_, dem_start_, pose_position_, pose_rotation_, pose_time_);
+    }
+
   private:
     /// step() with one DEM step per structure step.
     void one_dem_step(double h);

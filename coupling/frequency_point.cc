@@ -45,78 +45,123 @@ namespace pdamp::coupling
     }
   } // namespace
 
-  PointResult run_frequency_point(fem::Structure& structure, dem::DemStepper* particles, const PointSetup& setup)
+  namespace
   {
-    const auto  start = std::chrono::steady_clock::now();
-    PointResult r;
-    r.frequency_hz = setup.drive.frequency;
-    r.start        = setup.start;
-
-    structure.set_drive(setup.drive); // phase-continuous for a continued point
-    if (setup.start != PointStart::continued)
+    /// Applies the point's start to the structure and fill, before the stepper is built on them.
+    PointStart started(fem::Structure& structure, dem::DemStepper* particles, const PointSetup& setup)
     {
-      // About static equilibrium under the settled fill's weight (no step load at the start),
-      // in the linear steady state with the fill riding along as rigid mass (for a ride-along
-      // point the answer itself: no transient to wait for) or at rest; the fill is carried to
-      // the cavity's new state.
-      structure.apply_wrench(particles != nullptr ? particles->wrench() : CavityWrench{});
-      structure.start_from_equilibrium(setup.start == PointStart::steady, particles != nullptr ? particles->view().total_mass() : 0.0);
-      if (particles != nullptr)
-        particles->carry_with_cavity(structure.attachment_motion());
+      structure.set_drive(setup.drive); // phase-continuous for a continued point
+      if (setup.start != PointStart::continued)
+      {
+        // About static equilibrium under the settled fill's weight (no step load at the start),
+        // in the linear steady state with the fill riding along as rigid mass (for a ride-along
+        // point the answer itself: no transient to wait for) or at rest; the fill is carried to
+        // the cavity's new state.
+        structure.apply_wrench(particles != nullptr ? particles->wrench() : CavityWrench{});
+        structure.start_from_equilibrium(setup.start == PointStart::steady,
+                                         particles != nullptr ? particles->view().total_mass() : 0.0);
+        if (particles != nullptr)
+          particles->carry_with_cavity(structure.attachment_motion());
+      }
+      return setup.start;
     }
 
     // Central differences lengthen the period by (w Dt)^2 / 24. With w Dt <= 0.005 at the drive
     // (1257 structure steps per cycle) that is 1e-6, 1/2000 of the half-power bandwidth zeta =
     // 2e-3, so the response is within 1e-3 of the model's exact FRF even on a resonance flank.
-    const double   accuracy_step = 0.005 / (two_pi * setup.drive.frequency);
-    CoupledStepper coupled(structure, particles, setup.dt, setup.substeps, accuracy_step);
-    r.substeps = coupled.substeps();
+    double accuracy_step(const double frequency) { return 0.005 / (two_pi * frequency); }
+  } // namespace
+
+  PointRun::PointRun(fem::Structure& structure, dem::DemStepper* particles, const PointSetup& setup)
+    : structure_(structure)
+    , particles_(particles)
+    , setup_(setup)
+    , start_(started(structure, particles, setup))
     // One time origin for drive and fit: the fit's sin(Omega t) with t from the point's start is
     // the drive's sin(theta) shifted by theta at that start.
-    const double             phase_at_start = structure.drive_phase();
-    fem::SteadyStateDetector detector(setup.drive.frequency, setup.steady, 0.0);
-    detector.add(0.0, structure.tip_displacement(), structure.tip_acceleration());
-
+    , phase_at_start_(structure.drive_phase())
+    , coupled_(structure, particles, setup.dt, setup.substeps, accuracy_step(setup.drive.frequency))
+    , detector_(setup.drive.frequency, setup.steady, 0.0)
+  {
+    detector_.add(0.0, structure.tip_displacement(), structure.tip_acceleration());
     // Energies at every cycle end, for the dissipation per cycle over the cycles the estimate uses.
-    std::vector<CoupledEnergies> at_cycle_end = {coupled.energies()};
-    double                       next_report  = 0.0;
-    for (bool done = false; !done;)
+    at_cycle_end_ = {coupled_.energies()};
+  }
+
+  void PointRun::checkpoint(StateArchive& a)
+  {
+    a.expect_equal(setup_.drive.frequency, "drive frequency");
+    a(start_, phase_at_start_, coupled_, detector_, at_cycle_end_, next_report_);
+    double wall = wall_before_ + wall_s_;
+    a(wall);
+    if (a.loading())
     {
-      coupled.step();
-      const double t = coupled.time();
-      done           = detector.add(t, structure.tip_displacement(), structure.tip_acceleration());
-      if (setup.on_step)
-        setup.on_step(t, structure);
-      if (detector.n_cycles() + 1 != at_cycle_end.size())
+      wall_before_ = wall;
+      wall_s_      = 0.0;
+    }
+  }
+
+  void PointRun::run()
+  {
+    const auto  start = std::chrono::steady_clock::now();
+    const auto save_point = [this](StateArchive& a) { checkpoint(a); };
+    for (bool done = detector_.converged(); !done;)
+    {
+      coupled_.step();
+      const double t = coupled_.time();
+      done           = detector_.add(t, structure_.tip_displacement(), structure_.tip_acceleration());
+      if (setup_.on_step)
+        setup_.on_step(t, structure_);
+      if (detector_.n_cycles() + 1 != at_cycle_end_.size())
       {
-        at_cycle_end.push_back(coupled.energies());
-        check_ledgers(structure, particles, t);
+        at_cycle_end_.push_back(coupled_.energies());
+        check_ledgers(structure_, particles_, t);
+        wall_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (setup_.at_cycle_end && !done)
+          setup_.at_cycle_end(save_point);
       }
-      if (setup.on_progress && t >= next_report)
+      if (setup_.on_progress && t >= next_report_)
       {
-        setup.on_progress(t / setup.steady.max_time);
-        next_report = t + 0.01 * setup.steady.max_time;
+        setup_.on_progress(t / setup_.steady.max_time);
+        next_report_ = t + 0.01 * setup_.steady.max_time;
       }
     }
+    check_ledgers(structure_, particles_, coupled_.time());
+    wall_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
 
-    const fem::SteadyEstimate e     = detector.estimate();
-    const double              omega = two_pi * setup.drive.frequency;
+  PointResult PointRun::result() const
+  {
+    PointResult r;
+    r.frequency_hz                   = setup_.drive.frequency;
+    r.start                          = start_;
+    r.substeps                       = coupled_.substeps();
+    const fem::SteadyEstimate e      = detector_.estimate();
+    const double              omega  = two_pi * setup_.drive.frequency;
     r.tip_amplitude_m                = e.amplitude;
     r.tip_amplitude_stderr_m         = e.amplitude_stderr;
     r.n_batches                      = e.n_batches;
     r.batch_cycles                   = e.batch_cycles;
-    r.tip_phase_rad                  = wrapped(e.fit.phase - phase_at_start);
+    r.tip_phase_rad                  = wrapped(e.fit.phase - phase_at_start_);
     r.tip_amplitude_accel_m          = e.rms * std::sqrt(2.0) / (omega * omega);
-    r.converged                      = detector.converged();
-    r.simulated_time_s               = coupled.time();
-    r.averaged_time_s                = e.n_cycles / setup.drive.frequency;
-    r.steps = particles != nullptr ? coupled.dem_steps()
-                                   : static_cast<std::uint64_t>(std::llround(coupled.time() / coupled.structure_step()));
-    r.total = coupled.energies();
-    check_ledgers(structure, particles, coupled.time());
+    r.converged                      = detector_.converged();
+    r.simulated_time_s               = coupled_.time();
+    r.averaged_time_s                = e.n_cycles / setup_.drive.frequency;
+    r.steps = particles_ != nullptr
+                ? coupled_.dem_steps()
+                : static_cast<std::uint64_t>(std::llround(coupled_.time() / coupled_.structure_step()));
+    r.total = coupled_.energies();
     if (e.n_cycles > 0)
-      r.per_cycle = difference(at_cycle_end[e.first_cycle + e.n_cycles], at_cycle_end[e.first_cycle], 1.0 / e.n_cycles);
-    r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      r.per_cycle =
+        difference(at_cycle_end_[e.first_cycle + e.n_cycles], at_cycle_end_[e.first_cycle], 1.0 / e.n_cycles);
+    r.wall_time_s = wall_before_ + wall_s_;
     return r;
+  }
+
+  PointResult run_frequency_point(fem::Structure& structure, dem::DemStepper* particles, const PointSetup& setup)
+  {
+    PointRun point(structure, particles, setup);
+    point.run();
+    return point.result();
   }
 } // namespace pdamp::coupling

@@ -8,11 +8,13 @@
  * first-harmonic amplitude is steady by batch means (fem/steady_state.h).
  */
 #include "core/scene_defaults.h"
+#include "core/state_archive.h"
 #include "coupling/coupled_stepper.h"
 #include "coupling/point_start.h"
 #include "fem/steady_state.h"
 
 #include <functional>
+#include <vector>
 
 namespace pdamp::coupling
 {
@@ -28,6 +30,11 @@ namespace pdamp::coupling
     std::function<void(double)> on_progress; ///< fraction of time/max done (may be empty)
     /** @brief Called after each structure step with the time since the drive started [s]. */
     std::function<void(double, const fem::Structure&)> on_step;
+    /**
+     * @brief Called at each drive-cycle end, after the ledgers' check, with a function that
+     * saves the point's own state (PointRun::checkpoint): where a checkpoint may be written.
+     */
+    std::function<void(const std::function<void(StateArchive&)>& save_point)> at_cycle_end;
   };
 
   /** @brief What a frequency point reports. */
@@ -53,6 +60,42 @@ namespace pdamp::coupling
     PointStart      start    = PointStart::steady; ///< how the point began
     double settle_time_s           = 0.0; ///< settling of the bed this point's fill came from [s] (0: no fill)
     double settle_kinetic_energy_j = 0.0; ///< its kinetic energy at the end of settling [J]
+  };
+
+  /**
+   * @brief One frequency point as an object, so that its state can be saved at a cycle end and
+   * restored (checkpoint and restart): construction starts it (setup.start), run() drives and
+   * couples until steady, result() reports. A restart builds it the same way on the rebuilt
+   * structure and fill, restores their states and then this one's, and calls run().
+   */
+  class PointRun
+  {
+  public:
+    /** @copydoc run_frequency_point */
+    PointRun(fem::Structure& structure, dem::DemStepper* particles, const PointSetup& setup);
+
+    /** @brief Step until steady (or time/max). */
+    void run();
+
+    /** @brief What the point reports (after run()). */
+    PointResult result() const;
+
+    /** @brief Save or restore the stepping, the steady-state statistics and the energies at
+     * every cycle end; the structure's and the fill's states are their owners' to save. */
+    void checkpoint(StateArchive& a);
+
+  private:
+    fem::Structure&              structure_;
+    dem::DemStepper*             particles_;
+    PointSetup                   setup_;
+    PointStart                   start_;
+    double                       phase_at_start_;
+    CoupledStepper               coupled_;
+    fem::SteadyStateDetector     detector_;
+    std::vector<CoupledEnergies> at_cycle_end_;
+    double                       next_report_ = 0.0;
+    double                       wall_before_ = 0.0; ///< wall time of the runs before a restart [s]
+    double                       wall_s_      = 0.0; ///< wall time of run() [s]
   };
 
   /**

@@ -8,6 +8,7 @@
  * 0 = -x, 1 = +x, 2 = -y, 3 = +y, 4 = -z (floor), 5 = +z (lid).
  */
 #include "core/cavity_boundary.h"
+#include "core/state_archive.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -76,6 +77,13 @@ namespace pdamp::dem
       Eigen::Vector3d n = Eigen::Vector3d::Zero();
       n[static_cast<int>(w / 2)] = (w % 2 == 0) ? 1.0 : -1.0;
       return n;
+    }
+
+    /** @brief Save or restore the motion (the size is the case's: checked equal). */
+    void checkpoint(StateArchive& a)
+    {
+      a.expect_equal(half_size_, "cavity size");
+      a(motion_, previous_position_world_);
     }
 
   private:

@@ -27,6 +27,7 @@ namespace pdamp::dem
     {
       typename Normal::History     normal;     ///< state of the normal part
       typename Tangential::History tangential; ///< state of the tangential part
+      static constexpr bool checkpoint_bitwise = true; ///< copied bit for bit by core/state_archive.h
     };
 
     /**

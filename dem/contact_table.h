@@ -5,6 +5,8 @@
  * sorted uint64 keys on stable ids, parallel arrays of current indices, law history and ledger
  * trace. History is carried across neighbour rebuilds by merging old and new sorted keys.
  */
+#include "core/state_archive.h"
+
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -33,6 +35,7 @@ namespace pdamp::dem
     Eigen::Vector3d force_prev  = Eigen::Vector3d::Zero(); ///< force on i at the previous step [N]
     Eigen::Vector3d normal_prev = Eigen::Vector3d::Zero(); ///< unit normal there [-]
     double          f_n_prev    = 0.0;                     ///< its normal component [N]
+    static constexpr bool checkpoint_bitwise = true; ///< copied bit for bit by core/state_archive.h
   };
 
   /**
@@ -56,6 +59,9 @@ namespace pdamp::dem
 
     /** @brief Number of rows. */
     std::size_t size() const noexcept { return key.size(); }
+
+    /** @brief Save or restore every row (core/state_archive.h). */
+    void checkpoint(StateArchive& a) { a(key, first, second, history, trace, touching, reach, r_star, m_star); }
 
     /** @brief Number of rows whose contact is closed (touching) [-]. */
     std::size_t n_touching() const noexcept

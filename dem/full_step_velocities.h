@@ -38,6 +38,13 @@ namespace pdamp::dem
       arrays_fresh_ = copy_fresh_ = false;
     }
 
+    /** @brief Save or restore whether velocities lag; the caches are formed again on demand. */
+    void checkpoint(StateArchive& a)
+    {
+      a(lagging_);
+      on_rebuild();
+    }
+
     /** @brief A neighbour rebuild happened (it may have permuted the particles): every cache is stale. */
     void on_rebuild() noexcept { arrays_fresh_ = copy_fresh_ = copy_static_fresh_ = false; }
 

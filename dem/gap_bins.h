@@ -8,6 +8,8 @@
  * row whose gap at the rebuild exceeds twice the displacement bound since then cannot touch, so
  * the rows are kept in n_bins bins of skin/n_bins by gap and whole bins are skipped.
  */
+#include "core/state_archive.h"
+
 #include <Eigen/Core>
 
 #include <cstddef>
@@ -51,6 +53,9 @@ namespace pdamp::dem
 
     /** @brief Row indices, bin by bin. */
     const std::uint32_t* order() const noexcept { return order_.data(); }
+
+    /** @brief Save or restore the order and the bins' ends (core/state_archive.h). */
+    void checkpoint(StateArchive& a) { a(order_, end_); }
 
   private:
     std::vector<std::uint32_t> order_;

@@ -40,6 +40,7 @@ namespace pdamp::dem
 
     void                       step(const pdamp::CavityMotion& motion_next) override;
     std::unique_ptr<DemStepper> clone() const override { return std::make_unique<GranularStepper>(*this); }
+    void                       checkpoint(StateArchive& a) override;
     void                       carry_with_cavity(const pdamp::CavityMotion& motion) override;
     const Particles&           particles() const override { return velocities_.particles(p_); }
     ParticleView               view() const override { return ParticleView(p_, velocities_); }

@@ -69,6 +69,17 @@ namespace pdamp::dem
   }
 
   template <class Law>
+  void GranularStepper<Law>::checkpoint(StateArchive& a)
+  {
+    // The laws, gravity and kick tables follow from the case; the chunk is scratch.
+    a.expect_equal(dt_, "DEM step time/dt");
+    a.expect_equal(p_.size(), "number of spheres");
+    a(p_, cavity_, lists_, velocities_, wrench_, work_, guard_, time_, initial_mechanical_, initial_end_term_,
+      n_steps_);
+    kicks_.invalidate();
+  }
+
+  template <class Law>
   void GranularStepper<Law>::rebuild()
   {
     lists_.rebuild(p_, cavity_, time_);
@@ -108,14 +119,15 @@ namespace pdamp::dem
     const double kick = velocities_.lagging() ? dt_ : 0.5 * dt_;
     if (!kicks_.hold(n, kick))
       kicks_.refresh(p_, gravity_, kick);
+    // (An empty fill has no first element to take data() of: data()->data() on its nullptr is UB.)
+    const auto flat = [](std::vector<Eigen::Vector3d>& v) { return v.empty() ? nullptr : v.front().data(); };
     kernels::kick_drift_reset(3 * std::size_t{n}, dt_, kicks_.per_mass(), kicks_.per_inertia(), kicks_.gravity(),
-                              p_.position_world.data()->data(), p_.velocity_world.data()->data(),
-                              p_.omega_world.data()->data(), p_.force_world.data()->data(),
-                              p_.torque_world.data()->data());
+                              flat(p_.position_world), flat(p_.velocity_world), flat(p_.omega_world),
+                              flat(p_.force_world), flat(p_.torque_world));
     // Largest displacement relative to the cavity this step, for the list check. A sum keeps a
     // NaN that std::max drops, to stop a blow-up.
     double       sum2 = 0.0;
-    const double s2   = kernels::max_relative_displacement_squared(n, dt_, p_.velocity_world.data()->data(),
+    const double s2   = kernels::max_relative_displacement_squared(n, dt_, flat(p_.velocity_world),
                                                                    dc.data(), sum2);
     if (!std::isfinite(sum2))
       throw std::runtime_error("DEM went unstable (non-finite particle motion) at t = " + std::to_string(time_) +

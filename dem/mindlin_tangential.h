@@ -20,6 +20,7 @@ namespace pdamp::dem
   struct MindlinHistory
   {
     Eigen::Vector3d spring = Eigen::Vector3d::Zero(); ///< accumulated tangential displacement [m]
+    static constexpr bool checkpoint_bitwise = true; ///< copied bit for bit by core/state_archive.h
   };
 
   /**

@@ -113,6 +113,17 @@ namespace pdamp::dem
     /** @brief Rebuilds so far [-]. */
     std::uint64_t n_rebuilds() const noexcept { return n_rebuilds_; }
 
+    /**
+     * @brief Save or restore the rows, their histories and the rebuild state, so that a
+     * restarted run scans the same rows in the same order (core/state_archive.h). The grid is
+     * filled anew at each rebuild and the scratch table overwritten: neither is state.
+     */
+    void checkpoint(StateArchive& a)
+    {
+      a.expect_equal(skin_, "neighbour skin");
+      a(pairs_, walls_, x_ref_cavity_, busy_rows_, gap_bins_, displacement_bound_, rotated_, n_rebuilds_);
+    }
+
   private:
     double                       skin_;
     bool                         reorder_;

@@ -4,6 +4,8 @@
  * @brief The spheres as structure-of-arrays (docs/code-structure.md section 4): one contiguous
  * array per quantity, indexed by std::uint32_t, plus a stable `id` that survives reordering.
  */
+#include "core/state_archive.h"
+
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -23,6 +25,12 @@ namespace pdamp::dem
     std::vector<double>          inv_mass;       ///< 1/m [1/kg]
     std::vector<double>          inv_inertia;    ///< 1/I, solid sphere I = 2/5 m R^2 [1/(kg m^2)]
     std::vector<std::uint32_t>   id;             ///< stable identifier, 0..n-1 at creation [-]
+
+    /** @brief Save or restore every array (core/state_archive.h). */
+    void checkpoint(StateArchive& a)
+    {
+      a(position_world, velocity_world, omega_world, force_world, torque_world, radius, inv_mass, inv_inertia, id);
+    }
 
     /** @brief Number of spheres. */
     std::uint32_t size() const noexcept { return static_cast<std::uint32_t>(radius.size()); }

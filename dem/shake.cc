@@ -71,23 +71,37 @@ namespace pdamp::dem
       if (setup.on_progress && (k % progress_every == 0 || k == n_total))
         setup.on_progress(static_cast<double>(k) / static_cast<double>(n_total));
     };
-    if (sample_every && setup.on_sample)
-      sample(0);
-
-    // The cavity at rest (shake_motion is the rest pose for t <= 0) while the fill settles.
-    SettleOptions settling;
-    settling.duration   = setup.settle_s;
-    settling.after_step = [&]() { after_step(stepper->n_steps()); };
-    settle(*stepper, settling);
-
-    // Timing covers the shaking phase only, as LAMMPS' loop time of its shaking run.
-    const auto         start     = std::chrono::steady_clock::now();
-    const std::clock_t cpu_start = std::clock();
     // Contacts are counted on every 100th step: a count walks every candidate row, as long as a
     // step of a gas takes (the mean of a bed's contacts varies slowly).
     double        contacts_sum = 0.0;
     std::uint64_t n_counted    = 0;
-    for (std::uint64_t k = n_settle + 1; k <= n_total; ++k)
+    std::uint64_t k_first      = n_settle + 1; // the first shaking step to take
+    // Everything the loop below carries from step to step, for checkpoint and restart.
+    const auto checkpoint = [&](StateArchive& a) {
+      stepper->checkpoint(a);
+      a(k_first, at_window, f2_sum, contacts_sum, n_counted);
+    };
+    if (setup.restore != nullptr)
+    {
+      checkpoint(*setup.restore);
+      setup.restore->expect_end();
+    }
+    else
+    {
+      if (sample_every && setup.on_sample)
+        sample(0);
+      // The cavity at rest (shake_motion is the rest pose for t <= 0) while the fill settles.
+      SettleOptions settling;
+      settling.duration   = setup.settle_s;
+      settling.after_step = [&]() { after_step(stepper->n_steps()); };
+      settle(*stepper, settling);
+    }
+
+    // Timing covers the shaking phase only, as LAMMPS' loop time of its shaking run.
+    const auto         start     = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
+    const std::uint64_t k_start = k_first; // this process's first step
+    for (std::uint64_t k = k_first; k <= n_total; ++k)
     {
       stepper->step(shake_motion(setup.shake, (static_cast<double>(k) - static_cast<double>(n_settle)) * dt));
       after_step(k);
@@ -98,6 +112,11 @@ namespace pdamp::dem
       {
         contacts_sum += static_cast<double>(stepper->n_touching_pairs() + stepper->n_touching_walls());
         ++n_counted;
+      }
+      if (setup.at_checkpoint && (k - n_settle) % 10000 == 0 && k < n_total)
+      {
+        k_first = k + 1;
+        setup.at_checkpoint(checkpoint);
       }
     }
     const auto         stop     = std::chrono::steady_clock::now();
@@ -116,7 +135,8 @@ namespace pdamp::dem
     r.energy_residual_j = end.residual();
     r.n_particles       = n_particles;
     r.steps             = stepper->n_steps();
-    const double n_timed = static_cast<double>(std::max<std::uint64_t>(1, n_shake));
+    // The steps this process took: a restarted run times only its own share.
+    const double n_timed = static_cast<double>(std::max<std::uint64_t>(1, n_total + 1 - k_start));
     r.us_per_step = std::chrono::duration<double, std::micro>(stop - start).count() / n_timed;
     r.cpu_us_per_step = 1e6 * static_cast<double>(cpu_stop - cpu_start) / CLOCKS_PER_SEC / n_timed;
     r.n_rebuilds = stepper->n_rebuilds();

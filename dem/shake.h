@@ -44,6 +44,12 @@ namespace pdamp::dem
     double          sample_interval_s = 0.0; ///< time between samples; 0: no samples [s]
     std::function<void(const ShakeSample&)> on_sample;  ///< receives the samples (may be empty)
     std::function<void(double)>             on_progress; ///< fraction done in [0, 1], about every 1 % (may be empty)
+    /// Every 10000 shaking steps (where the ledger is checked): called with a function that
+    /// saves the shake's state, where a checkpoint may be written (may be empty).
+    std::function<void(const std::function<void(StateArchive&)>& save)> at_checkpoint;
+    /// Restart: an archive positioned at the shake's state (the caller's part read first);
+    /// settling is not redone. nullptr: a fresh run.
+    StateArchive* restore = nullptr;
   };
 
   /** @brief Dissipated power split by mechanism [W]. */

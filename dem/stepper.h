@@ -54,6 +54,13 @@ namespace pdamp::dem
      */
     virtual void step(const pdamp::CavityMotion& motion_next) = 0;
 
+    /**
+     * @brief Save or restore the whole state (particles, contact rows with their histories in
+     * their order, ledger work, counters, time) for checkpoint and restart: a stepper built from
+     * the same case and restored steps on exactly as the one saved (core/state_archive.h).
+     */
+    virtual void checkpoint(StateArchive& a) = 0;
+
     /** @brief An independent copy of the whole state (particles, contact histories, ledger). */
     virtual std::unique_ptr<DemStepper> clone() const = 0;
 

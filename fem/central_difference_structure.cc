@@ -236,6 +236,17 @@ namespace pdamp::fem
     drive_        = drive;
   }
 
+  void CentralDifferenceStructure::checkpoint(StateArchive& a)
+  {
+    // Every model keeps its state here; its operators (and a step factorisation, formed again
+    // for the same step with the same bits) come from the case.
+    a.expect_equal(model(), "structure/model");
+    a.expect_equal(u_.size(), "number of structure unknowns");
+    a.expect_equal(omega_max_, "structure's largest natural frequency");
+    a(u_, v_, a_, wrench_load_, wrench_load_prev_, drive_prev_, drive_, phase_switch_, time_switch_, v_old_, rhs_,
+      v_mid_, load_sum_, time_, pending_dt_, checked_dt_, pending_time_, time_carry_, n_steps_, ledger_);
+  }
+
   StructureEnergies CentralDifferenceStructure::energies() const
   {
     StructureEnergies e = ledger_;

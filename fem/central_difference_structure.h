@@ -50,6 +50,7 @@ namespace pdamp::fem
     double            tip_displacement() const override { return tip_component(u_); }
     double            tip_acceleration() const override { return tip_component(a_); }
     StructureEnergies energies() const override;
+    void              checkpoint(StateArchive& a) override;
 
     /**
      * @brief Restart from a given state at t = 0 with the energy ledger zeroed and the drive's

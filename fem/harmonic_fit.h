@@ -9,6 +9,8 @@
  * Reported as x ~ c + A sin(Omega t + phi): A = sqrt(a^2 + b^2), phi = atan2(a, b), i.e. the
  * phase relative to a drive F sin(Omega t) (negative: the response lags).
  */
+#include "core/state_archive.h"
+
 #include <Eigen/Core>
 
 namespace pdamp::fem
@@ -40,6 +42,12 @@ namespace pdamp::fem
 
     /** @brief The fit so far (needs 3 samples spread over a cycle; std::runtime_error else). */
     HarmonicEstimate estimate() const;
+
+    /** @brief Save or restore the sums and the recurrence (core/state_archive.h). */
+    void checkpoint(StateArchive& a)
+    {
+      a(omega_, n_seen_, t_last_, c_last_, s_last_, h_, c_h_, s_h_, since_sync_, normal_, rhs_, n_);
+    }
 
   private:
     /// cos and sin of omega t: by the angle-addition recurrence while the samples come at one

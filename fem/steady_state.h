@@ -94,14 +94,22 @@ namespace pdamp::fem
     /** @brief Cycles closed so far [-]. */
     unsigned int n_cycles() const { return static_cast<unsigned int>(cycles_.size()); }
 
+    /** @brief Save or restore every cycle's sums and the cycle in progress (core/state_archive.h). */
+    void checkpoint(StateArchive& a)
+    {
+      a(options_, frequency_, start_, cycle_length_, cycle_end_, current_, sum_y2_, n_y_, cycles_, last_, checked_,
+        converged_);
+    }
+
   private:
     /** One closed cycle. */
     struct Cycle
     {
-      HarmonicFit fit;
+      HarmonicFit fit{1.0}; // a restored cycle's frequency is the checkpoint's
       double      amplitude;
       double      sum_y2;
       unsigned long n_y;
+      void          checkpoint(StateArchive& a) { a(fit, amplitude, sum_y2, n_y); }
     };
     SteadyEstimate evaluate() const;
 

@@ -19,10 +19,12 @@
  *   (docs/design.md section 1; phi_c1, phi_s1: mode-1 displacement at cavity and stinger).
  */
 #include "core/cavity_boundary.h"
+#include "core/state_archive.h"
 
 #include <Eigen/Core>
 
 #include <complex>
+#include <stdexcept>
 #include <string>
 
 namespace pdamp::fem
@@ -168,6 +170,18 @@ namespace pdamp::fem
     {
       x.resize(0);
       w.resize(0);
+    }
+
+    /**
+     * @brief Save or restore the state (unknowns, their rates, loads, drive, time, ledger) for
+     * checkpoint and restart (core/state_archive.h): a structure built from the same case and
+     * restored steps on exactly as the one saved. Operators are the case's, not state.
+     * @throws std::invalid_argument for a model that cannot (the default)
+     */
+    virtual void checkpoint(StateArchive& a)
+    {
+      (void)a;
+      throw std::invalid_argument("--checkpoint-every: structure/model = " + model() + " cannot be checkpointed");
     }
   };
 } // namespace pdamp::fem

@@ -26,6 +26,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace pdamp::fem
@@ -84,9 +85,15 @@ namespace pdamp::fem
       {
         grid_in.read_msh(in);
       }
+      catch (const dealii::ExceptionBase& e)
+      {
+        std::ostringstream info; // the reason only, on one line, not deal.II's whole report
+        e.print_info(info);
+        reject_parameter("solid/mesh_file", solid.mesh_file, one_line(info.str()).c_str());
+      }
       catch (const std::exception& e)
       {
-        reject_parameter("solid/mesh_file", solid.mesh_file, e.what());
+        reject_parameter("solid/mesh_file", solid.mesh_file, one_line(e.what()).c_str());
       }
       if (solid.refinement > 6)
         reject_parameter("solid/refinement", solid.refinement, "must not exceed 6");
