@@ -12,12 +12,22 @@ project(pdamp VERSION 0.1.0 LANGUAGES CXX)
 option(PDAMP_WITH_DEALII "Build the parts that need deal.II (parameter files, HDF5 output, solid FE, the pdamp program)" ON)
 option(PDAMP_WERROR "Treat warnings in project code as errors (CI turns this on)" OFF)
 option(PDAMP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PDAMP_SANITIZE "Build project targets with AddressSanitizer and UndefinedBehaviorSanitizer (CI: build-asan)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# ASan + UBSan on every target defined from here on (the project's own; imported libraries such as
+# GTest and deal.II stay as installed). Any UB report aborts (no recovery), so a finding fails the
+# test that hit it; frame pointers keep the reports' stacks whole.
+if(PDAMP_SANITIZE)
+  set(PDAMP_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_compile_options(${PDAMP_SANITIZE_FLAGS})
+  add_link_options(${PDAMP_SANITIZE_FLAGS})
+endif()
 
 # Warnings for project targets only (third-party headers come in as SYSTEM includes).
 add_library(pdamp_warnings INTERFACE)

@@ -17,6 +17,16 @@ namespace pdamp
 {
   namespace detail
   {
+    /// The list as an error message shows it, on one line: a value given with `--set` may hold
+    /// line breaks, and the message must stay one line.
+    inline std::string shown_list(std::string list)
+    {
+      for (char& c : list)
+        if (c == '\n' || c == '\r')
+          c = ' ';
+      return list;
+    }
+
     /// One number of the list in full, or reject the whole list.
     inline double parse_list_number(const std::string& token, const std::string& list, const char* entry)
     {
@@ -25,7 +35,7 @@ namespace pdamp
       while (end != nullptr && (*end == ' ' || *end == '\t'))
         ++end;
       if (token.empty() || end == token.c_str() || *end != '\0' || !std::isfinite(value) || !(value > 0.0))
-        reject_parameter(entry, list, "must be positive numbers and `start:stop:step` ranges, comma-separated");
+        reject_parameter(entry, detail::shown_list(list), "must be positive numbers and `start:stop:step` ranges, comma-separated");
       return value;
     }
   } // namespace detail
@@ -53,17 +63,19 @@ namespace pdamp
       for (std::string token; std::getline(in, token, ':');)
         parts.push_back(detail::parse_list_number(token, list, entry));
       if (parts.size() != 3 || parts[1] < parts[0])
-        reject_parameter(entry, list, "range must be start:stop:step with stop >= start");
+        reject_parameter(entry, detail::shown_list(list), "range must be start:stop:step with stop >= start");
       // Points are start + k step up to stop, never past it; a slack of 1e-6 step keeps a stop
       // that is on the grid up to rounding (37.3:37.6:0.025 gives 11.99999999999997 steps).
       const double n = std::floor((parts[1] - parts[0]) / parts[2] + 1e-6);
-      if (n + static_cast<double>(values.size()) > 1e5)
-        reject_parameter(entry, list, "more than 100000 points");
+      if (n + 1.0 + static_cast<double>(values.size()) > 1e5) // the range adds n + 1 points
+        reject_parameter(entry, detail::shown_list(list), "more than 100000 points");
       for (double k = 0; k <= n; ++k)
         values.push_back(parts[0] + k * parts[2]);
     }
     if (values.empty())
-      reject_parameter(entry, list, "is empty");
+      reject_parameter(entry, detail::shown_list(list), "is empty");
+    if (values.size() > 100000) // single numbers after the ranges (checked before they fill memory)
+      reject_parameter(entry, detail::shown_list(list), "more than 100000 points");
     return values;
   }
 } // namespace pdamp

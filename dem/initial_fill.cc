@@ -3,7 +3,9 @@
 #include "core/invalid_parameter.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -67,15 +69,19 @@ namespace pdamp::dem
     LammpsData  data;
     std::string line;
     long        n_atoms = -1;
+    bool        atoms_section = false;
+    bool        next_section  = false; // `line` is the keyword that ended the Atoms section
     auto fail = [](const std::string& why) { throw std::runtime_error("LAMMPS data file: " + why); };
     std::getline(in, line); // title line
-    while (std::getline(in, line))
+    while (next_section || std::getline(in, line))
     {
+      next_section = false;
       const std::string body = line.substr(0, line.find('#'));
       std::istringstream ls(body);
       double a = 0.0, b = 0.0;
       std::string w1, w2;
-      if (body.find("atoms") != std::string::npos && (ls >> n_atoms))
+      // The count is a header line: after the Atoms section it would be a line of another section.
+      if (!atoms_section && body.find("atoms") != std::string::npos && (ls >> n_atoms))
         continue;
       ls.clear();
       ls.str(body);
@@ -93,16 +99,34 @@ namespace pdamp::dem
       {
         if (n_atoms < 0)
           fail("Atoms section before the atom count");
-        while (static_cast<long>(data.atoms.size()) < n_atoms && std::getline(in, line))
+        if (atoms_section)
+          fail("a second Atoms section");
+        atoms_section = true;
+        // The section runs to the next section's keyword (a line starting with a letter) or the
+        // end of the file, as LAMMPS reads it: every line in it is an atom, however many the
+        // count says (a longer section is a mismatch, not atoms to drop). The radius, not only
+        // the diameter, must be positive (4.9e-324 halves to 0).
+        while (std::getline(in, line))
         {
-          std::istringstream as(line.substr(0, line.find('#')));
-          LammpsAtom atom{};
-          long       id = 0, type = 0;
-          if (!(as >> id))
+          const std::string  atom_line = line.substr(0, line.find('#'));
+          std::istringstream as(atom_line);
+          LammpsAtom         atom{};
+          long               id = 0, type = 0;
+          std::string        first;
+          if (!(std::istringstream(atom_line) >> first))
             continue; // blank line
-          if (!(as >> type >> atom.diameter >> atom.density >> atom.position[0] >> atom.position[1] >>
-                atom.position[2]) || id < 1)
+          if (std::isalpha(static_cast<unsigned char>(first[0])))
+          {
+            next_section = true;
+            break;
+          }
+          if (!(as >> id >> type >> atom.diameter >> atom.density >> atom.position[0] >> atom.position[1] >>
+                atom.position[2]) || id < 1 || id > static_cast<long>(UINT32_MAX) || !(0.5 * atom.diameter > 0.0) ||
+              !(atom.density > 0.0) || !std::isfinite(atom.diameter) || !std::isfinite(atom.density) ||
+              !atom.position.allFinite())
             fail("bad Atoms line: " + line);
+          if (static_cast<long>(data.atoms.size()) == n_atoms)
+            fail("atom count does not match the Atoms section");
           atom.id = static_cast<std::uint32_t>(id);
           data.atoms.push_back(atom);
         }
@@ -112,6 +136,9 @@ namespace pdamp::dem
       fail("atom count does not match the Atoms section");
     std::sort(data.atoms.begin(), data.atoms.end(),
               [](const LammpsAtom& x, const LammpsAtom& y) { return x.id < y.id; });
+    for (std::size_t i = 1; i < data.atoms.size(); ++i)
+      if (data.atoms[i].id == data.atoms[i - 1].id)
+        fail("atom id " + std::to_string(data.atoms[i].id) + " twice");
     return data;
   }
 

@@ -48,8 +48,11 @@ namespace pdamp::dem
 
   /**
    * @brief Parse a LAMMPS data file (header counts, box bounds, `Atoms` section with lines
-   * `id type diameter density x y z`; other sections are skipped).
-   * @throws std::runtime_error on malformed input or an atom count mismatch
+   * `id type diameter density x y z`, up to the next section's keyword; other sections are
+   * skipped).
+   * @throws std::runtime_error on malformed input (an Atoms line that does not parse, an id
+   *         outside 1..2^32-1 or given twice, a diameter or density that is not finite and
+   *         positive, a non-finite coordinate, a second Atoms section) or an atom count that is not the Atoms section's
    */
   LammpsData read_lammps_data(std::istream& in);
 

@@ -40,3 +40,6 @@ add_subdirectory(coupling)
 if(PDAMP_WITH_DEALII)
   add_subdirectory(apps)
 endif()
+
+# Seeded mutation fuzzers of the input parsers (label `fuzz`, not part of `unit`).
+add_subdirectory(fuzz)
