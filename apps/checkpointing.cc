@@ -68,6 +68,7 @@ namespace pdamp
 
   Checkpointer::Checkpointer(const CheckpointOptions& options, const RunContext& run, const bool resume_if_present)
     : every_s_(options.every_s)
+    , resume_if_present_(resume_if_present)
     , path_(!options.file.empty()     ? options.file
             : !options.restart.empty() ? options.restart
             : !run.output_path().empty() ? run.output_path() + ".checkpoint"
@@ -102,8 +103,8 @@ namespace pdamp
   void Checkpointer::throw_interrupted() const
   {
     const int number = signal_seen;
-    throw Interrupted("interrupted by " + signal_name(number) + ": checkpoint " + path_ +
-                        " written; continue with --restart " + path_,
+    throw Interrupted("interrupted by " + signal_name(number) + ": checkpoint " + path_ + " written; " +
+                        (resume_if_present_ ? "the same command continues" : "continue with --restart " + path_),
                       number);
   }
 
@@ -111,6 +112,28 @@ namespace pdamp
   {
     if (n_written_ > 0)
       std::remove(path_.c_str());
+  }
+
+  StateArchive* Checkpointer::restore(const std::function<void(StateArchive&)>& own)
+  {
+    if (!restarting())
+      return nullptr;
+    archive_.emplace(StateArchive::for_loading(restored_));
+    own(*archive_);
+    return &*archive_;
+  }
+
+  std::function<void(const std::function<void(StateArchive&)>&)>
+  Checkpointer::at_safe_point(std::function<void(StateArchive&)> own, std::function<void()> flush)
+  {
+    return [this, own = std::move(own), flush = std::move(flush)](const std::function<void(StateArchive&)>& rest) {
+      poll(
+        [&](StateArchive& a) {
+          own(a);
+          rest(a);
+        },
+        flush);
+    };
   }
 
   std::optional<std::string> Checkpointer::read_if_present(const std::string& path) const

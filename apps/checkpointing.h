@@ -87,6 +87,21 @@ namespace pdamp
     void poll(const std::function<void(StateArchive&)>& save, const std::function<void()>& flush = {},
               const std::string& path = {});
 
+    /**
+     * @brief Restart: an archive of the restart file's state with the command's own part (its
+     * series, say) restored by `own`, positioned at the computation's part; nullptr for a fresh
+     * run. The archive lives as long as this object.
+     */
+    StateArchive* restore(const std::function<void(StateArchive&)>& own);
+
+    /**
+     * @brief What a computation calls at its safe points (coupling::PointSetup::at_cycle_end,
+     * dem::ShakeSetup::at_checkpoint) with its own saver: poll() with the command's part
+     * (`own`) first, then the computation's; `flush` as for poll().
+     */
+    std::function<void(const std::function<void(StateArchive&)>&)>
+    at_safe_point(std::function<void(StateArchive&)> own, std::function<void()> flush = {});
+
     /** @brief Whether checkpoints are written at intervals (`--checkpoint-every`). */
     bool periodic() const { return every_s_ > 0.0; }
     /** @brief Write a checkpoint to `path` now (default: path()). */
@@ -110,9 +125,11 @@ namespace pdamp
 
   private:
     double                                every_s_;
+    bool                                  resume_if_present_;
     std::string                           path_;
     std::string                           fingerprint_;
     std::string                           restored_;
+    std::optional<StateArchive>           archive_; ///< of restore()
     std::chrono::steady_clock::time_point last_;
     unsigned int                          n_written_ = 0;
   };

@@ -70,25 +70,12 @@ namespace pdamp
         if (series)
           series->checkpoint(a);
       };
-      std::optional<StateArchive> restored;
-      PointCheckpoint             checkpoint;
-      if (checkpointer.restarting())
-      {
-        restored.emplace(checkpointer.restored());
-        save_series(*restored);
-        checkpoint.restore = &*restored;
-      }
-      checkpoint.at_cycle_end = [&](const std::function<void(StateArchive&)>& save_point) {
-        checkpointer.poll(
-          [&](StateArchive& a) {
-            save_series(a);
-            save_point(a);
-          },
-          [&] {
-            if (series) // a signal: the series so far are kept, as after a failure
-              write_series();
-          });
-      };
+      PointCheckpoint checkpoint;
+      checkpoint.restore      = checkpointer.restore(save_series);
+      checkpoint.at_cycle_end = checkpointer.at_safe_point(save_series, [&] {
+        if (series) // a signal: the series so far are kept, as after a failure
+          write_series();
+      });
       coupling::PointResult r;
       try
       {

@@ -16,7 +16,6 @@
 #include <iostream>
 #include <limits>
 #include <memory>
-#include <optional>
 
 namespace pdamp
 {
@@ -118,21 +117,8 @@ namespace pdamp
         series.checkpoint(a);
         snapshots.checkpoint(a);
       };
-      std::optional<StateArchive> restored;
-      if (checkpointer.restarting())
-      {
-        restored.emplace(checkpointer.restored());
-        save_samples(*restored);
-        setup.restore = &*restored;
-      }
-      setup.at_checkpoint = [&](const std::function<void(StateArchive&)>& save_shake) {
-        checkpointer.poll(
-          [&](StateArchive& a) {
-            save_samples(a);
-            save_shake(a);
-          },
-          write_series);
-      };
+      setup.restore       = checkpointer.restore(save_samples);
+      setup.at_checkpoint = checkpointer.at_safe_point(save_samples, write_series);
       setup.on_sample = [&](const dem::ShakeSample& s) {
         series.add(s);
         if (s.particles != nullptr)

@@ -158,6 +158,10 @@ TEST(Restart, ASweepStoppedBySigtermKeepsItsPointsAndFinishesWithTheSameCommand)
   // Once the first point is in the results file, so that there is something to keep.
   const Outcome stopped = run_until_signal(dir, args + " -o s.h5", "TERM", "s.h5");
   ASSERT_NE(stopped.out.find("exit=143"), std::string::npos) << stopped.out << stopped.err;
+  EXPECT_NE(stopped.err.find("pdamp: interrupted by SIGTERM: checkpoint s.h5.checkpoint written; the same command "
+                             "continues"),
+            std::string::npos)
+    << stopped.err;
   const Outcome readable =
     run_shell("/usr/bin/python3 -c \"import h5py; h5py.File('" + dir + "/s.h5', 'r')['sweep/frequency'][()]\"");
   EXPECT_EQ(readable.exit_code, 0) << "the points finished before the signal: " << readable.out << readable.err;
