@@ -92,7 +92,8 @@ namespace pdamp
       prm.add_parameter("seed", p.seed, "Seed of the random initial placement [-]", Patterns::Integer(0));
       prm.add_parameter("start_file", p.start_file,
                         "LAMMPS data file with start positions (empty: random placement from the seed); a "
-                        "relative path is relative to the current directory",
+                        "relative path in a case file is relative to the case file's directory, one given "
+                        "with --set to the current directory",
                         Patterns::Anything());
       prm.add_parameter("rigid", p.rigid,
                         "true: the fill's mass rides as a rigid mass at the cavity centre instead of being "
@@ -173,7 +174,10 @@ namespace pdamp
                         Patterns::Integer(0, 8));
       prm.add_parameter("degree", solid.degree, "Polynomial degree of the solid elements [-]",
                         Patterns::Integer(1, 4));
-      prm.add_parameter("mesh_file", solid.mesh_file, "Mesh file to read instead of generating one (empty: generate)",
+      prm.add_parameter("mesh_file", solid.mesh_file,
+                        "Gmsh mesh file to read instead of generating one (empty: generate); a relative path in "
+                        "a case file is relative to the case file's directory, one given with --set to the "
+                        "current directory",
                         Patterns::Anything());
       prm.leave_subsection();
     }
@@ -317,6 +321,18 @@ namespace pdamp
     std::ifstream   in(path);
     if (!std::filesystem::is_regular_file(path, error) || !in)
       throw UsageError("cannot read case file '" + path + "'");
+    // The files a case names (start positions, mesh) are found beside it, wherever it is run
+    // from, as in most input-deck tools: a relative path the file sets is taken from its directory.
+    const std::pair<const char*, const char*> paths[] = {{"particles", "start_file"}, {"solid", "mesh_file"}};
+    const auto value_of = [&](const char* section, const char* key) {
+      impl_->prm.enter_subsection(section);
+      std::string value = impl_->prm.get(key);
+      impl_->prm.leave_subsection();
+      return value;
+    };
+    std::vector<std::string> before;
+    for (const auto& [section, key] : paths)
+      before.push_back(value_of(section, key));
     try
     {
       impl_->prm.parse_input(in, path, "", false);
@@ -324,6 +340,16 @@ namespace pdamp
     catch (const dealii::ExceptionBase& e)
     {
       throw UsageError(one_line(e));
+    }
+    const std::filesystem::path directory = std::filesystem::path(path).parent_path();
+    for (std::size_t k = 0; k < std::size(paths); ++k)
+    {
+      const std::string value = value_of(paths[k].first, paths[k].second);
+      if (value.empty() || value == before[k] || std::filesystem::path(value).is_absolute())
+        continue;
+      impl_->prm.enter_subsection(paths[k].first);
+      impl_->prm.set(paths[k].second, (directory / value).lexically_normal().string());
+      impl_->prm.leave_subsection();
     }
   }
 

@@ -182,3 +182,25 @@ TEST(OutputPath, AnUnwritableOutputIsRefusedBeforeAnyWork)
   const auto listing = run_shell("ls -A '" + dir + "'");
   EXPECT_EQ(listing.out, "p.h5\n");
 }
+
+// Paths a case file names (start file, mesh) are relative to the case file's directory, from
+// whatever directory pdamp runs in; a path given with --set is relative to the working directory.
+TEST(CaseFiles, RelativePathsInACaseFileResolveAgainstItsDirectory)
+{
+  const std::string dir = scratch_dir("case_relative_paths");
+  const std::string copy = "mkdir -p '" + dir + "/case' && cp " PDAMP_SOURCE_DIR "/apps/cases/peers/shake_fill64.prm " +
+                           PDAMP_SOURCE_DIR "/apps/cases/peers/data.fill64 '" + dir + "/case/'";
+  ASSERT_EQ(run_shell(copy).exit_code, 0);
+  const std::string shake = " --set time/settle=0.001 --set shake/duration=0.002 --set shake/window=0.002 -q --json";
+  const auto        r     = run_shell("cd '" + dir + "' && " + PDAMP_BINARY + " shake case/shake_fill64.prm" + shake);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_DOUBLE_EQ(json_number(r.out, "n_particles"), 64.0) << r.out;
+  const auto p = run_shell("cd '" + dir + "' && " + PDAMP_BINARY + " params case/shake_fill64.prm");
+  EXPECT_TRUE(has_entry(p.out, "start_file", "case/data\\.fill64")) << p.out;
+  // From --set the same name is looked for in the working directory, where there is none.
+  const auto set = run_shell("cd '" + dir + "' && " + PDAMP_BINARY +
+                             " shake case/shake_fill64.prm --set particles/start_file=data.fill64" + shake);
+  EXPECT_EQ(set.exit_code, 2) << set.err;
+  EXPECT_TRUE(is_one_error_line(set.err)) << set.err;
+  EXPECT_NE(set.err.find("particles/start_file = data.fill64: cannot read"), std::string::npos) << set.err;
+}
