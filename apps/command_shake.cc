@@ -122,7 +122,7 @@ namespace pdamp
       setup.on_sample = [&](const dem::ShakeSample& s) {
         series.add(s);
         if (s.particles != nullptr)
-          snapshots.offer(s.time_s, *s.particles);
+          snapshots.offer(s.time_s, *s.particles, *s.cavity);
       };
       Progress progress("shake " + std::to_string(p.particles.count) + " spheres", run.quiet() || run.json());
       setup.on_progress = [&](const double fraction) { progress.update(fraction); };

@@ -10,22 +10,40 @@ namespace pdamp
   {
   }
 
-  void ParticleSnapshots::offer(const double time, const dem::Particles& particles)
+  namespace
+  {
+    /// The box's 12 edges over its corners (corner c has bit 0: +x, bit 1: +y, bit 2: +z).
+    constexpr int box_edges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
+                                      {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  } // namespace
+
+  void ParticleSnapshots::offer(const double time, const dem::Particles& particles, const dem::BoxCavity& cavity)
   {
     // The 1e-6 relative slack keeps a regular sampling grid from skipping a snapshot to rounding.
     if (!(interval_ > 0.0) || (!time_.empty() && time - time_.back() < interval_ * (1.0 - 1e-6)))
       return;
-    take(time, particles);
+    take(time, particles, cavity);
   }
 
-  void ParticleSnapshots::take(const double time, const dem::Particles& particles)
+  void ParticleSnapshots::take(const double time, const dem::Particles& particles, const dem::BoxCavity& cavity)
   {
     if (max_kept_ > 0 && time_.size() == max_kept_)
     {
       time_.erase(time_.begin());
       position_.erase(position_.begin());
       velocity_.erase(velocity_.begin());
+      corners_.erase(corners_.begin());
     }
+    std::vector<double> corners(24);
+    for (int c = 0; c < 8; ++c)
+    {
+      const Eigen::Vector3d h = cavity.half_size();
+      const Eigen::Vector3d local((c & 1) ? h.x() : -h.x(), (c & 2) ? h.y() : -h.y(), (c & 4) ? h.z() : -h.z());
+      const Eigen::Vector3d x = cavity.motion().position_world + cavity.motion().rotation_world * local;
+      for (int d = 0; d < 3; ++d)
+        corners[3 * static_cast<std::size_t>(c) + static_cast<std::size_t>(d)] = x[d];
+    }
+    corners_.push_back(std::move(corners));
     const std::uint32_t n = particles.size();
     std::vector<double> x(3 * std::size_t{n}), v(3 * std::size_t{n});
     if (radius_.empty())
@@ -52,10 +70,15 @@ namespace pdamp
     const std::size_t n = radius_.size();
     results.write("snapshots/time", time_, "s");
     results.write("snapshots/radius", radius_, "m");
+    std::vector<int> vertices(n);
+    for (std::size_t i = 0; i < n; ++i)
+      vertices[i] = static_cast<int>(i);
+    results.write_integers("snapshots/vertices", vertices, "1");
     for (std::size_t k = 0; k < time_.size(); ++k)
     {
       results.write("snapshots/position_" + std::to_string(k), position_[k], n, 3, "m");
       results.write("snapshots/velocity_" + std::to_string(k), velocity_[k], n, 3, "m/s");
+      results.write("snapshots/cavity_corners_" + std::to_string(k), corners_[k], 8, 3, "m");
     }
   }
 
@@ -68,13 +91,31 @@ namespace pdamp
     xdmf << in << "<Grid Name=\"" << grid_name << "\" GridType=\"Uniform\">\n";
     if (with_time)
       xdmf << in << " <Time Value=\"" << time_[k] << "\"/>\n";
-    xdmf << in << " <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
+    xdmf << in << " <Topology TopologyType=\"Polyvertex\" NodesPerElement=\"1\" NumberOfElements=\"" << n << "\">"
+         << "<DataItem Format=\"HDF\" NumberType=\"Int\" Precision=\"4\" Dimensions=\"" << n << "\">" << base
+         << ":/snapshots/vertices</DataItem></Topology>\n"
          << in << " <Geometry GeometryType=\"XYZ\">" << item << n << " 3\">" << base << ":/snapshots/position_" << k
          << "</DataItem></Geometry>\n"
          << in << " <Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">" << item << n << "\">"
          << base << ":/snapshots/radius</DataItem></Attribute>\n"
          << in << " <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">" << item << n << " 3\">"
          << base << ":/snapshots/velocity_" << k << "</DataItem></Attribute>\n"
+         << in << "</Grid>\n";
+  }
+
+  void ParticleSnapshots::write_xdmf_cavity(std::ostream& xdmf, const std::size_t k, const std::string& base,
+                                            const std::string& in, const bool with_time) const
+  {
+    xdmf << in << "<Grid Name=\"cavity\" GridType=\"Uniform\">\n";
+    if (with_time)
+      xdmf << in << " <Time Value=\"" << time_[k] << "\"/>\n";
+    xdmf << in << " <Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\"12\">"
+         << "<DataItem Format=\"XML\" NumberType=\"Int\" Dimensions=\"12 2\">";
+    for (int e = 0; e < 12; ++e)
+      xdmf << (e == 0 ? "" : " ") << box_edges[e][0] << ' ' << box_edges[e][1];
+    xdmf << "</DataItem></Topology>\n"
+         << in << " <Geometry GeometryType=\"XYZ\"><DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"8\" "
+         << "Dimensions=\"8 3\">" << base << ":/snapshots/cavity_corners_" << k << "</DataItem></Geometry>\n"
          << in << "</Grid>\n";
   }
 
@@ -89,10 +130,19 @@ namespace pdamp
     const auto         dot  = h5.rfind('.');
     const auto         base = h5.substr(h5.rfind('/') + 1);
     std::ofstream      xdmf((dot == std::string::npos ? h5 : h5.substr(0, dot)) + ".xdmf");
+    // XDMF 3: a temporal collection; at each time a spatial collection of the particles (vertex
+    // cells) and the cavity (its edges), named blocks in ParaView's Xdmf3ReaderT (run_series.cc).
+    xdmf.precision(12);
     xdmf << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-         << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+         << "  <Grid Name=\"shake\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (std::size_t k = 0; k < time_.size(); ++k)
-      write_xdmf_grid(xdmf, k, base, "t" + std::to_string(k), "   ", true);
+    {
+      xdmf << "   <Grid Name=\"t" << k << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
+           << "    <Time Value=\"" << time_[k] << "\"/>\n";
+      write_xdmf_grid(xdmf, k, base, "particles", "    ", false);
+      write_xdmf_cavity(xdmf, k, base, "    ", false);
+      xdmf << "   </Grid>\n";
+    }
     xdmf << "  </Grid>\n </Domain>\n</Xdmf>\n";
   }
 } // namespace pdamp

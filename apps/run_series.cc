@@ -30,7 +30,7 @@ namespace pdamp
     force_.push_back(force_amplitude_ * std::sin(two_pi * frequency_ * t));
   }
 
-  void RunSeries::snapshot(const double t, const fem::Structure& s, const dem::Particles* particles)
+  void RunSeries::snapshot(const double t, const fem::Structure& s, const dem::DemStepper* fill)
   {
     if (max_snapshots_ == 0)
       return;
@@ -43,8 +43,8 @@ namespace pdamp
     s.node_deflections(x, w);
     snapshot_time_.push_back(t);
     beam_w_.emplace_back(w.data(), w.data() + w.size());
-    if (particles != nullptr)
-      particles_.take(t, *particles);
+    if (fill != nullptr) // the particles are copied out (full-step velocities) only here
+      particles_.take(t, fill->particles(), fill->cavity());
   }
 
   void RunSeries::on_step(const double t, const fem::Structure& s, const dem::DemStepper* fill)
@@ -62,9 +62,8 @@ namespace pdamp
     }
     if (n_steps_ % every_ == 0)
       sample(t, s);
-    // The particles are copied out (with full-step velocities) only for a snapshot.
     if (n_steps_ % snapshot_every_ == 0)
-      snapshot(t, s, fill != nullptr ? &fill->particles() : nullptr);
+      snapshot(t, s, fill);
   }
 
   void RunSeries::write(ResultsFile& f) const
@@ -101,7 +100,11 @@ namespace pdamp
     }
     particles_.write_datasets(f);
 
-    // XDMF 3: a temporal collection; at each time a spatial collection of beam and particles.
+    // XDMF 3: a temporal collection; at each time a spatial collection of beam, particles and
+    // cavity. ParaView's Xdmf3ReaderT makes each a block named by its grid (`beam[k]`, ...);
+    // Xdmf3ReaderS reads any file's grids as the pieces of one partitioned dataset, unnamed
+    // (measured with pvbatch 5.11 on this layout and on a temporal collection per object, a
+    // spatial collection of those, and a domain per object: README "Export").
     const std::string& h5   = f.path();
     const auto         dot  = h5.rfind('.');
     const auto         slash = h5.rfind('/');
@@ -132,7 +135,10 @@ namespace pdamp
              << "    </Grid>\n";
       }
       if (particles_.size() == snapshot_time_.size())
+      {
         particles_.write_xdmf_grid(xdmf, k, base, "particles", "    ", false);
+        particles_.write_xdmf_cavity(xdmf, k, base, "    ", false);
+      }
       xdmf << "   </Grid>\n";
     }
     xdmf << "  </Grid>\n </Domain>\n</Xdmf>\n";

@@ -73,7 +73,7 @@ namespace pdamp
 
   private:
     void sample(double time, const fem::Structure& structure);
-    void snapshot(double time, const fem::Structure& structure, const dem::Particles* particles);
+    void snapshot(double time, const fem::Structure& structure, const dem::DemStepper* fill);
 
     double           frequency_, force_amplitude_;
     RunSeriesOptions options_;

@@ -54,7 +54,7 @@ namespace pdamp::dem
       const pdamp::CavityMotion& m = stepper->cavity().motion();
       setup.on_sample({t, m.position_world.z(), m.velocity_world.z(), stepper->wrench().force_world,
                        stepper->ledger(), stepper->n_touching_pairs() + stepper->n_touching_walls(),
-                       &stepper->particles()});
+                       &stepper->particles(), &stepper->cavity()});
     };
 
     EnergyLedger at_window = stepper->ledger();

@@ -33,6 +33,7 @@ namespace pdamp::dem
     EnergyLedger    ledger;       ///< energy account [J]
     std::size_t     n_contacts;   ///< touching contacts, pairs and walls [-]
     const Particles* particles;   ///< state for snapshots (full-step velocities); valid during the callback only
+    const BoxCavity* cavity;      ///< the cavity then (its pose, for pictures); valid during the callback only
   };
 
   /** @brief Inputs of a shaken run. */

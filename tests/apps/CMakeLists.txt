@@ -21,3 +21,13 @@ add_test(NAME speed_accuracy_quick
          COMMAND $<TARGET_FILE:pdamp> study speed-accuracy --quick --parts a,d,e
                  --out ${CMAKE_CURRENT_BINARY_DIR}/speed-accuracy)
 set_tests_properties(speed_accuracy_quick PROPERTIES LABELS long TIMEOUT 900)
+
+# The shake and run XDMF files as ParaView's Xdmf3 readers read them (points, cells, block names),
+# where pvbatch is installed (Debian: paraview, python3-paraview); ~10 s, run on purpose.
+find_program(PDAMP_PVBATCH pvbatch)
+if(PDAMP_PVBATCH)
+  add_test(NAME xdmf_in_paraview
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xdmf_in_paraview.sh $<TARGET_FILE:pdamp> ${PDAMP_PVBATCH}
+                   ${CMAKE_CURRENT_BINARY_DIR}/xdmf_in_paraview)
+  set_tests_properties(xdmf_in_paraview PROPERTIES LABELS long TIMEOUT 300)
+endif()

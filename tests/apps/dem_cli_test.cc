@@ -63,7 +63,22 @@ TEST(ShakeCommand, WritesSeriesSnapshotsAndXdmf)
   const std::string xdmf = read_file(dir + "/shake.xdmf");
   EXPECT_NE(xdmf.find("<Xdmf Version=\"3.0\">"), std::string::npos);
   EXPECT_NE(xdmf.find("shake.h5:/snapshots/position_10"), std::string::npos);
-  EXPECT_NE(xdmf.find("</Xdmf>"), std::string::npos);
+  // Against the HDF5 file (tests/apps/check_xdmf.py; the test holds the file open, so without
+  // HDF5 file locking): 64 vertex cells, the cavity's 12 edges.
+  const auto py = run_shell("HDF5_USE_FILE_LOCKING=FALSE /usr/bin/python3 " PDAMP_SOURCE_DIR "/tests/apps/check_xdmf.py '" + dir + "/shake.xdmf'");
+  ASSERT_EQ(py.exit_code, 0) << py.out << py.err;
+  EXPECT_EQ(py.out, "particles: 11 grids, 64 points, 64 cells\ncavity: 11 grids, 8 points, 12 cells\n");
+  // The cavity is drawn where it is: its corners' z midpoint at the last snapshot (t = 0.01 s) is
+  // the cavity's z of the series at that time (to rounding, 1e-15 m).
+  const auto corners = snapshots.open_dataset("cavity_corners_10").read<std::vector<double>>();
+  const auto t       = snapshots.open_dataset("time").read<std::vector<double>>();
+  const auto ts      = series.open_dataset("time").read<std::vector<double>>();
+  const auto zs      = series.open_dataset("cavity_z").read<std::vector<double>>();
+  const auto at      = std::find(ts.begin(), ts.end(), t.back());
+  ASSERT_EQ(corners.size(), 24u);
+  ASSERT_NE(at, ts.end()) << "a sample at the last snapshot's time";
+  EXPECT_NEAR(0.5 * (corners[2] + corners[3 * 7 + 2]), zs[static_cast<std::size_t>(at - ts.begin())], 1e-15);
+  EXPECT_NEAR(corners[3 * 7 + 2] - corners[2], 9.45e-3, 1e-12) << "inside height";
 }
 
 TEST(ShakeCommand, StartFileIsUsedAndChecked)

@@ -287,31 +287,15 @@ TEST(ExportRun, SeriesSnapshotsXdmfAndUff)
   // The sphere bounces: the tip moves by more than its settling noise.
   EXPECT_GT(*std::max_element(z.begin(), z.end()), 1e-6);
 
-  // XDMF checked by Python: XML well-formed, each HDF reference present with its dimensions.
-  const std::string check = dir + "/check.py";
-  write_file(check, R"(import sys, h5py, xml.etree.ElementTree as ET
-d = sys.argv[1]
-root = ET.parse(d + '/r.xdmf').getroot()
-h5 = h5py.File(d + '/r.h5', 'r')
-refs = 0
-for item in root.iter('DataItem'):
-    if item.get('Format') != 'HDF':
-        continue
-    name, path = item.text.strip().split(':', 1)
-    assert name == 'r.h5', name
-    dims = tuple(int(x) for x in item.get('Dimensions').split())
-    assert path in h5, path
-    assert h5[path].shape == dims, (path, h5[path].shape, dims)
-    refs += 1
-times = root.findall('./Domain/Grid/Grid')
-kinds = sorted(set(g.get('Name') for t in times for g in t.findall('Grid')))
-print(len(times), refs, ','.join(kinds))
-)");
-  const auto py = run_shell("/usr/bin/python3 '" + check + "' '" + dir + "'");
-  ASSERT_EQ(py.exit_code, 0) << py.err;
-  // 0.3 s at 38 Hz is 11 cycles, so the last 5 cycles x 20 snapshots are all kept; per
-  // snapshot 2 references for the beam (position, deflection), 3 for the particles.
-  EXPECT_EQ(py.out, "100 500 beam,particles\n");
+  // XDMF checked against the HDF5 file (tests/apps/check_xdmf.py: references and their
+  // dimensions, explicit connectivity for every topology, one attribute value per node). 0.3 s at
+  // 38 Hz is 11 cycles, so the last 5 cycles x 20 snapshots are all kept: per object a temporal
+  // collection of 100 grids, the beam a polyline of 21 nodes, the sphere one vertex cell, the
+  // cavity 12 edges over its 8 corners.
+  const auto py = run_shell("HDF5_USE_FILE_LOCKING=FALSE /usr/bin/python3 " PDAMP_SOURCE_DIR "/tests/apps/check_xdmf.py '" + dir + "/r.xdmf'");
+  ASSERT_EQ(py.exit_code, 0) << py.out << py.err;
+  EXPECT_EQ(py.out, "beam: 100 grids, 21 points, 20 cells\nparticles: 100 grids, 1 points, 1 cells\n"
+                    "cavity: 100 grids, 8 points, 12 cells\n");
 
   const auto sets = read_uff(dir + "/r.uff");
   expect_si_units_first(sets);
