@@ -107,7 +107,11 @@ namespace pdamp
       // Mass-normalised shapes: phi^T M phi = 1, so deflection per sqrt(kg).
       results.write("modes/shape_translation_z", rows_of(report.node_translation), n_nodes, n_modes,
                     "m/(kg^0.5 m)");
-      results.write("modes/shape_rotation_y", rows_of(report.node_rotation), n_nodes, n_modes, "rad/(kg^0.5 m)");
+      // One sign for "rotation y" in every file: the right-hand rotation about +y, which is minus
+      // the slope dw/dx (a slope turning x towards +z turns about -y), as UFF's ry (uff_export.cc).
+      results.write("modes/shape_rotation_y", rows_of(-report.node_rotation), n_nodes, n_modes, "rad/(kg^0.5 m)");
+      results.set_attribute("modes", "shape_rotation_y",
+                            "right-hand rotation about +y = -dw/dx (minus the beam's slope), as UFF ry");
     }
 
     void write_solid(ResultsFile& results, const fem::SolidModesReport& s, const std::string& shapes)
@@ -243,7 +247,10 @@ namespace pdamp
         }
         results->set_attribute("modes", "model", report.model());
         if (report.solid)
+        {
           write_solid(*results, *report.solid, shapes);
+          stamp_provenance(shapes + ".h5", run.record()); // the shapes' file says where it came from too
+        }
         else
           write_beam_shapes(*results, *report.beam);
       }

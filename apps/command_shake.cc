@@ -187,7 +187,7 @@ namespace pdamp
         results->write_scalar("summary/input_power", r.input_power_w, "W");
         results->write_scalar("summary/wall_force_rms", r.wall_force_rms_n, "N");
         results->write_scalar("summary/energy_residual", r.energy_residual_j, "J");
-        results->write_scalar("summary/us_per_step", r.us_per_step, "us");
+        results->write_scalar("summary/wall_time_per_step", 1e-6 * r.us_per_step, "s"); // SI, as every dataset
       }
       checkpointer.finished();
     });

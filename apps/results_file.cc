@@ -41,6 +41,9 @@ namespace pdamp
     }
   } // namespace
 
+  /// The root attributes every file pdamp writes carries (ResultsFile's constructor lists them).
+  void write_provenance(dealii::HDF5::File& f, const RunRecord& record);
+
   struct ResultsFile::Impl
   {
     std::string                        path;
@@ -110,7 +113,19 @@ namespace pdamp
     if (!std::ofstream(path))
       throw UsageError("-o '" + path + "': cannot create the results file");
     impl_ = std::make_unique<Impl>(path);
-    auto& f = impl_->file;
+    write_provenance(impl_->file, record);
+    impl_->file.flush();
+  }
+
+  void stamp_provenance(const std::string& path, const RunRecord& record)
+  {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    HDF5::File file(path, HDF5::File::FileAccessMode::open);
+    write_provenance(file, record);
+  }
+
+  void write_provenance(dealii::HDF5::File& f, const RunRecord& record)
+  {
     f.set_attribute("program", std::string("pdamp"));
     f.set_attribute("version", std::string(build_info::version()));
     f.set_attribute("git_commit", std::string(build_info::git_commit()));
@@ -124,7 +139,6 @@ namespace pdamp
     f.set_attribute("parameters", record.parameters_prm);
     f.set_attribute("seed", record.seed);
     f.set_attribute("created_utc", utc_now());
-    f.flush();
   }
 
   ResultsFile::~ResultsFile() = default;

@@ -30,6 +30,12 @@ namespace pdamp
    */
   void check_results_path(const std::string& path, const std::string& option = "-o");
 
+  /**
+   * @brief Give an HDF5 file another writer made (the solid's FILE_shapes.h5, written by deal.II's
+   * DataOut) the provenance root attributes of a results file (ResultsFile's constructor).
+   */
+  void stamp_provenance(const std::string& path, const RunRecord& record);
+
   /** @brief A new HDF5 results file (an existing one is replaced). */
   class ResultsFile
   {

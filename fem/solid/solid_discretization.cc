@@ -416,11 +416,19 @@ namespace pdamp::fem
     const std::vector<dealii::XDMFEntry> entries{data_out.create_xdmf_entry(filter, h5_name, 0.0, comm)};
     data_out.write_xdmf_file(entries, path + ".xdmf", comm);
 
-    // Frequencies and class labels next to the shapes, for scripts reading the file.
+    // Frequencies and class labels next to the shapes, for scripts reading the file, and the SI
+    // units of every dataset (DataOut writes none): the shapes are mass-normalised, phi^T M phi =
+    // 1, so a displacement per sqrt(kg) m of modal coordinate, as in the beam models' files.
     dealii::HDF5::File file(h5_path, dealii::HDF5::File::FileAccessMode::open, comm);
     auto set = file.create_dataset<double>("frequencies_hz", std::vector<hsize_t>{k});
     set.write(values);
+    set.set_attribute("units", std::string("Hz"));
+    file.open_dataset("nodes").set_attribute("units", std::string("m"));
+    file.open_dataset("cells").set_attribute("units", std::string("1"));
     for (std::size_t i = 0; i < k; ++i)
+    {
       file.set_attribute(names[i] + "_class", labels[i]);
+      file.open_dataset(names[i]).set_attribute("units", std::string("m/(kg^0.5 m)"));
+    }
   }
 } // namespace pdamp::fem

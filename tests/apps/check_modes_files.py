@@ -3,7 +3,8 @@
 
 Usage: check_modes_files.py FILE.h5 N_MODES
 
-FILE.h5 (the results file) and FILE_shapes.h5 open with h5py; the results file has the modes with
+FILE.h5 (the results file) and FILE_shapes.h5 open with h5py; every dataset of both has its
+units, the shapes file the results file's provenance attributes; the results file has the modes with
 units (modal masses infinite for the modes without cavity z motion) and names the XDMF file; FILE_shapes.xdmf is well-formed XML whose every HDF DataItem names a
 dataset that exists in the file it points at with the dimensions it states; the mesh has its nodes
 and hexahedra and one vector field per mode. Prints `ok` and exits 0, or prints why and exits 1.
@@ -74,6 +75,17 @@ def main():
             fail("frequencies of the shapes file differ from the results file")
         if g.attrs[fields[0] + "_class"] != labels[0]:
             fail("class of %s: %s" % (fields[0], g.attrs[fields[0] + "_class"]))
+        # Every dataset with its SI units; the provenance of a results file.
+        for name, dataset in g.items():
+            if "units" not in dataset.attrs:
+                fail("%s of the shapes file has no units" % name)
+        expected = {"nodes": "m", "cells": "1", "frequencies_hz": "Hz", fields[0]: "m/(kg^0.5 m)"}
+        for name, units in expected.items():
+            if g[name].attrs["units"] != units:
+                fail("%s of the shapes file in %s, not %s" % (name, g[name].attrs["units"], units))
+        for key in ("program", "version", "git_commit", "build_type", "compiler", "command", "parameters", "seed"):
+            if key not in g.attrs:
+                fail("the shapes file has no root attribute " + key)
     print("ok")
 
 

@@ -119,7 +119,8 @@ namespace
 TEST(ExportUff, ModesHaveOne55PerModeWithTheJsonFrequencies)
 {
   const std::string dir = scratch_dir("uff_modes");
-  const auto r = run_pdamp("modes --json --set structure/model=eb --set structure/modes=4 --uff '" + dir + "/m.uff'");
+  const auto r = run_pdamp("modes --json --set structure/model=eb --set structure/modes=4 --uff '" + dir +
+                           "/m.uff' -o '" + dir + "/m.h5'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto f  = json_array(r.out, "frequencies_hz");
   const auto mm = json_array(r.out, "modal_masses_kg");
@@ -155,6 +156,19 @@ TEST(ExportUff, ModesHaveOne55PerModeWithTheJsonFrequencies)
     EXPECT_EQ(numbers(m[9], 13), std::vector<double>(6, 0.0)) << "the clamped root does not move";
     EXPECT_EQ(numbers(m[5 + 3 + 2 * 21 + 1], 13)[2], 1.0) << "unit cavity z";
   }
+  // One sign for rotation y in both files (the right-hand rotation about +y, -dw/dx): at the tip
+  // node the ratio rotation / translation of mode 1 is the same in UFF and HDF5 (UFF's E13.5 to
+  // its 6 digits; the files scale the shape differently), and negative (the slope is positive).
+  dealii::HDF5::File h5(dir + "/m.h5", dealii::HDF5::File::FileAccessMode::open);
+  auto               group = h5.open_group("modes");
+  const auto z   = group.open_dataset("shape_translation_z").read<std::vector<double>>(); // 21 x 4, row-major
+  const auto ry  = group.open_dataset("shape_rotation_y").read<std::vector<double>>();
+  const auto tip = numbers(modes[0].lines[9 + 2 * 20], 13);
+  ASSERT_EQ(z.size(), 21u * 4u);
+  EXPECT_NEAR(ry[20 * 4] / z[20 * 4], tip[4] / tip[2], 2e-5 * std::abs(tip[4] / tip[2]));
+  EXPECT_LT(ry[20 * 4] / z[20 * 4], 0.0);
+  EXPECT_EQ(group.get_attribute<std::string>("shape_rotation_y"),
+            "right-hand rotation about +y = -dw/dx (minus the beam's slope), as UFF ry");
 }
 
 TEST(ExportUff, LumpedModesHaveTheCavityNodeOnly)
