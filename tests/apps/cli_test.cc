@@ -204,3 +204,25 @@ TEST(CaseFiles, RelativePathsInACaseFileResolveAgainstItsDirectory)
   EXPECT_TRUE(is_one_error_line(set.err)) << set.err;
   EXPECT_NE(set.err.find("particles/start_file = data.fill64: cannot read"), std::string::npos) << set.err;
 }
+
+// The study subcommands hand --help to their scripts, so a user sees the scripts' options.
+TEST(StudyCommands, HelpListsTheScriptsOptions)
+{
+  const std::pair<std::string, std::vector<std::string>> studies[] = {
+    {"validate olson2003 --help", {"--profile", "--models", "--levels", "--cases", "--ranks", "--out", "--no-run"}},
+    {"study speed-accuracy --help", {"--quick", "--parts", "--out", "--replot"}},
+    {"compare --help", {"--models", "--second-mode", "--ranks", "--out"}}};
+  for (const auto& [command, options] : studies)
+  {
+    const auto r = run_pdamp(command);
+    EXPECT_EQ(r.exit_code, 0) << command << ": " << r.err;
+    for (const auto& option : options)
+      EXPECT_NE(r.out.find(option), std::string::npos) << command << " lacks " << option << ":\n" << r.out;
+  }
+  const auto bare = run_pdamp("validate --help");
+  EXPECT_EQ(bare.exit_code, 0) << bare.err;
+  EXPECT_NE(bare.out.find("pdamp validate olson2003 --help"), std::string::npos) << bare.out;
+  const auto missing = run_pdamp("validate");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_TRUE(is_one_error_line(missing.err)) << missing.err;
+}
