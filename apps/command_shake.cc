@@ -138,7 +138,8 @@ namespace pdamp
       }
       catch (const RunFailure&)
       {
-        throw; // a checkpoint that cannot be written
+        write_series(); // a checkpoint that cannot be written: the samples so far are kept
+        throw;
       }
       catch (const std::invalid_argument& e)
       {

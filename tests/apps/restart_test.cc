@@ -206,3 +206,42 @@ TEST(Reproducibility, OneAndTwoMpiRanksWriteIdenticalSweepFiles)
     EXPECT_EQ(same.exit_code, 0) << mode << ": " << same.out << same.err;
   }
 }
+
+// A run that fails part-way with -o (here its checkpoint directory is removed under it, as a full
+// or vanished disk would fail it) exits 1 with the one-line message, and the results file it
+// leaves is closed and readable with what it held (issue 15 item 3; before, an error with the
+// file open aborted in deal.II's HDF5 destructor). Input errors with -o leave no file at all
+// (bad_input_test.cc; params and impact here).
+TEST(FailureWithOutput, EachCommandClosesItsFileAndKeepsWhatItHolds)
+{
+  const std::string dir = scratch_dir("failure_with_output");
+  const std::pair<std::string, std::string> runs[] = {
+    {"shake", shake + " -o shake.h5"},
+    {"run", coupled + " -o run.h5"},
+    {"sweep", "sweep " + cases + "olson2003/one_sphere_400mV.prm --set structure/model=lumped "
+              "--set sweep/frequencies=37:38.5:0.5 --set time/min=1 --set time/max=1 -q -o sweep.h5"}};
+  for (const auto& [name, args] : runs)
+  {
+    const std::string ck = "gone_" + name;
+    const Outcome     r  = run_shell(
+      "cd '" + dir + "' && mkdir -p " + ck + " && (" + PDAMP_BINARY + " " + args + " --checkpoint-every 0.2 "
+      "--checkpoint-file " + ck + "/c & pid=$!; for i in $(seq 1500); do if ls " + ck + "/c* >/dev/null 2>&1; then "
+      "rm -rf " + ck + "; break; fi; sleep 0.02; done; wait $pid; echo exit=$?)");
+    EXPECT_NE(r.out.find("exit=1\n"), std::string::npos) << name << ": " << r.out << r.err;
+    EXPECT_NE(r.err.find("pdamp: error: --checkpoint-file = " + ck + "/c"), std::string::npos) << name << ": " << r.err;
+    EXPECT_NE(r.err.find("cannot be written"), std::string::npos) << name << ": " << r.err;
+    EXPECT_EQ(r.err.find("abort"), std::string::npos) << name << ": " << r.err;
+    const std::string dataset = name == "sweep" ? "sweep/frequency" : "series/time";
+    const Outcome     read    = run_shell("/usr/bin/python3 -c \"import h5py; f = h5py.File('" + dir + "/" + name +
+                                          ".h5', 'r'); print(f.attrs['program'], len(f['" + dataset + "'][()]) > 0)\"");
+    EXPECT_EQ(read.out, "pdamp True\n") << name << ": " << read.out << read.err;
+  }
+  for (const std::string args : {"params --set material/restitution=2 -o p.h5", "impact --set impact/speed=-1 -o i.h5"})
+  {
+    const Outcome r = run_shell("cd '" + dir + "' && " + PDAMP_BINARY + " " + args);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/p.h5"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/i.h5"));
+}
