@@ -1,4 +1,5 @@
 #include "apps/particle_snapshots.h"
+#include "apps/xdmf_files.h"
 
 #include <fstream>
 
@@ -125,24 +126,18 @@ namespace pdamp
       return;
     write_datasets(results);
 
-    // XDMF 3 text: one Polyvertex grid per snapshot, data read from the HDF5 file beside it.
     const std::string& h5   = results.path();
     const auto         dot  = h5.rfind('.');
     const auto         base = h5.substr(h5.rfind('/') + 1);
-    std::ofstream      xdmf((dot == std::string::npos ? h5 : h5.substr(0, dot)) + ".xdmf");
-    // XDMF 3: a temporal collection; at each time a spatial collection of the particles (vertex
-    // cells) and the cavity (its edges), named blocks in ParaView's Xdmf3ReaderT (run_series.cc).
-    xdmf.precision(12);
-    xdmf << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-         << "  <Grid Name=\"shake\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (std::size_t k = 0; k < time_.size(); ++k)
-    {
-      xdmf << "   <Grid Name=\"t" << k << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
-           << "    <Time Value=\"" << time_[k] << "\"/>\n";
-      write_xdmf_grid(xdmf, k, base, "particles", "    ", false);
-      write_xdmf_cavity(xdmf, k, base, "    ", false);
-      xdmf << "   </Grid>\n";
-    }
-    xdmf << "  </Grid>\n </Domain>\n</Xdmf>\n";
+    // XDMF 3 (apps/xdmf_files.h): FILE.xdmf with the particles (vertex cells) and the cavity
+    // (its edges) at each time, and FILE_particles.xdmf, FILE_cavity.xdmf with one each.
+    std::vector<std::pair<std::string, XdmfGridWriter>> objects;
+    objects.emplace_back("particles", [&](std::ostream& xdmf, const std::size_t k, const std::string& in, const bool t) {
+      write_xdmf_grid(xdmf, k, base, "particles", in, t);
+    });
+    objects.emplace_back("cavity", [&](std::ostream& xdmf, const std::size_t k, const std::string& in, const bool t) {
+      write_xdmf_cavity(xdmf, k, base, in, t);
+    });
+    write_xdmf_files(dot == std::string::npos ? h5 : h5.substr(0, dot), time_, objects);
   }
 } // namespace pdamp

@@ -1,4 +1,5 @@
 #include "apps/run_series.h"
+#include "apps/xdmf_files.h"
 
 #include "core/constants.h"
 
@@ -100,47 +101,40 @@ namespace pdamp
     }
     particles_.write_datasets(f);
 
-    // XDMF 3: a temporal collection; at each time a spatial collection of beam, particles and
-    // cavity. ParaView's Xdmf3ReaderT makes each a block named by its grid (`beam[k]`, ...);
-    // Xdmf3ReaderS reads any file's grids as the pieces of one partitioned dataset, unnamed
-    // (measured with pvbatch 5.11 on this layout and on a temporal collection per object, a
-    // spatial collection of those, and a domain per object: README "Export").
-    const std::string& h5   = f.path();
-    const auto         dot  = h5.rfind('.');
+    // XDMF 3 (apps/xdmf_files.h): R.xdmf with beam, particles and cavity at each time, and
+    // R_beam.xdmf, R_particles.xdmf, R_cavity.xdmf with one each.
+    const std::string& h5    = f.path();
+    const auto         dot   = h5.rfind('.');
     const auto         slash = h5.rfind('/');
-    const std::string  base = h5.substr(slash == std::string::npos ? 0 : slash + 1);
-    std::ofstream xdmf((dot == std::string::npos || (slash != std::string::npos && dot < slash) ? h5
-                                                                                                 : h5.substr(0, dot)) +
-                       ".xdmf");
-    const std::string item = "<DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"8\" Dimensions=\"";
-    xdmf.precision(12);
-    xdmf << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-         << "  <Grid Name=\"run\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (std::size_t k = 0; k < snapshot_time_.size(); ++k)
-    {
-      xdmf << "   <Grid Name=\"t" << k << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
-           << "    <Time Value=\"" << snapshot_time_[k] << "\"/>\n";
-      if (n_nodes > 1)
-      {
-        xdmf << "    <Grid Name=\"beam\" GridType=\"Uniform\">\n"
-             << "     <Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\"" << n_nodes - 1
-             << "\">\n      <DataItem Format=\"XML\" NumberType=\"Int\" Dimensions=\"" << n_nodes - 1 << " 2\">";
+    const std::string  base  = h5.substr(slash == std::string::npos ? 0 : slash + 1);
+    const std::string  stem  = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? h5 : h5.substr(0, dot);
+    const std::string  item  = "<DataItem Format=\"HDF\" NumberType=\"Float\" Precision=\"8\" Dimensions=\"";
+    std::vector<std::pair<std::string, XdmfGridWriter>> objects;
+    if (n_nodes > 1)
+      objects.emplace_back("beam", [&](std::ostream& xdmf, const std::size_t k, const std::string& in, const bool with_time) {
+        xdmf << in << "<Grid Name=\"beam\" GridType=\"Uniform\">\n";
+        if (with_time)
+          xdmf << in << " <Time Value=\"" << snapshot_time_[k] << "\"/>\n";
+        xdmf << in << " <Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\"" << n_nodes - 1
+             << "\"><DataItem Format=\"XML\" NumberType=\"Int\" Dimensions=\"" << n_nodes - 1 << " 2\">";
         for (std::size_t i = 0; i + 1 < n_nodes; ++i)
           xdmf << (i == 0 ? "" : " ") << i << ' ' << i + 1;
-        xdmf << "</DataItem>\n     </Topology>\n"
-             << "     <Geometry GeometryType=\"XYZ\">" << item << n_nodes << " 3\">" << base << ":/beam/position_" << k
+        xdmf << "</DataItem></Topology>\n"
+             << in << " <Geometry GeometryType=\"XYZ\">" << item << n_nodes << " 3\">" << base << ":/beam/position_" << k
              << "</DataItem></Geometry>\n"
-             << "     <Attribute Name=\"deflection\" AttributeType=\"Scalar\" Center=\"Node\">" << item << n_nodes
+             << in << " <Attribute Name=\"deflection\" AttributeType=\"Scalar\" Center=\"Node\">" << item << n_nodes
              << "\">" << base << ":/beam/deflection_" << k << "</DataItem></Attribute>\n"
-             << "    </Grid>\n";
-      }
-      if (particles_.size() == snapshot_time_.size())
-      {
-        particles_.write_xdmf_grid(xdmf, k, base, "particles", "    ", false);
-        particles_.write_xdmf_cavity(xdmf, k, base, "    ", false);
-      }
-      xdmf << "   </Grid>\n";
+             << in << "</Grid>\n";
+      });
+    if (particles_.size() == snapshot_time_.size() && particles_.size() > 0)
+    {
+      objects.emplace_back("particles", [&](std::ostream& xdmf, const std::size_t k, const std::string& in, const bool t) {
+        particles_.write_xdmf_grid(xdmf, k, base, "particles", in, t);
+      });
+      objects.emplace_back("cavity", [&](std::ostream& xdmf, const std::size_t k, const std::string& in, const bool t) {
+        particles_.write_xdmf_cavity(xdmf, k, base, in, t);
+      });
     }
-    xdmf << "  </Grid>\n </Domain>\n</Xdmf>\n";
+    write_xdmf_files(stem, snapshot_time_, objects);
   }
 } // namespace pdamp

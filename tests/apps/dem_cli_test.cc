@@ -68,6 +68,9 @@ TEST(ShakeCommand, WritesSeriesSnapshotsAndXdmf)
   const auto py = run_shell("HDF5_USE_FILE_LOCKING=FALSE /usr/bin/python3 " PDAMP_SOURCE_DIR "/tests/apps/check_xdmf.py '" + dir + "/shake.xdmf'");
   ASSERT_EQ(py.exit_code, 0) << py.out << py.err;
   EXPECT_EQ(py.out, "particles: 11 grids, 64 points, 64 cells\ncavity: 11 grids, 8 points, 12 cells\n");
+  const auto one = run_shell("HDF5_USE_FILE_LOCKING=FALSE /usr/bin/python3 " PDAMP_SOURCE_DIR
+                             "/tests/apps/check_xdmf.py '" + dir + "/shake_particles.xdmf'");
+  EXPECT_EQ(one.out, "particles: 11 grids, 64 points, 64 cells\n") << one.err;
   // The cavity is drawn where it is: its corners' z midpoint at the last snapshot (t = 0.01 s) is
   // the cavity's z of the series at that time (to rounding, 1e-15 m).
   const auto corners = snapshots.open_dataset("cavity_corners_10").read<std::vector<double>>();

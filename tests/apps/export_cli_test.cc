@@ -310,6 +310,14 @@ TEST(ExportRun, SeriesSnapshotsXdmfAndUff)
   ASSERT_EQ(py.exit_code, 0) << py.out << py.err;
   EXPECT_EQ(py.out, "beam: 100 grids, 21 points, 20 cells\nparticles: 100 grids, 1 points, 1 cells\n"
                     "cavity: 100 grids, 8 points, 12 cells\n");
+  // And one file per object (for Xdmf3ReaderS, which reads a file's grids as one dataset).
+  for (const std::string object : {"beam", "particles", "cavity"})
+  {
+    const auto one = run_shell("HDF5_USE_FILE_LOCKING=FALSE /usr/bin/python3 " PDAMP_SOURCE_DIR
+                               "/tests/apps/check_xdmf.py '" + dir + "/r_" + object + ".xdmf'");
+    EXPECT_EQ(one.exit_code, 0) << one.out << one.err;
+    EXPECT_EQ(one.out.rfind(object + ": 100 grids, ", 0), 0u) << one.out;
+  }
 
   const auto sets = read_uff(dir + "/r.uff");
   expect_si_units_first(sets);

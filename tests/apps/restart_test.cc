@@ -222,10 +222,13 @@ TEST(FailureWithOutput, EachCommandClosesItsFileAndKeepsWhatItHolds)
               "--set sweep/frequencies=37:38.5:0.5 --set time/min=1 --set time/max=1 -q -o sweep.h5"}};
   for (const auto& [name, args] : runs)
   {
-    const std::string ck = "gone_" + name;
-    const Outcome     r  = run_shell(
+    // The directory goes once a checkpoint is in it (for the sweep: and a point is in its file,
+    // so that the file has something to keep).
+    const std::string ck      = "gone_" + name;
+    const std::string trigger = ck + "/c*" + (name == "sweep" ? " sweep.h5" : "");
+    const Outcome     r       = run_shell(
       "cd '" + dir + "' && mkdir -p " + ck + " && (" + PDAMP_BINARY + " " + args + " --checkpoint-every 0.2 "
-      "--checkpoint-file " + ck + "/c & pid=$!; for i in $(seq 1500); do if ls " + ck + "/c* >/dev/null 2>&1; then "
+      "--checkpoint-file " + ck + "/c & pid=$!; for i in $(seq 1500); do if ls " + trigger + " >/dev/null 2>&1; then "
       "rm -rf " + ck + "; break; fi; sleep 0.02; done; wait $pid; echo exit=$?)");
     EXPECT_NE(r.out.find("exit=1\n"), std::string::npos) << name << ": " << r.out << r.err;
     EXPECT_NE(r.err.find("pdamp: error: --checkpoint-file = " + ck + "/c"), std::string::npos) << name << ": " << r.err;

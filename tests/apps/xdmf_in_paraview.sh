@@ -3,7 +3,8 @@
 # pvbatch is installed): both Xdmf3 readers make 64 vertex cells of the 64 spheres and the
 # cavity's 12 edges over its 8 corners, and the beam's 20 segments; Xdmf3ReaderT names the
 # blocks (beam[k], particles[k], cavity[k]). Xdmf3ReaderS reads every grid as a piece of one
-# dataset, without names, by design (README "Export").
+# dataset, without names, by design (README "Export"): the files with one object each
+# (shake_particles.xdmf, run_beam.xdmf, ...) give it one dataset per file, named by the file.
 #   tests/apps/xdmf_in_paraview.sh PDAMP PVBATCH OUTDIR
 set -euo pipefail
 pdamp=$1 pvbatch=$2 out=$3
@@ -31,4 +32,25 @@ Xdmf3ReaderT beam[19] points 21 cells 20
 Xdmf3ReaderT particles[19] points 64 cells 64
 Xdmf3ReaderT cavity[19] points 8 cells 12
 END
-diff shake.expected shake.txt && diff run.expected run.txt && echo "xdmf_in_paraview: ok"
+for object in particles cavity; do
+  "$pvbatch" "$here/pvbatch_counts.py" shake_$object.xdmf 2>/dev/null | grep '^Xdmf3Reader' >> shake_objects.txt
+done
+for object in beam particles cavity; do
+  "$pvbatch" "$here/pvbatch_counts.py" run_$object.xdmf 2>/dev/null | grep '^Xdmf3Reader' >> run_objects.txt
+done
+cat > shake_objects.expected <<'END'
+Xdmf3ReaderS - points 64 cells 64
+Xdmf3ReaderT - points 64 cells 64
+Xdmf3ReaderS - points 8 cells 12
+Xdmf3ReaderT - points 8 cells 12
+END
+cat > run_objects.expected <<'END'
+Xdmf3ReaderS - points 21 cells 20
+Xdmf3ReaderT - points 21 cells 20
+Xdmf3ReaderS - points 64 cells 64
+Xdmf3ReaderT - points 64 cells 64
+Xdmf3ReaderS - points 8 cells 12
+Xdmf3ReaderT - points 8 cells 12
+END
+diff shake.expected shake.txt && diff run.expected run.txt && diff shake_objects.expected shake_objects.txt &&
+  diff run_objects.expected run_objects.txt && echo "xdmf_in_paraview: ok"
