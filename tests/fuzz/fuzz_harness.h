@@ -95,18 +95,24 @@ namespace pdamp::fuzz
     }
   };
 
-  inline bool is_regression(const std::filesystem::path& p) { return p.filename().string().rfind("reject-", 0) == 0; }
-
-  /// The files of a corpus folder, one input each, sorted by name (not the file system's order).
-  inline Corpus load_corpus(const std::filesystem::path& dir)
+  /// The regular files of a folder, sorted by name (not the file system's order).
+  inline std::vector<std::filesystem::path> sorted_files(const std::filesystem::path& dir)
   {
     std::vector<std::filesystem::path> paths;
     for (const auto& entry : std::filesystem::directory_iterator(dir))
       if (entry.is_regular_file())
         paths.push_back(entry.path());
     std::sort(paths.begin(), paths.end());
+    return paths;
+  }
+
+  inline bool is_regression(const std::filesystem::path& p) { return p.filename().string().rfind("reject-", 0) == 0; }
+
+  /// The files of a corpus folder, one input each, sorted by name (not the file system's order).
+  inline Corpus load_corpus(const std::filesystem::path& dir)
+  {
     Corpus corpus;
-    for (const auto& p : paths)
+    for (const auto& p : sorted_files(dir))
       corpus.add(read_file(p), p.filename().string(), !is_regression(p));
     if (corpus.inputs.empty())
       throw std::runtime_error("fuzz: empty corpus " + dir.string());
@@ -117,13 +123,8 @@ namespace pdamp::fuzz
   /// with `#` skipped; the two characters `\n` stand for a line break inside an input).
   inline Corpus load_lines(const std::filesystem::path& dir)
   {
-    std::vector<std::filesystem::path> paths;
-    for (const auto& entry : std::filesystem::directory_iterator(dir))
-      if (entry.is_regular_file())
-        paths.push_back(entry.path());
-    std::sort(paths.begin(), paths.end());
     Corpus corpus;
-    for (const auto& p : paths)
+    for (const auto& p : sorted_files(dir))
     {
       std::istringstream in(read_file(p));
       int                n = 0;
@@ -428,6 +429,21 @@ namespace pdamp::fuzz
     }
     return o;
   }
+  /// parse_options(), or false after printing why (the fuzzer then exits 2).
+  inline bool parse_options_or_say_why(int argc, char** argv, Options& o)
+  {
+    try
+    {
+      o = parse_options(argc, argv);
+      return true;
+    }
+    catch (const std::exception& e)
+    {
+      std::cerr << e.what() << "\n";
+      return false;
+    }
+  }
+
 
   /// The generator of input k of seed s (splitmix64 of both, so neighbouring k are unrelated).
   inline std::uint64_t input_seed(std::uint64_t s, std::uint64_t k)

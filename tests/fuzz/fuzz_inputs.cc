@@ -180,15 +180,8 @@ namespace
 int main(int argc, char** argv)
 {
   pdamp::fuzz::Options o;
-  try
-  {
-    o = pdamp::fuzz::parse_options(argc, argv);
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << e.what() << "\n";
+  if (!pdamp::fuzz::parse_options_or_say_why(argc, argv, o))
     return 2;
-  }
   const std::filesystem::path root(o.corpus);
   std::vector<pdamp::fuzz::Target> targets;
   targets.push_back({"number_list", pdamp::fuzz::load_lines(root / "number_lists"), check_number_list});

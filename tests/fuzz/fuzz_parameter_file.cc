@@ -158,15 +158,8 @@ namespace
 int main(int argc, char** argv)
 {
   pdamp::fuzz::Options o;
-  try
-  {
-    o = pdamp::fuzz::parse_options(argc, argv);
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << e.what() << "\n";
+  if (!pdamp::fuzz::parse_options_or_say_why(argc, argv, o))
     return 2;
-  }
   scratch = o.findings + "/scratch-" + std::to_string(getpid());
   std::filesystem::create_directories(scratch);
   const std::filesystem::path      root(o.corpus);
