@@ -97,7 +97,7 @@ namespace pdamp
                            unit_tip ? "shape scaled to unit cavity z displacement; modal mass [kg]"
                                     : "shape mass-normalised (cavity z vanishes); modal mass 1 kg",
                            date, model_line(r.model),
-                           "nodes 1..: beam neutral axis from the root; 1001: cavity inside centre"};
+                           "nodes 1..: beam axis from the root, 1001: cavity centre; ry = -dw/dx (about +y)"};
       mode.mode_number  = static_cast<int>(m + 1);
       mode.frequency_hz = r.modes.omega[m] / two_pi;
       mode.modal_mass   = unit_tip ? 1.0 / (phi_c * phi_c) : 1.0;

@@ -145,6 +145,7 @@ TEST(ExportUff, ModesHaveOne55PerModeWithTheJsonFrequencies)
               (std::vector<std::string>{"         1", "         2", "         3", "         8", "         2",
                                         "         6"}));
     EXPECT_EQ(std::stoi(fields(m[6], {10, 10, 10, 10})[3]), static_cast<int>(i + 1)) << "mode number";
+    EXPECT_NE(m[4].find("ry = -dw/dx (about +y)"), std::string::npos) << "the rotation convention, stated: " << m[4];
     const auto r8 = numbers(m[7], 13);
     ASSERT_EQ(r8.size(), 4u);
     EXPECT_NEAR(r8[0], f[i], e13_rel * f[i]) << "frequency of mode " << i + 1;
