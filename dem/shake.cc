@@ -105,18 +105,21 @@ namespace pdamp::dem
     {
       stepper->step(shake_motion(setup.shake, (static_cast<double>(k) - static_cast<double>(n_settle)) * dt));
       after_step(k);
-      // The ledger, every 10000 steps (a ledger sums over every sphere and contact) and at the end.
+      // The ledger, every 10000 steps (a ledger sums over every sphere and contact) and at the
+      // end; a checkpoint may be written there too (never on a contact-counting step, % 100 == 1).
       if ((k - n_settle) % 10000 == 0 || k == n_total)
+      {
         check_ledger(stepper->ledger(), stepper->time());
+        if (setup.at_checkpoint && k < n_total)
+        {
+          k_first = k + 1;
+          setup.at_checkpoint(checkpoint);
+        }
+      }
       if ((k - n_settle) % 100 == 1)
       {
         contacts_sum += static_cast<double>(stepper->n_touching_pairs() + stepper->n_touching_walls());
         ++n_counted;
-      }
-      if (setup.at_checkpoint && (k - n_settle) % 10000 == 0 && k < n_total)
-      {
-        k_first = k + 1;
-        setup.at_checkpoint(checkpoint);
       }
     }
     const auto         stop     = std::chrono::steady_clock::now();
