@@ -228,12 +228,13 @@ TEST(FemSteadyState, TransientBeatIsNotMistakenForSteadyState)
 }
 
 // A stationary random amplitude (AR(1) cycle to cycle with correlation 0.8, i.e. ~9 cycles of
-// memory, like a bouncing fill's): over 200 independent runs the true mean lies within 2
-// reported standard errors in at least 88 % of them (95 % for an exact estimate, +-3 % for 200
-// runs; batch means from ~16 batches, whose own spread is uncertain by ~18 %, give a little
-// less: measured 184 of 200), and the error is neither grossly under- nor over-stated: the
-// mean absolute error over the mean reported standard error is between 0.6 and 1.0
-// (sqrt(2/pi) = 0.80 for an exact one; measured 0.88, and 1.10 before the AR(1) widening).
+// memory): over 200 independent runs the true mean lies within 2 reported standard errors in at
+// least 90 % of them (95 % for an exact estimate, +-3 % for 200 runs), and the error is not
+// grossly over-stated: the mean absolute error over the mean reported standard error is between
+// 0.5 and 1.0. An exact error gives sqrt(2/pi) = 0.80; the reported one is the largest of the
+// blocking levels, each scaled to its Student interval (t_0.975 / 1.96 = 1.3 for 5 batches), so
+// it is larger by design (measured 0.59, coverage 99 %; without decay_time the spectral estimate
+// adds nothing here).
 TEST(FemSteadyState, BatchMeansGiveAnHonestStandardError)
 {
   SteadyOptions o;
@@ -273,7 +274,7 @@ TEST(FemSteadyState, BatchMeansGiveAnHonestStandardError)
     abs_error += std::abs(e.amplitude - 1.0);
     reported += e.amplitude_stderr;
   }
-  EXPECT_GE(covered, static_cast<int>(0.88 * runs)) << covered << " of " << runs;
-  EXPECT_GE(abs_error / reported, 0.6);
+  EXPECT_GE(covered, static_cast<int>(0.90 * runs)) << covered << " of " << runs;
+  EXPECT_GE(abs_error / reported, 0.5);
   EXPECT_LE(abs_error / reported, 1.0);
 }
