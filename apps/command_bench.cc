@@ -202,14 +202,14 @@ namespace pdamp
         else
           motions.push_back(damped.fill()->cavity().motion());
       };
-      const auto   recorded  = damped.run(37.5, true, {}, record);
+      const auto   recorded  = damped.run(37.5, file->values().time.start, {}, record);
       const double dissipated = damped.fill()->ledger().dissipated();
 
       double us_coupled = INFINITY, us_dem = INFINITY;
       bool   same       = true;
       for (unsigned int k = 0; k < b.repeat; ++k)
       {
-        const auto r = damped.run(37.5, true);
+        const auto r = damped.run(37.5, file->values().time.start);
         us_coupled   = std::min(us_coupled, 1e6 * r.wall_time_s / static_cast<double>(r.steps));
         same         = same && r.steps == recorded.steps;
         auto       replay = first->clone();

@@ -79,7 +79,7 @@ namespace pdamp
       coupling::PointResult r;
       try
       {
-        r = coupled.run(p.drive.frequency, true, [&](const double f) { progress.update(f); },
+        r = coupled.run(p.drive.frequency, p.time.start, [&](const double f) { progress.update(f); },
                         series ? std::function<void(double, const fem::Structure&)>(on_step)
                                : std::function<void(double, const fem::Structure&)>(),
                         checkpoint);

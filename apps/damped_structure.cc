@@ -17,6 +17,31 @@
 
 namespace pdamp
 {
+  namespace
+  {
+    /**
+     * @brief The first mode's decay time and its frequency with the fill riding along (its
+     * mass at the cavity) and without it, from the lumped model of the case's beam (the first
+     * mode of every beam model to within 1 %, docs/compare), which the point's stopping rule
+     * needs only roughly.
+     */
+    coupling::TransientScales free_response(const CaseParameters& p, const double carried_mass)
+    {
+      fem::StructureInputs c = structure_inputs(p);
+      c.structure.model      = "lumped";
+      c.added_mass           = p.particles.rigid ? fill_mass(p) : 0.0;
+      const fem::ModalData empty = fem::describe_modes(c).modes;
+      c.added_mass += carried_mass;
+      const fem::ModalData loaded = fem::describe_modes(c).modes;
+      const double zeta = std::min(empty.damping_ratio[0], loaded.damping_ratio[0]);
+      coupling::TransientScales s;
+      s.f_low      = loaded.frequencies_hz()[0];
+      s.f_high     = empty.frequencies_hz()[0];
+      s.decay_time = 1.0 / (zeta * two_pi * s.f_low);
+      return s;
+    }
+  } // namespace
+
   DampedStructure::DampedStructure(const CaseParameters& p, const std::vector<double>& frequencies)
     : p_(p)
   {
@@ -35,6 +60,15 @@ namespace pdamp
       throw UsageError(e.what());
     }
     step_ = step_without_contacts(p);
+    try
+    {
+      const bool simulated = p.particles.count > 0 && !p.particles.rigid;
+      transient_           = free_response(p, simulated ? fill_mass(p) : 0.0);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw UsageError(e.what());
+    }
     if (p.particles.count == 0 || p.particles.rigid)
     {
       p_.time.dt = step_.dt;
@@ -117,7 +151,7 @@ namespace pdamp
     structure_->checkpoint(a);
   }
 
-  coupling::PointResult DampedStructure::run(const double frequency, const bool fresh,
+  coupling::PointResult DampedStructure::run(const double frequency, const coupling::PointStart start,
                                              const std::function<void(double)>&                      progress,
                                              const std::function<void(double, const fem::Structure&)>& on_step,
                                              const PointCheckpoint& checkpoint)
@@ -126,11 +160,14 @@ namespace pdamp
     setup.drive               = fem::HarmonicDrive{force_, frequency};
     setup.dt                  = p_.time.dt;
     setup.substeps            = p_.time.substeps;
-    setup.start               = fresh || !used_ ? p_.time.start : coupling::PointStart::continued;
+    setup.start               = start != coupling::PointStart::continued ? start
+                                : (used_ ? coupling::PointStart::continued : p_.time.start);
     setup.steady.batch_cycles = p_.steady.batch_cycles;
     setup.steady.tolerance    = p_.steady.tolerance;
     setup.steady.min_time     = p_.time.min;
     setup.steady.max_time     = p_.time.max;
+    setup.steady.min_window   = coupling::averaging_window(transient_, frequency);
+    setup.steady.decay_time   = transient_.decay_time;
     setup.on_progress         = progress;
     setup.on_step             = on_step;
     if (checkpoint.at_cycle_end)

@@ -9,6 +9,7 @@
 #include "apps/step_choice.h"
 #include "coupling/fill_settling.h"
 #include "coupling/frequency_point.h"
+#include "coupling/transient_window.h"
 #include "dem/stepper.h"
 #include "fem/structure.h"
 #include "fem/modal_truncation.h"
@@ -50,12 +51,13 @@ namespace pdamp
     /**
      * @brief Run one frequency point.
      * @param[in] frequency drive frequency [Hz]
-     * @param[in] fresh     true: start as time/start says, structure restarted and the settled
-     *                      fill copied; false: continue from the state reached (sweeps up/down)
+     * @param[in] start     steady, rest or thrown: structure restarted and the settled fill
+     *                      copied (coupling/point_start.h); continued: continue from the state
+     *                      reached (sweeps up/down; the first point of a case starts as time/start)
      * @param[in] progress  fraction of time/max done (may be empty)
      * @throws RunFailure when the run goes unstable
      */
-    coupling::PointResult run(double frequency, bool fresh, const std::function<void(double)>& progress = {},
+    coupling::PointResult run(double frequency, coupling::PointStart start, const std::function<void(double)>& progress = {},
                               const std::function<void(double, const fem::Structure&)>& on_step = {},
                               const PointCheckpoint& checkpoint = {});
 
@@ -67,6 +69,8 @@ namespace pdamp
     double tip_force() const { return force_; }
     /** @brief The DEM step (time/dt or the automatic one) and how it resolves the contacts. */
     const StepChoice& step_choice() const { return step_; }
+    /** @brief The slowest free response its points can carry (coupling/transient_window.h). */
+    const coupling::TransientScales& transient_scales() const { return transient_; }
     /** @brief The modes K the modal models keep (structure/modes, or chosen by auto) and, for
      * auto, the truncation error it predicts (NaN for a fixed K). */
     const fem::ModeChoice& mode_choice() const { return modes_; }
@@ -94,6 +98,7 @@ namespace pdamp
     CaseParameters                   p_;
     double                           force_ = 0.0;
     StepChoice                       step_;
+    coupling::TransientScales        transient_;
     fem::ModeChoice                  modes_;
     std::unique_ptr<fem::Structure>  structure_;
     std::unique_ptr<dem::DemStepper> dem_;

@@ -3,6 +3,9 @@
 #include "core/constants.h"
 #include "dem/ledger_guard.h"
 
+#include <Eigen/Core>
+
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 #include <string>
@@ -47,6 +50,24 @@ namespace pdamp::coupling
 
   namespace
   {
+    /**
+     * @brief The thrown start's velocity: up along the cavity's z, enough to lift the fill's top
+     * to half the free height above it, v = sqrt(g h_free): a start well inside the bouncing
+     * regime, far from the ride-along steady state, so that a point with two branches can show
+     * the other.
+     */
+    Eigen::Vector3d throw_velocity(const dem::DemStepper& fill)
+    {
+      const dem::ParticleView  v      = fill.view();
+      const dem::BoxCavity&    cavity = fill.cavity();
+      const Eigen::Matrix3d&   R      = cavity.motion().rotation_world;
+      double                   top    = -cavity.half_size().z();
+      for (std::uint32_t i = 0; i < v.size(); ++i)
+        top = std::max(top, (R.transpose() * (v.position_world[i] - cavity.motion().position_world)).z() + v.radius[i]);
+      const double free_height = std::max(0.0, cavity.half_size().z() - top);
+      return R.col(2) * std::sqrt(gravity * free_height);
+    }
+
     /// Applies the point's start to the structure and fill, before the stepper is built on them.
     PointStart started(fem::Structure& structure, dem::DemStepper* particles, const PointSetup& setup)
     {
@@ -58,12 +79,31 @@ namespace pdamp::coupling
         // point the answer itself: no transient to wait for) or at rest; the fill is carried to
         // the cavity's new state.
         structure.apply_wrench(particles != nullptr ? particles->wrench() : CavityWrench{});
-        structure.start_from_equilibrium(setup.start == PointStart::steady,
+        structure.start_from_equilibrium(setup.start != PointStart::rest,
                                          particles != nullptr ? particles->view().total_mass() : 0.0);
         if (particles != nullptr)
           particles->carry_with_cavity(structure.attachment_motion());
+        if (particles != nullptr && setup.start == PointStart::thrown)
+          particles->throw_fill(throw_velocity(*particles));
       }
       return setup.start;
+    }
+
+    /**
+     * @brief Bouncing or riding along, from what the averaged cycles did. A fill cannot lift off
+     * while the cavity's peak acceleration (the accelerometer amplitude times omega^2) is below
+     * g; above it, it bounces when its normal contacts dissipate at least 1e-4 of its kinetic
+     * energy at the cavity's velocity per cycle. Measured on the Olson set (docs/olson2003):
+     * riding beds lose 1e-8 to 3e-5 of it per cycle at any level, bouncing fills 8e-3 (the 64
+     * fill just past lift-off) to 0.5 (one sphere); a resting 512 bed's contact chatter reaches
+     * 1e-2 far below lift-off, where the first rule holds.
+     */
+    PointRegime regime(const PointResult& r, const double omega, const double fill_mass)
+    {
+      const double peak_acceleration = r.tip_amplitude_accel_m * omega * omega;
+      const double kinetic = 0.5 * fill_mass * std::pow(omega * r.tip_amplitude_m, 2);
+      return peak_acceleration >= gravity && r.per_cycle.dissipated_normal >= 1e-4 * kinetic ? PointRegime::bouncing
+                                                                                            : PointRegime::ride_along;
     }
 
     // Central differences lengthen the period by (w Dt)^2 / 24. With w Dt <= 0.005 at the drive
@@ -140,6 +180,7 @@ namespace pdamp::coupling
     const double              omega  = two_pi * setup_.drive.frequency;
     r.tip_amplitude_m                = e.amplitude;
     r.tip_amplitude_stderr_m         = e.amplitude_stderr;
+    r.tip_amplitude_cycle_mean_m     = e.cycle_mean_amplitude;
     r.n_batches                      = e.n_batches;
     r.batch_cycles                   = e.batch_cycles;
     r.tip_phase_rad                  = wrapped(e.fit.phase - phase_at_start_);
@@ -155,6 +196,8 @@ namespace pdamp::coupling
       r.per_cycle =
         difference(at_cycle_end_[e.first_cycle + e.n_cycles], at_cycle_end_[e.first_cycle], 1.0 / e.n_cycles);
     r.wall_time_s = wall_before_ + wall_s_;
+    if (particles_ != nullptr)
+      r.regime = regime(r, omega, particles_->view().total_mass());
     return r;
   }
 

@@ -10,6 +10,7 @@
 #include "core/scene_defaults.h"
 #include "core/state_archive.h"
 #include "coupling/coupled_stepper.h"
+#include "coupling/point_regime.h"
 #include "coupling/point_start.h"
 #include "fem/steady_state.h"
 
@@ -41,8 +42,9 @@ namespace pdamp::coupling
   struct PointResult
   {
     double frequency_hz            = 0.0;
-    double tip_amplitude_m         = 0.0; ///< mean cycle-wise first-harmonic amplitude (batch means) [m]
-    double tip_amplitude_stderr_m  = 0.0; ///< its standard error [m]
+    double tip_amplitude_m         = 0.0; ///< first-harmonic amplitude of one fit over the averaged cycles [m]
+    double tip_amplitude_stderr_m  = 0.0; ///< its standard error (fem/steady_state.h) [m]
+    double tip_amplitude_cycle_mean_m = 0.0; ///< mean of the averaged cycles' own fit amplitudes [m]
     unsigned int n_batches         = 0;   ///< batches of the estimate [-]
     unsigned int batch_cycles      = 0;   ///< cycles per batch [-]
     double tip_phase_rad           = 0.0; ///< phase of the fit over the cycles used, relative to the drive [rad]
@@ -58,6 +60,7 @@ namespace pdamp::coupling
     /// contacts that closed too fast for the step during the drive (DemStepper::n_fast_closings) [-]
     std::uint64_t   fast_closings = 0;
     PointStart      start    = PointStart::steady; ///< how the point began
+    PointRegime     regime   = PointRegime::no_fill; ///< what the fill did over the averaged cycles
     double settle_time_s           = 0.0; ///< settling of the bed this point's fill came from [s] (0: no fill)
     double settle_kinetic_energy_j = 0.0; ///< its kinetic energy at the end of settling [J]
   };

@@ -12,6 +12,8 @@ namespace pdamp::coupling
   {
     steady,   ///< static equilibrium + the linear steady state with the fill as rigid added mass
     rest,     ///< static equilibrium, at rest
+    /// as steady, the fill thrown upwards to half its free height (a start on a bouncing branch)
+    thrown,
     continued ///< the state the previous point left (continuation sweeps), drive phase kept
   };
 
@@ -20,7 +22,10 @@ namespace pdamp::coupling
   inline const auto& option_names(PointStart)
   {
     static const NamedOption<PointStart> names[] = {
-      {PointStart::steady, "steady"}, {PointStart::rest, "rest"}, {PointStart::continued, "continued"}};
+      {PointStart::steady, "steady"},
+      {PointStart::rest, "rest"},
+      {PointStart::thrown, "thrown"},
+      {PointStart::continued, "continued"}};
     return names;
   }
 

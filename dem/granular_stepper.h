@@ -42,6 +42,7 @@ namespace pdamp::dem
     std::unique_ptr<DemStepper> clone() const override { return std::make_unique<GranularStepper>(*this); }
     void                       checkpoint(StateArchive& a) override;
     void                       carry_with_cavity(const pdamp::CavityMotion& motion) override;
+    void                       throw_fill(const Eigen::Vector3d& velocity_world) override;
     const Particles&           particles() const override { return velocities_.particles(p_); }
     ParticleView               view() const override { return ParticleView(p_, velocities_); }
     const BoxCavity&           cavity() const override { return cavity_; }

@@ -170,6 +170,16 @@ namespace pdamp::dem
   }
 
   template <class Law>
+  void GranularStepper<Law>::throw_fill(const Eigen::Vector3d& velocity_world)
+  {
+    const double before = ledger().mechanical();
+    for (std::uint32_t i = 0; i < p_.size(); ++i)
+      p_.velocity_world[i] += velocity_world;
+    rebuild(); // also marks the full-step velocity caches stale
+    initial_mechanical_ += ledger().mechanical() - before;
+  }
+
+  template <class Law>
   EnergyLedger GranularStepper<Law>::ledger() const
   {
     EnergyLedger L;

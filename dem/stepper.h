@@ -77,6 +77,14 @@ namespace pdamp::dem
     virtual void carry_with_cavity(const pdamp::CavityMotion& motion) = 0;
 
     /**
+     * @brief Add one velocity to every sphere (a thrown fill: the start that puts a fill on a
+     * bouncing branch, coupling/point_start.h). The change of mechanical energy is booked as an
+     * input of the ledger's initial state, as carry_with_cavity() books its own.
+     * @param[in] velocity_world added to each sphere's velocity [m/s]
+     */
+    virtual void throw_fill(const Eigen::Vector3d& velocity_world) = 0;
+
+    /**
      * @brief Particles at the current time level, velocities at full steps: a copy, refreshed on
      * the first call after a step (O(n)). The reference is valid until the next call of step();
      * call again after stepping. To read a few arrays, view() copies nothing.
