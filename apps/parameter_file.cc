@@ -228,7 +228,9 @@ namespace pdamp
                         Patterns::Double(1e-300, 1.0));
       prm.add_parameter("start", c.time.start,
                         "How a fresh point starts: steady (static equilibrium under the fill's weight plus the "
-                        "linear steady state with the fill as rigid added mass) or rest (static equilibrium at rest)");
+                        "linear steady state with the fill as rigid added mass), rest (static equilibrium at rest) "
+                        "or thrown (steady, the fill thrown up to half its free height); sweep/mode = fresh runs "
+                        "sweep/starts instead");
       prm.add_parameter("min", c.time.min, "Least simulated drive time of a frequency point [s]", nonnegative());
       prm.add_parameter("max", c.time.max, "Most simulated drive time of a frequency point [s] (paper: 15)",
                         nonnegative());
@@ -256,6 +258,15 @@ namespace pdamp
       prm.add_parameter("mode", c.sweep.mode,
                         "fresh: new start per point (paper); up/down/both: continue from the previous point",
                         Patterns::Selection("fresh|up|down|both"));
+      prm.add_parameter("starts", c.sweep.starts,
+                        "Fresh points: the starts each frequency runs from, comma-separated (steady, rest, thrown); "
+                        "where the first two end on different outcomes a thrown start is added. A structure "
+                        "without a simulated fill has one steady state and runs the first only",
+                        Patterns::Anything());
+      prm.add_parameter("refine_rounds", c.sweep.refine_rounds,
+                        "Most rounds that add points where a curve bends (its peak to a tenth of its half-power "
+                        "width, jumps) and other starts where outcomes differ; 0: the grid only [-]",
+                        Patterns::Integer(0, 20));
       prm.leave_subsection();
     }
 

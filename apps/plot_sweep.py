@@ -4,10 +4,12 @@ Olson (2003), Figs. 4-7: one marker style per curve, amplitude in mm, frequency 
 
     apps/plot_sweep.py SWEEP.h5[=LABEL] [SWEEP.h5[=LABEL] ...] -o fig.png [--title T] [--accel]
 
-A `both` sweep is drawn as two curves, increasing (filled markers) and decreasing (open).
-Each point carries its standard error as an error bar of +-2 standard errors (batch means of
-the cycle amplitudes, README "Frequency points"); points that did not reach steady state are
-drawn with a grey ring. Used by
+A `both` sweep is drawn as two curves, increasing (filled markers) and decreasing (open); a
+fresh sweep run from several starts as one curve per start (steady start solid, from rest and
+thrown dashed with open markers), so that where a point has two branches both show. Each point
+carries its standard error as an error bar of +-2 standard errors (fem/steady_state.h); points
+that did not reach steady state are drawn with a grey ring; --paper-processing adds the
+accelerometer amplitude of each curve (the paper's test processing), dotted. Used by
 scripts/validate_olson2003.py and scripts/compare_models.py.
 """
 import argparse
@@ -33,67 +35,77 @@ def read_sweep(path):
     return data
 
 
+START_NAMES = {0: "steady start", 1: "from rest", 2: "thrown"}  # coupling/point_start.h (also sweep/start_codes)
+
+
 def curves(data, accel=False):
-    """(label suffix, frequency, amplitude, converged, direction, standard error) per direction,
-    frequency ascending (the standard error is zero for files written before it existed)."""
+    """(label suffix, frequency, amplitude, converged, direction, standard error, start) per curve,
+    frequency ascending: a fresh sweep's points by start (steady, rest, thrown), a continuation's
+    by direction (the standard error is zero for files written before it existed)."""
     amp = data["tip_amplitude_accel"] if accel else data["tip_amplitude"]
     se = data.get("tip_amplitude_stderr", np.zeros_like(amp))
+    start = data.get("start", np.zeros_like(data["direction"]))
+    fresh_starts = sorted(set(int(v) for v in start[data["direction"] == 0]))
     out = []
-    for d, suffix in ((0, ""), (1, " (increasing)"), (-1, " (decreasing)")):
+    keys = [(0, s) for s in fresh_starts] + [(1, None), (-1, None)]
+    for d, st in keys:
         sel = data["direction"] == d
+        if st is not None:
+            sel = sel & (start == st)
         if not np.any(sel):
             continue
+        if d != 0:
+            suffix = " (increasing)" if d > 0 else " (decreasing)"
+        else:
+            suffix = "" if len(fresh_starts) == 1 else f" ({START_NAMES.get(st, st)})"
         order = np.argsort(data["frequency"][sel])
         out.append((suffix, data["frequency"][sel][order], amp[sel][order], data["converged"][sel][order], d,
-                    se[sel][order]))
+                    se[sel][order], st))
     return out
 
 
 def peak(frequency, amplitude):
-    """Resonant frequency and amplitude: the largest sample refined by a parabola through it and
-    its neighbours (on a uniform grid); the sample itself at an end of the grid."""
+    """Resonant frequency and amplitude of a curve: its largest point (a sweep refines its grid
+    there until the peak is bracketed to a tenth of its half-power width, coupling/sweep_refinement.h)."""
     k = int(np.argmax(amplitude))
-    if 0 < k < len(amplitude) - 1:
-        a0, a1, a2 = amplitude[k - 1 : k + 2]
-        f0, f1, f2 = frequency[k - 1 : k + 2]
-        denom = a0 - 2 * a1 + a2
-        if denom < 0 and abs(f2 - f1 - (f1 - f0)) < 1e-9 * f1:
-            s = 0.5 * (a0 - a2) / denom
-            return f1 + s * (f1 - f0), a1 - 0.25 * (a0 - a2) * s
     return frequency[k], amplitude[k]
 
 
 def peak_with_error(frequency, amplitude, stderr):
-    """peak() and the standard error of its amplitude, propagated linearly from the points'
-    (independent runs: fresh points share only the settled start bed)."""
-    f0, a0 = peak(frequency, amplitude)
-    var = 0.0
-    for i in range(len(amplitude)):
-        if stderr[i] > 0:
-            h = 1e-6 * max(abs(amplitude[i]), 1e-30)
-            bumped = np.array(amplitude, dtype=float)
-            bumped[i] += h
-            var += ((peak(frequency, bumped)[1] - a0) / h * stderr[i]) ** 2
-    return f0, a0, float(np.sqrt(var))
+    """peak() with its standard error and the half-span between its neighbours (how well the
+    grid brackets the peak frequency; NaN at an end of the grid)."""
+    k = int(np.argmax(amplitude))
+    bracket = 0.5 * (frequency[k + 1] - frequency[k - 1]) if 0 < k < len(frequency) - 1 else float("nan")
+    return frequency[k], amplitude[k], float(stderr[k]), bracket
 
 
-def plot(entries, output, title=None, accel=False):
+def plot(entries, output, title=None, accel=False, paper_processing=False):
+    """One figure of the entries' curves; with paper_processing, each curve's accelerometer
+    amplitude (tip acceleration RMS x sqrt 2 / omega^2, the paper's test processing) beside it,
+    dotted, in the same colour."""
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for i, (path, label) in enumerate(entries):
         data = read_sweep(path)
-        for suffix, f, a, conv, d, se in curves(data, accel):
+        accel_curves = curves(data, True)
+        for c, (suffix, f, a, conv, d, se, st) in enumerate(curves(data, accel)):
             marker = MARKERS[i % len(MARKERS)]
-            line = ax.errorbar(f, 1e3 * a, yerr=None if accel else 2e3 * se, marker=marker, linestyle="-",
+            open_marker = d < 0 or (st is not None and st > 0)
+            line = ax.errorbar(f, 1e3 * a, yerr=None if accel else 2e3 * se, marker=marker,
+                               linestyle="-" if st in (None, 0) else "--",
                                linewidth=0.8, elinewidth=0.8, capsize=2,
-                               markerfacecolor="none" if d < 0 else None, label=label + suffix)[0]
+                               markerfacecolor="none" if open_marker else None, label=label + suffix)[0]
             if not np.all(conv):
                 ax.plot(f[conv == 0], 1e3 * a[conv == 0], linestyle="none", marker=marker,
                         markeredgecolor="grey", markerfacecolor="none", markersize=11)
             line.set_markersize(5)
+            if paper_processing and not accel:
+                fa, aa = accel_curves[c][1], accel_curves[c][2]
+                ax.plot(fa, 1e3 * aa, linestyle=":", linewidth=0.9, color=line.get_color(),
+                        label=label + suffix + ", accelerometer")
     ax.set_xlabel("frequency [Hz]")
     ax.set_ylabel(("tip amplitude from acceleration" if accel else "tip displacement amplitude (+-2 s.e.)") + " [mm]")
     ax.grid(True, linewidth=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7)
     if title:
         ax.set_title(title, fontsize=10)
     fig.tight_layout()
@@ -107,13 +119,15 @@ def main(argv):
     parser.add_argument("-o", "--output", required=True, help="PNG to write")
     parser.add_argument("--title", default=None)
     parser.add_argument("--accel", action="store_true", help="plot the accelerometer-processed amplitude")
+    parser.add_argument("--paper-processing", action="store_true",
+                        help="draw each curve's accelerometer-processed amplitude beside it (dotted)")
     args = parser.parse_args(argv)
     entries = []
     for s in args.sweeps:
         path, _, label = s.partition("=")
         entries.append((path, label or path))
     try:
-        plot(entries, args.output, args.title, args.accel)
+        plot(entries, args.output, args.title, args.accel, args.paper_processing)
     except (OSError, KeyError) as e:
         print(f"plot_sweep.py: error: {e}", file=sys.stderr)
         return 2

@@ -13,7 +13,7 @@ namespace pdamp
     // The numbers of a PointResult in a fixed order; slot 0 is 1, a mark that the numbers are a
     // packed point.
     constexpr std::size_t n_energy_fields = 8;
-    constexpr std::size_t n_head          = 18; // slots before the energies
+    constexpr std::size_t n_head          = 20; // slots before the energies
     constexpr std::size_t n_fields        = n_head + 2 * n_energy_fields;
 
     void pack_energies(const coupling::CoupledEnergies& e, double* out)
@@ -57,7 +57,9 @@ namespace pdamp
                             r.settle_time_s,
                             r.settle_kinetic_energy_j,
                             static_cast<double>(r.start),
-                            0.0};
+                            r.tip_amplitude_cycle_mean_m,
+                            static_cast<double>(r.regime),
+                            static_cast<double>(r.fast_closings)}; // exact below 2^53
       std::copy(v, v + n_head, out);
       pack_energies(r.per_cycle, out + n_head);
       pack_energies(r.total, out + n_head + n_energy_fields);
@@ -82,31 +84,82 @@ namespace pdamp
       r.settle_time_s           = in[14];
       r.settle_kinetic_energy_j = in[15];
       r.start                   = static_cast<coupling::PointStart>(static_cast<int>(in[16]));
+      r.tip_amplitude_cycle_mean_m = in[17];
+      r.regime                  = static_cast<coupling::PointRegime>(static_cast<int>(in[18]));
+      r.fast_closings           = static_cast<std::uint64_t>(in[19]);
       r.per_cycle             = unpack_energies(in + n_head);
       r.total                 = unpack_energies(in + n_head + n_energy_fields);
       return r;
     }
 
+    /// A SweepPoint as numbers (packed_plan()).
+    constexpr std::size_t n_plan_fields = 7;
+
+    const char* curve_label(const coupling::SweepPoint& s)
+    {
+      if (s.direction > 0)
+        return "increasing";
+      if (s.direction < 0)
+        return "decreasing";
+      return option_keyword(s.start);
+    }
+
     /// The finished points as columns, in plan order: what write() and summary() report.
     struct Columns
     {
-      std::vector<double> freq, amp, stderr_amp, phase, accel, sim, averaged, wall, steps, dis_s, dis_n, dis_pp, dis_pw,
-        residual, work, settle_time, settle_kinetic;
-      std::vector<int> converged, direction, branch, n_batches;
+      std::vector<double> freq, amp, stderr_amp, cycle_mean, phase, accel, sim, averaged, wall, steps, dis_s, dis_n,
+        dis_pp, dis_pw, residual, work, settle_time, settle_kinetic, fast;
+      std::vector<int> converged, direction, branch, n_batches, start, regime, round, outcome, curve;
     };
+
+    /// Each curve's peak, over its finished points (coupling/sweep_refinement.h).
+    struct Peaks
+    {
+      std::vector<std::string> label;
+      std::vector<double>      freq, amp, stderr_amp, bracket, width;
+      std::vector<int>         interior, direction, start, points;
+    };
+
+    /// The finished points' plan entries and outcomes, and their indices in the plan.
+    struct Finished
+    {
+      std::vector<coupling::SweepPoint>   plan;
+      std::vector<coupling::PointOutcome> outcomes;
+      std::vector<std::size_t>            index;
+    };
+
+    Finished finished(const std::vector<coupling::SweepPoint>& plan,
+                      const std::vector<std::optional<coupling::PointResult>>& done)
+    {
+      Finished f;
+      for (std::size_t k = 0; k < plan.size(); ++k)
+        if (done[k])
+        {
+          f.plan.push_back(plan[k]);
+          f.outcomes.push_back({done[k]->tip_amplitude_m, done[k]->tip_amplitude_stderr_m, done[k]->regime});
+          f.index.push_back(k);
+        }
+      return f;
+    }
 
     Columns gather(const std::vector<coupling::SweepPoint>& plan,
                    const std::vector<std::optional<coupling::PointResult>>& done)
     {
-      Columns c;
-      for (std::size_t k = 0; k < plan.size(); ++k)
+      Columns        c;
+      const Finished f        = finished(plan, done);
+      const auto     outcome  = coupling::outcome_indices(f.plan, f.outcomes);
+      const auto     curves   = coupling::sweep_curves(f.plan);
+      std::vector<int> curve_of(f.plan.size(), 0);
+      for (std::size_t q = 0; q < curves.size(); ++q)
+        for (const std::size_t j : curves[q])
+          curve_of[j] = static_cast<int>(q);
+      for (std::size_t j = 0; j < f.plan.size(); ++j)
       {
-        if (!done[k])
-          continue;
-        const auto& r = *done[k];
+        const auto& r = *done[f.index[j]];
         c.freq.push_back(r.frequency_hz);
         c.amp.push_back(r.tip_amplitude_m);
         c.stderr_amp.push_back(r.tip_amplitude_stderr_m);
+        c.cycle_mean.push_back(r.tip_amplitude_cycle_mean_m);
         c.n_batches.push_back(static_cast<int>(r.n_batches));
         c.averaged.push_back(r.averaged_time_s);
         c.settle_time.push_back(r.settle_time_s);
@@ -116,6 +169,7 @@ namespace pdamp
         c.sim.push_back(r.simulated_time_s);
         c.wall.push_back(r.wall_time_s);
         c.steps.push_back(static_cast<double>(r.steps));
+        c.fast.push_back(static_cast<double>(r.fast_closings));
         c.dis_s.push_back(r.per_cycle.structural_damping);
         c.dis_n.push_back(r.per_cycle.dissipated_normal);
         c.dis_pp.push_back(r.per_cycle.dissipated_friction_pp);
@@ -123,13 +177,53 @@ namespace pdamp
         c.residual.push_back(r.total.residual());
         c.work.push_back(r.total.drive_work);
         c.converged.push_back(r.converged ? 1 : 0);
-        c.direction.push_back(plan[k].direction);
-        c.branch.push_back(static_cast<int>(plan[k].branch));
+        c.direction.push_back(f.plan[j].direction);
+        c.branch.push_back(static_cast<int>(f.plan[j].branch));
+        c.start.push_back(static_cast<int>(r.start));
+        c.regime.push_back(static_cast<int>(r.regime));
+        c.round.push_back(static_cast<int>(f.plan[j].round));
+        c.outcome.push_back(static_cast<int>(outcome[j]));
+        c.curve.push_back(curve_of[j]);
       }
       return c;
     }
 
+    Peaks peaks(const std::vector<coupling::SweepPoint>& plan, const std::vector<std::optional<coupling::PointResult>>& done)
+    {
+      Peaks          p;
+      const Finished f = finished(plan, done);
+      for (const std::vector<std::size_t>& curve : coupling::sweep_curves(f.plan))
+      {
+        std::vector<coupling::CurvePoint> points;
+        for (const std::size_t j : curve)
+          points.push_back({f.plan[j].frequency, f.outcomes[j].amplitude, f.outcomes[j].error});
+        const coupling::CurvePeak peak = coupling::curve_peak(points);
+        const coupling::SweepPoint& first = f.plan[curve.front()];
+        p.label.push_back(curve_label(first));
+        p.freq.push_back(peak.frequency);
+        p.amp.push_back(peak.amplitude);
+        p.stderr_amp.push_back(peak.amplitude_stderr);
+        p.bracket.push_back(peak.frequency_bracket);
+        p.width.push_back(peak.half_power_width);
+        p.interior.push_back(peak.interior ? 1 : 0);
+        p.direction.push_back(first.direction);
+        p.start.push_back(static_cast<int>(first.start));
+        p.points.push_back(static_cast<int>(curve.size()));
+      }
+      return p;
+    }
+
     std::vector<double> as_doubles(const std::vector<int>& v) { return {v.begin(), v.end()}; }
+
+    /// "0 steady, 1 rest, ..." for an attribute that says what the integers of a dataset mean.
+    template <typename E>
+    std::string codes()
+    {
+      std::string text;
+      for (const auto& o : option_names(E{}))
+        text += (text.empty() ? "" : ", ") + std::to_string(static_cast<int>(o.value)) + " " + o.keyword;
+      return text;
+    }
   } // namespace
 
   SweepResults::SweepResults(std::vector<coupling::SweepPoint> plan)
@@ -143,6 +237,53 @@ namespace pdamp
     for (const auto& d : done_)
       n += d.has_value();
     return n;
+  }
+
+  void SweepResults::extend(const std::vector<coupling::SweepPoint>& added)
+  {
+    plan_.insert(plan_.end(), added.begin(), added.end());
+    done_.resize(plan_.size());
+  }
+
+  std::vector<double> SweepResults::packed_plan(const std::size_t from) const
+  {
+    std::vector<double> numbers;
+    for (std::size_t k = from; k < plan_.size(); ++k)
+    {
+      const coupling::SweepPoint& s = plan_[k];
+      const double v[n_plan_fields] = {s.frequency,     static_cast<double>(s.direction), static_cast<double>(s.branch),
+                                       s.fresh_start ? 1.0 : 0.0, static_cast<double>(s.start),
+                                       static_cast<double>(s.round), static_cast<double>(s.predecessor)};
+      numbers.insert(numbers.end(), v, v + n_plan_fields);
+    }
+    return numbers;
+  }
+
+  void SweepResults::extend_packed(const std::vector<double>& numbers)
+  {
+    if (numbers.size() % n_plan_fields != 0)
+      throw std::invalid_argument("packed sweep points of " + std::to_string(numbers.size()) + " numbers");
+    std::vector<coupling::SweepPoint> added;
+    for (std::size_t at = 0; at < numbers.size(); at += n_plan_fields)
+    {
+      const double* v = &numbers[at];
+      added.push_back({v[0], static_cast<int>(v[1]), static_cast<unsigned int>(v[2]), v[3] > 0.5,
+                       static_cast<coupling::PointStart>(static_cast<int>(v[4])), static_cast<unsigned int>(v[5]),
+                       static_cast<std::int64_t>(v[6])});
+    }
+    extend(added);
+  }
+
+  std::vector<coupling::PointOutcome> SweepResults::outcomes() const
+  {
+    std::vector<coupling::PointOutcome> o;
+    for (const auto& d : done_)
+    {
+      if (!d)
+        throw std::logic_error("SweepResults::outcomes: a point has not finished");
+      o.push_back({d->tip_amplitude_m, d->tip_amplitude_stderr_m, d->regime});
+    }
+    return o;
   }
 
   void SweepResults::set(const std::size_t k, const coupling::PointResult& r) { done_.at(k) = r; }
@@ -179,10 +320,13 @@ namespace pdamp
       f.set_attribute("sweep", "model", model);
       f.set_attribute("sweep", "points_planned", std::to_string(plan_.size()));
       f.set_attribute("sweep", "points_done", std::to_string(c.freq.size()));
+      f.set_attribute("sweep", "start_codes", codes<coupling::PointStart>());
+      f.set_attribute("sweep", "regime_codes", codes<coupling::PointRegime>());
       f.write_scalar("sweep/tip_force", tip_force, "N");
       f.write("sweep/frequency", c.freq, "Hz");
       f.write("sweep/tip_amplitude", c.amp, "m");
       f.write("sweep/tip_amplitude_stderr", c.stderr_amp, "m");
+      f.write("sweep/tip_amplitude_cycle_mean", c.cycle_mean, "m");
       f.write_integers("sweep/n_batches", c.n_batches, "1");
       f.write("sweep/averaged_time", c.averaged, "s");
       f.write("sweep/settle_time", c.settle_time, "s");
@@ -192,15 +336,35 @@ namespace pdamp
       f.write_integers("sweep/converged", c.converged, "1");
       f.write_integers("sweep/direction", c.direction, "1");
       f.write_integers("sweep/branch", c.branch, "1");
+      f.write_integers("sweep/start", c.start, "1");
+      f.write_integers("sweep/regime", c.regime, "1");
+      f.write_integers("sweep/round", c.round, "1");
+      f.write_integers("sweep/outcome", c.outcome, "1");
+      f.write_integers("sweep/curve", c.curve, "1");
       f.write("sweep/simulated_time", c.sim, "s");
       f.write("sweep/wall_time", c.wall, "s");
       f.write("sweep/steps", c.steps, "1");
+      f.write("sweep/under_resolved_contacts", c.fast, "1");
       f.write("sweep/dissipated_per_cycle_structural", c.dis_s, "J");
       f.write("sweep/dissipated_per_cycle_normal", c.dis_n, "J");
       f.write("sweep/dissipated_per_cycle_friction_pp", c.dis_pp, "J");
       f.write("sweep/dissipated_per_cycle_friction_pw", c.dis_pw, "J");
       f.write("sweep/energy_residual", c.residual, "J");
       f.write("sweep/drive_work", c.work, "J");
+      const Peaks p = peaks(plan_, done_);
+      std::string labels;
+      for (const std::string& l : p.label)
+        labels += (labels.empty() ? "" : ", ") + l;
+      f.set_attribute("sweep/peaks", "curves", labels);
+      f.write("sweep/peaks/frequency", p.freq, "Hz");
+      f.write("sweep/peaks/tip_amplitude", p.amp, "m");
+      f.write("sweep/peaks/tip_amplitude_stderr", p.stderr_amp, "m");
+      f.write("sweep/peaks/frequency_bracket", p.bracket, "Hz");
+      f.write("sweep/peaks/half_power_width", p.width, "Hz");
+      f.write_integers("sweep/peaks/interior", p.interior, "1");
+      f.write_integers("sweep/peaks/direction", p.direction, "1");
+      f.write_integers("sweep/peaks/start", p.start, "1");
+      f.write_integers("sweep/peaks/points", p.points, "1");
     }
     if (std::rename(part.c_str(), path.c_str()) != 0)
       throw std::runtime_error("cannot rename " + part + " to " + path);
@@ -208,56 +372,65 @@ namespace pdamp
 
   void SweepResults::print_table(std::ostream& out) const
   {
-    out << "  frequency [Hz]  dir  tip amplitude [m]  std. error [m]  phase [rad]  accel. amplitude [m]  steady  drive time [s]  wall [s]\n";
+    out << "  frequency [Hz]  dir  start   round  tip amplitude [m]  std. error [m]  phase [rad]  accel. amplitude [m]"
+           "  regime      steady  drive time [s]  wall [s]\n";
     for (std::size_t k = 0; k < plan_.size(); ++k)
     {
       if (!done_[k])
         continue;
       const auto& r = *done_[k];
-      char        line[200];
-      std::snprintf(line, sizeof line, "  %14.4f  %3s  %17.6e  %14.3e  %11.4f  %20.6e  %6s  %14.3f  %8.2f\n",
+      char        line[256];
+      std::snprintf(line, sizeof line, "  %14.4f  %3s  %-6s  %5u  %17.6e  %14.3e  %11.4f  %20.6e  %-10s  %6s  %14.3f  %8.2f\n",
                     r.frequency_hz, plan_[k].direction == 0 ? "-" : (plan_[k].direction > 0 ? "up" : "dn"),
-                    r.tip_amplitude_m, r.tip_amplitude_stderr_m, r.tip_phase_rad, r.tip_amplitude_accel_m, r.converged ? "yes" : "no", r.simulated_time_s,
-                    r.wall_time_s);
+                    plan_[k].fresh_start ? option_keyword(plan_[k].start) : "cont.", plan_[k].round, r.tip_amplitude_m,
+                    r.tip_amplitude_stderr_m, r.tip_phase_rad, r.tip_amplitude_accel_m, option_keyword(r.regime),
+                    r.converged ? "yes" : "no", r.simulated_time_s, r.wall_time_s);
+      out << line;
+    }
+    const Peaks p = peaks(plan_, done_);
+    for (std::size_t q = 0; q < p.label.size(); ++q)
+    {
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "  peak (%s, %d points): %.4f Hz +- %.4f Hz (half-power width %.4f Hz), %.6e +- %.2e m%s\n",
+                    p.label[q].c_str(), p.points[q], p.freq[q], p.bracket[q], p.width[q], p.amp[q], p.stderr_amp[q],
+                    p.interior[q] ? "" : " (at the end of the grid)");
       out << line;
     }
   }
 
   JsonObject SweepResults::summary() const
   {
-    const Columns c         = gather(plan_, done_);
-    double        peak_f[3] = {0, 0, 0}, peak_a[3] = {-1, -1, -1}; // by direction -1, 0, +1
-    for (std::size_t q = 0; q < c.freq.size(); ++q)
-    {
-      const int d = c.direction[q] + 1;
-      if (c.amp[q] > peak_a[d])
-      {
-        peak_a[d] = c.amp[q];
-        peak_f[d] = c.freq[q];
-      }
-    }
-    JsonObject j;
+    const Columns c = gather(plan_, done_);
+    const Peaks   p = peaks(plan_, done_);
+    JsonObject    j;
     j.add("points", static_cast<unsigned long long>(c.freq.size()))
       .add("frequency_hz", c.freq)
       .add("tip_amplitude_m", c.amp)
       .add("tip_amplitude_stderr_m", c.stderr_amp)
+      .add("tip_amplitude_cycle_mean_m", c.cycle_mean)
       .add("n_batches", as_doubles(c.n_batches))
       .add("averaged_time_s", c.averaged)
       .add("tip_phase_rad", c.phase)
       .add("tip_amplitude_accel_m", c.accel)
       .add("converged", as_doubles(c.converged))
       .add("direction", as_doubles(c.direction))
+      .add("start", as_doubles(c.start))
+      .add("regime", as_doubles(c.regime))
+      .add("round", as_doubles(c.round))
+      .add("outcome", as_doubles(c.outcome))
       .add("simulated_time_s", c.sim)
       .add("wall_time_s", c.wall)
       .add("settle_time_s", c.settle_time)
-      .add("settle_kinetic_energy_j", c.settle_kinetic);
-    // The largest sampled amplitude per direction (the fresh or the increasing branch first).
-    for (const int d : {0, 1, -1})
-      if (peak_a[d + 1] >= 0.0)
-      {
-        const std::string suffix = d == 0 ? "" : (d > 0 ? "_up" : "_down");
-        j.add("peak_frequency_hz" + suffix, peak_f[d + 1]).add("peak_amplitude_m" + suffix, peak_a[d + 1]);
-      }
+      .add("settle_kinetic_energy_j", c.settle_kinetic)
+      .add("under_resolved_contacts", c.fast)
+      .add("peak_curve", p.label)
+      .add("peak_frequency_hz", p.freq)
+      .add("peak_frequency_bracket_hz", p.bracket)
+      .add("peak_half_power_width_hz", p.width)
+      .add("peak_amplitude_m", p.amp)
+      .add("peak_amplitude_stderr_m", p.stderr_amp)
+      .add("peak_interior", as_doubles(p.interior));
     return j;
   }
 } // namespace pdamp

@@ -3,12 +3,14 @@
  * @file sweep_results.h
  * @brief The points of a sweep as they finish: packed into numbers for a message from the rank
  * that computed one to rank 0, written to the results file as they arrive (so an interrupted
- * sweep keeps what it finished), and summarised as JSON.
+ * sweep keeps what it finished), and summarised as JSON. The plan grows by rounds
+ * (coupling/sweep_rounds.h); its points travel as numbers too, from rank 0 to the others.
  */
 #include "apps/json.h"
 #include "apps/results_file.h"
 #include "coupling/frequency_point.h"
 #include "coupling/sweep_plan.h"
+#include "coupling/sweep_rounds.h"
 
 #include <optional>
 #include <ostream>
@@ -28,6 +30,16 @@ namespace pdamp
     /** @brief Point k's result, empty while it has not finished. */
     const std::optional<coupling::PointResult>& result(const std::size_t k) const { return done_[k]; }
 
+    /** @brief Append the points of a new round to the plan. */
+    void extend(const std::vector<coupling::SweepPoint>& added);
+    /** @brief The plan's points from index `from` on as numbers, for extend_packed(). */
+    std::vector<double> packed_plan(std::size_t from = 0) const;
+    /** @brief Append the points packed_plan() packed; throws std::invalid_argument for others. */
+    void extend_packed(const std::vector<double>& numbers);
+
+    /** @brief What the finished points give the rounds (every point must have finished). */
+    std::vector<coupling::PointOutcome> outcomes() const;
+
     /** @brief Record point k (by this rank). */
     void set(std::size_t k, const coupling::PointResult& r);
 
@@ -42,15 +54,16 @@ namespace pdamp
     std::size_t set_packed(const std::vector<double>& numbers);
 
     /**
-     * @brief Write the finished points, in plan order, as datasets `sweep/...` with units, to
-     * `path` (via `path.part` and a rename, so the file on disk is always complete).
+     * @brief Write the finished points, in plan order, as datasets `sweep/...` with units, and
+     * each curve's peak as `sweep/peaks/...`, to `path` (via `path.part` and a rename, so the
+     * file on disk is always complete).
      */
     void write(const std::string& path, const RunRecord& record, const std::string& model, double tip_force) const;
 
-    /** @brief The finished points as a text table. */
+    /** @brief The finished points as a text table, then each curve's peak. */
     void print_table(std::ostream& out) const;
 
-    /** @brief Summary: the finished points' arrays and the largest amplitude of each direction. */
+    /** @brief Summary: the finished points' arrays and each curve's peak. */
     JsonObject summary() const;
 
   private:

@@ -218,6 +218,26 @@ namespace pdamp
     return all;
   }
 
+  std::vector<double> broadcast_from_root_idly(const std::vector<double>& root_values,
+                                               const std::function<void()>& while_waiting)
+  {
+    if (!several_ranks())
+      return root_values;
+    // The length first, so that the others can size their buffer.
+    double      n       = static_cast<double>(root_values.size());
+    MPI_Request request = MPI_REQUEST_NULL;
+    check(MPI_Ibcast(&n, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD, &request), "MPI_Ibcast");
+    wait_for(request, while_waiting);
+    std::vector<double> values = mpi_rank() == 0 ? root_values : std::vector<double>(static_cast<std::size_t>(n));
+    if (!values.empty())
+    {
+      check(MPI_Ibcast(values.data(), static_cast<int>(values.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD, &request),
+            "MPI_Ibcast");
+      wait_for(request, while_waiting);
+    }
+    return values;
+  }
+
   void barrier_idly(const std::function<void()>& while_waiting)
   {
     if (!several_ranks())

@@ -96,4 +96,8 @@ namespace pdamp
 
   /** @brief A barrier that waits idly. */
   void barrier_idly(const std::function<void()>& while_waiting = {});
+
+  /** @brief Rank 0's values on every rank (root_values is read on rank 0 only), waiting idly. */
+  std::vector<double> broadcast_from_root_idly(const std::vector<double>&  root_values,
+                                               const std::function<void()>& while_waiting = {});
 } // namespace pdamp

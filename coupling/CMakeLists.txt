@@ -5,6 +5,9 @@ add_library(pdamp_coupling
   frequency_point.cc
   parameters.cc
   sweep_plan.cc
+  sweep_refinement.cc
+  sweep_rounds.cc
+  transient_window.cc
 )
 add_library(pd::coupling ALIAS pdamp_coupling)
 pdamp_module_include_root(pdamp_coupling coupling PUBLIC)

@@ -3,6 +3,7 @@
 #include "core/invalid_parameter.h"
 #include "core/number_list.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -55,9 +56,32 @@ namespace pdamp::coupling
     return parse_number_list(frequencies, "sweep/frequencies");
   }
 
+  std::vector<PointStart> SweepParameters::start_list() const
+  {
+    std::vector<PointStart> list;
+    std::size_t             at = 0;
+    while (at <= starts.size())
+    {
+      const std::size_t comma = std::min(starts.find(',', at), starts.size());
+      std::string       word  = starts.substr(at, comma - at);
+      word.erase(0, word.find_first_not_of(" \t"));
+      word.erase(word.find_last_not_of(" \t") + 1);
+      const bool known = word == "steady" || word == "rest" || word == "thrown";
+      if (!known)
+        reject_parameter("sweep/starts", starts, "must list steady, rest or thrown, comma-separated");
+      const PointStart start = parse_option<PointStart>("sweep/starts", word);
+      if (std::find(list.begin(), list.end(), start) != list.end())
+        reject_parameter("sweep/starts", starts, ("names " + word + " twice").c_str());
+      list.push_back(start);
+      at = comma + 1;
+    }
+    return list;
+  }
+
   void SweepParameters::validate() const
   {
     (void)frequency_list();
+    (void)start_list();
     if (mode != "fresh" && mode != "up" && mode != "down" && mode != "both")
       reject_parameter("sweep/mode", mode, "must be fresh, up, down or both");
   }

@@ -72,9 +72,14 @@ namespace pdamp::coupling
   {
     std::string frequencies = "30:46:1"; ///< `f1, f2, ...` or `start:stop:step` [Hz]
     std::string mode        = "fresh";   ///< `fresh`, `up`, `down` or `both`
+    /// fresh points: the starts each frequency is run from (`steady`, `rest`, `thrown`), comma-separated
+    std::string  starts        = "steady, rest";
+    unsigned int refine_rounds = 6; ///< most rounds of refinement and other starts (0: the grid only) [-]
 
     /** @brief The frequency list [Hz], ascending as written; throws std::invalid_argument. */
     std::vector<double> frequency_list() const;
+    /** @brief The starts of `starts`, in order, each once; throws std::invalid_argument. */
+    std::vector<PointStart> start_list() const;
     void validate() const;
   };
 } // namespace pdamp::coupling

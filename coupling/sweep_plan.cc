@@ -6,10 +6,13 @@
 
 namespace pdamp::coupling
 {
-  std::vector<SweepPoint> plan_sweep(const std::vector<double>& frequencies, const std::string& mode)
+  std::vector<SweepPoint> plan_sweep(const std::vector<double>& frequencies, const std::string& mode,
+                                     const std::vector<PointStart>& starts)
   {
     if (frequencies.empty())
       reject_parameter("sweep/frequencies", "", "is empty");
+    if (starts.empty())
+      reject_parameter("sweep/starts", "", "is empty");
     std::vector<SweepPoint> plan;
     const auto add_branch = [&](std::vector<double> f, const int direction) {
       const unsigned int branch = plan.empty() ? 0 : plan.back().branch + 1;
@@ -18,11 +21,15 @@ namespace pdamp::coupling
       else
         std::sort(f.begin(), f.end(), std::greater<>());
       for (std::size_t k = 0; k < f.size(); ++k)
-        plan.push_back({f[k], direction, branch, k == 0});
+        plan.push_back({f[k], direction, branch, k == 0, starts.front(), 0,
+                        k == 0 ? -1 : static_cast<std::int64_t>(plan.size()) - 1});
     };
     if (mode == "fresh")
-      for (std::size_t k = 0; k < frequencies.size(); ++k)
-        plan.push_back({frequencies[k], 0, static_cast<unsigned int>(k), true});
+    {
+      for (const double f : frequencies)
+        for (const PointStart s : starts)
+          plan.push_back({f, 0, static_cast<unsigned int>(plan.size()), true, s, 0, -1});
+    }
     else if (mode == "up")
       add_branch(frequencies, +1);
     else if (mode == "down")

@@ -5,8 +5,8 @@
                               [--frequencies LIST] [--second-mode] [--ranks N] [--out DIR]
 
 Each model sweeps the case's sweep/frequencies; DIR/compare_<case>.png overlays the curves and
-DIR/compare_<case>.md tabulates each curve's resonance and peak (largest point refined by a
-parabola) and their differences from the first model's. With --second-mode a second sweep on
+DIR/compare_<case>.md tabulates each curve's resonance and peak (the largest point of the grid the
+sweep refines at its peak) and their differences from the first model's. With --second-mode a second sweep on
 the continuum models only (the lumped model has one mode) covers the second bending mode
 (sweep/frequencies of --mode2-frequencies, default around the EB beam's 239.3 Hz with the
 empty cavity), written as DIR/compare_<case>_mode2.{png,md}.
@@ -32,7 +32,7 @@ def compare(args, case, models, settings, tag, title):
         commands.append(cmd)
         entries.append((output, model))
         data = plot_sweep.read_sweep(output)
-        for suffix, f, a, conv, _, _ in plot_sweep.curves(data):
+        for suffix, f, a, conv, *_ in plot_sweep.curves(data):
             fp, ap = plot_sweep.peak(f, a)
             rows.append((model + suffix, fp, ap, len(f), int(conv.sum()), wall))
         print(f"{model:12s} {wall:8.1f} s", flush=True)

@@ -8,8 +8,12 @@ Each of the ten shipped cases of apps/cases/olson2003/ (undamped, added mass, 1 
 64 x 1.59 mm, 512 x 0.79 mm, at 200mV and 400mV) is swept with `pdamp sweep` on each model;
 results go to DIR/<model>/<case>.h5, figures to DIR/fig4..fig7_<model>.png (tip displacement
 against frequency, as the paper's figures) and the table to DIR/table.md: resonant frequency
-and peak amplitude of every curve (largest point refined by a parabola), attenuation against
-the undamped peak of the same level and model, points, simulated time per point and wall time.
+and peak amplitude of every curve (its largest point: each sweep refines its grid at the peak,
+coupling/sweep_refinement.h; the frequency +- half the span of its neighbours), the
+accelerometer-processed peak (the paper's test processing), attenuation against the undamped
+peak of the same level and model with its error, the band mean, points (steady, bouncing),
+simulated time per point and wall time. The figures draw each curve's accelerometer amplitude
+beside it, dotted.
 
 --profile reduced keeps the case files' physics but samples fewer frequencies and shorter runs
 for the particle cases (PROFILES below) so that the whole set fits in about an hour on 2 cores;
@@ -18,6 +22,8 @@ full runs the case files as they are. --ranks N runs each sweep under mpirun -np
 """
 import argparse
 import math
+
+import numpy as np
 import os
 import sys
 import time
@@ -38,17 +44,26 @@ FIGURES = {"fig4": ("200mV", ["undamped", "added_mass", "one_sphere"]),
            "fig5": ("200mV", ["one_sphere", "spheres64", "spheres512"]),
            "fig6": ("400mV", ["undamped", "added_mass", "one_sphere"]),
            "fig7": ("400mV", ["one_sphere", "spheres64", "spheres512"])}
-# Frequency grid and time/min, time/max [s] per particle case and profile (the structure-only
-# cases keep the case file's settings: they cost well under a second a point).
-# The damped curves peak where the fill stops riding along as added mass (~1 g at the cavity,
-# near the added-mass resonance 37.5 Hz, half-power width 0.15 Hz): grids are fine there.
+# Settings per particle case and profile (the structure-only cases keep the case file's
+# settings: they cost well under a second a point). The damped curves peak where the fill stops
+# riding along as added mass (~1 g at the cavity, near the added-mass resonance 37.5 Hz,
+# half-power width 0.15 Hz); the sweep refines its own grid there and at jumps
+# (coupling/sweep_refinement.h), so the grids are coarse. `both` continues up and down as the
+# test's increasing and decreasing sweeps did; the 512 fill (~80 s of wall per simulated second)
+# runs fresh from the steady start only, one round of refinement, 6 s at most per point (its
+# points stop unconverged with their error bars as they are).
 PROFILES = {"full": {},
-            "reduced": {"one_sphere": ("34:36:1, 36.5:37.3:0.2, 37.4:37.8:0.05, 38:38.6:0.2, 39:42:1", 3.0, 12.0),
-                        "spheres64": ("36, 37:38:0.2, 39", 3.0, 10.0),
-                        "spheres512": ("36, 37:38:0.2, 39", 2.0, 6.0)},
-            "quick": {"one_sphere": ("35, 36.5, 37:38:0.25, 39, 40", 2.0, 6.0),
-                      "spheres64": ("36.5, 37.25, 37.5, 37.75, 38.5", 2.0, 4.0),
-                      "spheres512": ("37.5", 1.0, 2.0)}}
+            "reduced": {"one_sphere": {"sweep/frequencies": "34, 35, 36, 36.5, 37:38:0.2, 38.5, 39, 40, 42",
+                                       "sweep/mode": "both"},
+                        "spheres64": {"sweep/frequencies": "36, 36.5, 37:38:0.2, 38.5, 39", "sweep/mode": "both"},
+                        "spheres512": {"sweep/frequencies": "36, 37:38:0.2, 39", "sweep/starts": "steady",
+                                       "sweep/refine_rounds": "1", "time/max": "6"}},
+            "quick": {"one_sphere": {"sweep/frequencies": "35, 36.5, 37:38:0.25, 39, 40", "sweep/starts": "steady",
+                                     "sweep/refine_rounds": "1", "time/max": "6"},
+                      "spheres64": {"sweep/frequencies": "36.5, 37.25, 37.5, 37.75, 38.5", "sweep/starts": "steady",
+                                    "sweep/refine_rounds": "1", "time/max": "4"},
+                      "spheres512": {"sweep/frequencies": "37.5", "sweep/starts": "steady", "sweep/refine_rounds": "0",
+                                     "time/max": "2"}}}
 
 
 # The bouncing fill is chaotic: one frequency point can move tens of per cent, so the curves are
@@ -61,7 +76,6 @@ def band_mean(f, a, se=None):
     """The band mean and its standard error: the trapezoid over linearly interpolated points is
     linear in the amplitudes, mean = sum w_i a_i, so its variance is sum w_i^2 se_i^2
     (independent points)."""
-    import numpy as np
     lo, hi = BAND
     if f[0] > lo or f[-1] < hi:
         return float("nan"), float("nan")
@@ -73,6 +87,14 @@ def band_mean(f, a, se=None):
         weights[i] = np.trapz(np.interp(x, f, unit), x) / (hi - lo)
     se = np.zeros(len(a)) if se is None else np.asarray(se)
     return float(weights @ a), float(np.sqrt(weights ** 2 @ se ** 2))
+
+
+def curve_selection(data, direction, start):
+    """The points of one curve of plot_sweep.curves() in the file's order."""
+    sel = data["direction"] == direction
+    if start is not None:
+        sel = sel & (data.get("start", np.zeros_like(data["direction"])) == start)
+    return sel
 
 
 def main(argv):
@@ -116,9 +138,7 @@ def main(argv):
             for case in cases:
                 name = f"{case}_{level}"
                 settings = [f"structure/model={model}"]
-                if case in PROFILES[args.profile]:
-                    grid, tmin, tmax = PROFILES[args.profile][case]
-                    settings += [f"sweep/frequencies={grid}", f"time/min={tmin}", f"time/max={tmax}"]
+                settings += [f"{k}={v}" for k, v in PROFILES[args.profile].get(case, {}).items()]
                 settings += args.set
                 output = os.path.join(args.out, model, name + ".h5")
                 case_file = os.path.join(ROOT, "apps", "cases", "olson2003", name + ".prm")
@@ -131,32 +151,45 @@ def main(argv):
                 commands.append(cmd)
                 print(f"{model:9s} {name:18s} {wall:8.1f} s", flush=True)
                 data = plot_sweep.read_sweep(output)
-                for suffix, f, a, conv, _, se in plot_sweep.curves(data):
-                    fp, ap, ape = plot_sweep.peak_with_error(f, a, se)
+                accel = plot_sweep.curves(data, True)
+                for c, (suffix, f, a, conv, d, se, st) in enumerate(plot_sweep.curves(data)):
+                    fp, ap, ape, bracket = plot_sweep.peak_with_error(f, a, se)
                     band, band_se = band_mean(f, a, se)
+                    sel = curve_selection(data, d, st)
+                    bouncing = int(np.sum(data["regime"][sel] == 2)) if "regime" in data else 0
                     rows.append(dict(model=model, level=level, case=case, curve=LABELS[case] + suffix, f=fp, a=ap,
-                                     a_se=ape, band=band, band_se=band_se,
-                                     n=len(f), conv=int(conv.sum()), sim=float(data["simulated_time"].mean()),
-                                     wall=float(data["wall_time"].sum())))
+                                     a_se=ape, bracket=bracket, accel=float(np.max(accel[c][2])), band=band,
+                                     band_se=band_se, n=len(f), conv=int(conv.sum()), bouncing=bouncing,
+                                     sim=float(data["simulated_time"][sel].mean()),
+                                     wall=float(data["wall_time"][sel].sum())))
         for fig, (level, members) in FIGURES.items():
             entries = [(os.path.join(args.out, model, f"{c}_{level}.h5"), LABELS[c]) for c in members
                        if c in cases and os.path.isfile(os.path.join(args.out, model, f"{c}_{level}.h5"))]
             if entries and level in levels:
                 plot_sweep.plot(entries, os.path.join(args.out, f"{fig}_{model}.png"),
-                                f"Olson (2003) {fig.replace('fig', 'Fig. ')} ({level}), pdamp {model}")
+                                f"Olson (2003) {fig.replace('fig', 'Fig. ')} ({level}), pdamp {model}",
+                                paper_processing=True)
 
     with open(os.path.join(args.out, "table.md"), "w") as t:
-        t.write(f"| model | level | curve | resonance [Hz] | peak [mm] +- s.e. | peak attenuation vs undamped | mean "
-                f"{BAND[0]:g}-{BAND[1]:g} Hz [mm] +- s.e. | band-mean attenuation vs added mass | points (steady) "
-                "| simulated s/point | wall s (sum of points) |\n|---|---|---|---|---|---|---|---|---|---|---|\n")
+        t.write(f"| model | level | curve | resonance [Hz] +- bracket | peak [mm] +- s.e. | accelerometer peak [mm] | "
+                f"peak attenuation vs undamped | mean {BAND[0]:g}-{BAND[1]:g} Hz [mm] +- s.e. | band-mean attenuation "
+                "vs added mass | points (steady, bouncing) | simulated s/point | wall s (sum of points) |\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             ref = [u for u in rows if u["model"] == r["model"] and u["level"] == r["level"] and u["case"] == "undamped"]
-            att = f"{ref[0]['a'] / r['a']:.2f} x ({20 * math.log10(ref[0]['a'] / r['a']):.1f} dB)" if ref else "-"
+            att = "-"
+            if ref:
+                ratio = ref[0]["a"] / r["a"]
+                # Independent points: the ratio's relative error is that of the two peaks, in quadrature.
+                err = ratio * math.hypot(ref[0]["a_se"] / ref[0]["a"], r["a_se"] / r["a"])
+                att = f"{ratio:.3f} +- {err:.3f} x ({20 * math.log10(ratio):.2f} dB)"
             mass = [u for u in rows if u["model"] == r["model"] and u["level"] == r["level"] and u["case"] == "added_mass"]
-            batt = f"{mass[0]['band'] / r['band']:.2f} x" if mass and r["band"] == r["band"] else "-"
-            t.write(f"| {r['model']} | {r['level']} | {r['curve']} | {r['f']:.2f} | {1e3 * r['a']:.4f} +- "
-                    f"{1e3 * r['a_se']:.2g} | {att} | {1e3 * r['band']:.4f} +- {1e3 * r['band_se']:.2g} | {batt} | "
-                    f"{r['n']} ({r['conv']}) | {r['sim']:.2f} | {r['wall']:.0f} |\n")
+            batt = f"{mass[0]['band'] / r['band']:.3f} x" if mass and r["band"] == r["band"] else "-"
+            bracket = f"{r['bracket']:.3f}" if r["bracket"] == r["bracket"] else "grid end"
+            t.write(f"| {r['model']} | {r['level']} | {r['curve']} | {r['f']:.3f} +- {bracket} | {1e3 * r['a']:.4f} +- "
+                    f"{1e3 * r['a_se']:.2g} | {1e3 * r['accel']:.4f} | {att} | {1e3 * r['band']:.4f} +- "
+                    f"{1e3 * r['band_se']:.2g} | {batt} | {r['n']} ({r['conv']}, {r['bouncing']}) | {r['sim']:.2f} | "
+                    f"{r['wall']:.0f} |\n")
         t.write(f"\nProfile `{args.profile}`, {args.ranks} rank(s). Total wall time {time.time() - total:.0f} s on "
                 f"{os.cpu_count()} cores.\n\nCommands:\n\n")
         for c in commands:
@@ -177,7 +210,7 @@ def write_before_after(args, rows):
             if not os.path.isfile(path):
                 continue
             data = plot_sweep.read_sweep(path)
-            for suffix, f, a, _, _, se in plot_sweep.curves(data):
+            for suffix, f, a, _, _, se, _ in plot_sweep.curves(data):
                 if LABELS[r["case"]] + suffix != r["curve"]:
                     continue
                 _, ap = plot_sweep.peak(f, a)

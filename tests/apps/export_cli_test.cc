@@ -192,7 +192,8 @@ TEST(ExportUff, SweepFrfIsAmplitudeOverForce)
 {
   const std::string dir = scratch_dir("uff_sweep");
   const auto        r = run_pdamp("sweep --json --quiet --set particles/count=0 --set 'sweep/frequencies=36.5, 38, 39.25' "
-                                  "--set time/min=0.5 --set time/max=0.5 --uff '" + dir + "/s.uff'");
+                                  "--set sweep/refine_rounds=0 --set time/min=0.5 --set time/max=0.5 --uff '" + dir +
+                                  "/s.uff'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto   freq = json_array(r.out, "frequency_hz"), amp = json_array(r.out, "tip_amplitude_m"),
              phase = json_array(r.out, "tip_phase_rad");

@@ -28,9 +28,10 @@ namespace
 namespace
 {
   /// The sweep `args` serially and on 2 ranks: each key's array must be the same text in both
-  /// and hold `n_points` values. Returns the 2-rank run's output ("" if either run failed).
+  /// and hold `n_points` values (at least -n_points for a negative one: a sweep that refines its
+  /// grid). Returns the 2-rank run's output ("" if either run failed).
   std::string expect_two_ranks_equal_serial(const std::string& args, std::initializer_list<const char*> keys,
-                                            const std::size_t n_points)
+                                            const long n_points)
   {
     const auto serial = run_pdamp(args);
     const auto mpi    = run_pdamp_mpi(2, args);
@@ -41,19 +42,27 @@ namespace
     for (const char* key : keys)
     {
       EXPECT_EQ(json_array_text(mpi.out, key), json_array_text(serial.out, key)) << key;
-      EXPECT_EQ(json_array(serial.out, key).size(), n_points) << key;
+      const long n = static_cast<long>(json_array(serial.out, key).size());
+      if (n_points >= 0)
+        EXPECT_EQ(n, n_points) << key;
+      else
+        EXPECT_GE(n, -n_points) << key;
     }
     return mpi.out;
   }
 } // namespace
 
 // The same fresh sweep on 2 MPI ranks and on one: each point is computed whole by one rank
-// from the same seeded fill, so every number must be identical, to the last printed digit.
+// from the same seeded fill, and rank 0 plans the later rounds (other starts, refinement) from
+// the same points, so every number must be identical, to the last printed digit: 4 frequencies
+// from 2 starts, and what the rounds add.
 TEST(SweepCommand, TwoRanksEqualSerial)
 {
   const std::string out = expect_two_ranks_equal_serial(
     "sweep --json " + one_sphere + " --set sweep/frequencies=36:39:1",
-    {"frequency_hz", "tip_amplitude_m", "tip_phase_rad", "tip_amplitude_accel_m", "converged", "simulated_time_s"}, 4);
+    {"frequency_hz", "tip_amplitude_m", "tip_phase_rad", "tip_amplitude_accel_m", "converged", "simulated_time_s",
+     "start", "round"},
+    -8);
   EXPECT_NE(out.find("\"ranks\":2"), std::string::npos) << out;
 }
 
@@ -76,8 +85,8 @@ TEST(SweepCommand, TwoRanksContinueAsSerial)
 TEST(SweepCommand, TwoRanksShareThreeFreshPoints)
 {
   const std::string dir = scratch_dir("sweep_queue");
-  const auto        r   = run_pdamp_mpi(2, "sweep --json " + one_sphere + " --set 'sweep/frequencies=36, 37, 38' -o '" +
-                                      dir + "/s.h5'");
+  const auto        r   = run_pdamp_mpi(2, "sweep --json " + one_sphere + " --set 'sweep/frequencies=36, 37, 38' "
+                                              "--set sweep/starts=steady --set sweep/refine_rounds=0 -o '" + dir + "/s.h5'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(json_array(r.out, "frequency_hz"), (std::vector<double>{36, 37, 38}));
   const auto points = json_array(r.out, "rank_points");
@@ -151,18 +160,23 @@ TEST(SweepCommand, FailedPointStopsTheOtherRanks)
     << r.err;
 }
 
-// Fresh points do not depend on which other points ran before them, or in which order.
+// Fresh points do not depend on which other points ran before them, or in which order; each
+// frequency runs from the steady start and from rest (sweep/starts), in that order.
 TEST(SweepCommand, FreshPointsAreIndependentOfOrder)
 {
-  const auto a = run_pdamp("sweep --json " + one_sphere + " --set 'sweep/frequencies=36, 38'");
-  const auto b = run_pdamp("sweep --json " + one_sphere + " --set 'sweep/frequencies=38, 36'");
+  const auto a = run_pdamp("sweep --json " + one_sphere + " --set 'sweep/frequencies=36, 38' --set sweep/refine_rounds=0");
+  const auto b = run_pdamp("sweep --json " + one_sphere + " --set 'sweep/frequencies=38, 36' --set sweep/refine_rounds=0");
   ASSERT_EQ(a.exit_code, 0) << a.err;
   ASSERT_EQ(b.exit_code, 0) << b.err;
   const auto amp_a = json_array(a.out, "tip_amplitude_m"), amp_b = json_array(b.out, "tip_amplitude_m");
-  ASSERT_EQ(amp_a.size(), 2u);
-  ASSERT_EQ(amp_b.size(), 2u);
-  EXPECT_EQ(amp_a[0], amp_b[1]);
-  EXPECT_EQ(amp_a[1], amp_b[0]);
+  const auto start = json_array(a.out, "start");
+  ASSERT_EQ(amp_a.size(), 4u);
+  ASSERT_EQ(amp_b.size(), 4u);
+  EXPECT_EQ(start, (std::vector<double>{0, 1, 0, 1}));
+  EXPECT_EQ(amp_a[0], amp_b[2]);
+  EXPECT_EQ(amp_a[1], amp_b[3]);
+  EXPECT_EQ(amp_a[2], amp_b[0]);
+  EXPECT_EQ(amp_a[3], amp_b[1]);
 }
 
 // `both`: an increasing branch then a decreasing one, each point continuing from the last
@@ -208,7 +222,8 @@ TEST(SweepCommand, InterruptedSweepKeepsFinishedPoints)
   const std::string dir  = scratch_dir("sweep_killed");
   const std::string path = dir + "/s.h5";
   const std::string cmd  = std::string(PDAMP_BINARY) + " sweep " + one_sphere +
-                          " --set sweep/frequencies=30:45:0.1 -o '" + path + "' >/dev/null 2>&1 & echo $!";
+                          " --set sweep/frequencies=30:45:0.1 --set sweep/starts=steady -o '" + path +
+                          "' >/dev/null 2>&1 & echo $!";
   FILE* pipe = popen(cmd.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   int pid = 0;

@@ -56,3 +56,21 @@ TEST(SweepPlan, UnknownModeNamesTheParameter)
     EXPECT_NE(std::string(e.what()).find("sweep/mode"), std::string::npos);
   }
 }
+
+// Fresh frequencies are run from every start (each its own branch); continuation points name
+// the point they continue from.
+TEST(SweepPlan, FreshFrequenciesRunFromEveryStartAndContinuationsNameTheirPredecessor)
+{
+  const auto fresh = plan_sweep({37.0, 38.0}, "fresh", {PointStart::steady, PointStart::rest});
+  ASSERT_EQ(fresh.size(), 4u);
+  EXPECT_EQ(fresh[0].start, PointStart::steady);
+  EXPECT_EQ(fresh[1].start, PointStart::rest);
+  EXPECT_EQ(fresh[1].frequency, 37.0);
+  EXPECT_EQ(fresh[3].branch, 3u);
+  for (const auto& s : fresh)
+    EXPECT_EQ(s.predecessor, -1);
+  const auto up = plan_sweep({37.0, 38.0, 39.0}, "up");
+  EXPECT_EQ(up[0].predecessor, -1);
+  EXPECT_EQ(up[1].predecessor, 0);
+  EXPECT_EQ(up[2].predecessor, 1);
+}
