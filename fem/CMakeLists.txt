@@ -14,6 +14,7 @@ add_library(pdamp_fem
   drive_calibration.cc
   harmonic_fit.cc
   modal_truncation.cc
+  cavity_envelope.cc
   stability_probe.cc
   steady_state.cc
 )

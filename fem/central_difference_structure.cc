@@ -254,4 +254,23 @@ namespace pdamp::fem
     e.strain            = strain_energy(u_);
     return e;
   }
+
+  AttachmentReceptance CentralDifferenceStructure::attachment_receptance(const double frequency) const
+  {
+    using Complex      = std::complex<double>;
+    const double omega = two_pi * frequency;
+    const auto   motion = [this](const Eigen::VectorXcd& u) {
+      return Eigen::Matrix<Complex, 6, 1>(attachment_of(u.real()).cast<Complex>() +
+                                          Complex(0.0, 1.0) * attachment_of(u.imag()).cast<Complex>());
+    };
+    AttachmentReceptance r;
+    r.drive = motion(solve_dynamic_stiffness(omega, 0.0, drive_vector()));
+    Eigen::VectorXd load(u_.size());
+    for (int k = 0; k < 6; ++k)
+    {
+      wrench_load(Vector6d::Unit(k), load);
+      r.wrench.col(k) = motion(solve_dynamic_stiffness(omega, 0.0, load));
+    }
+    return r;
+  }
 } // namespace pdamp::fem

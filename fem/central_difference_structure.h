@@ -50,6 +50,8 @@ namespace pdamp::fem
     double            tip_displacement() const override { return tip_component(u_); }
     double            tip_acceleration() const override { return tip_component(a_); }
     StructureEnergies energies() const override;
+    /** @brief Seven solves of the dynamic stiffness (solve_dynamic_stiffness), drive and wrench. */
+    AttachmentReceptance attachment_receptance(double frequency) const override;
     void              checkpoint(StateArchive& a) override;
 
     /**

@@ -59,6 +59,20 @@ namespace pdamp::fem
     }
   };
 
+  /**
+   * @brief Steady response of the cavity's inside centre to harmonic loads at one frequency:
+   * translation x, y, z [m] then rotation about x, y, z [rad] (rows), as complex amplitudes with
+   * motion Im(X e^{i 2 pi f t}) under a load Im(e^{i 2 pi f t}).
+   */
+  struct AttachmentReceptance
+  {
+    /// Per unit tip-equivalent drive force [m/N, rad/N]; row 2 is tip_receptance().
+    Eigen::Matrix<std::complex<double>, 6, 1> drive;
+    /// Per unit wrench at the inside centre, force x, y, z [N] then moment x, y, z [N m]
+    /// (columns): the cavity's own receptance matrix [m/N, m/(N m), rad/N, rad/(N m)].
+    Eigen::Matrix<std::complex<double>, 6, 6> wrench;
+  };
+
   /** @brief A linear structure carrying the cavity, stepped explicitly. */
   class Structure
   {
@@ -157,6 +171,19 @@ namespace pdamp::fem
      * @return H [m/N]
      */
     virtual std::complex<double> tip_receptance(double frequency) const = 0;
+
+    /**
+     * @brief The cavity's steady response at frequency f to the drive and to a wrench at its
+     * inside centre (the load a fill puts on it), of the model as stepped.
+     * @param[in] frequency f [Hz]
+     * @throws std::invalid_argument for a model without it (the default), or where f is an
+     *         undamped natural frequency
+     */
+    virtual AttachmentReceptance attachment_receptance(double frequency) const
+    {
+      (void)frequency;
+      throw std::invalid_argument("structure/model = " + model() + " gives no attachment receptance");
+    }
 
     /**
      * @brief For pictures only (the run's XDMF): the beam's nodes at time(), x along the beam

@@ -8,6 +8,7 @@ pdamp_add_test(test_fem
     steady_start_test.cc
     attachment_test.cc
     modal_truncation_test.cc
+    cavity_envelope_test.cc
     stability_probe_test.cc
   LIBS pd::fem)
 
