@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -98,6 +99,11 @@ namespace pdamp
       JsonObject summary = point_summary(r);
       coupled.add_resolution(summary);
       summary.add("model", p.structure.model).add("tip_force_n", coupled.tip_force());
+      // What the impact bound held against (settling included): null without a simulated fill.
+      const double none = std::numeric_limits<double>::quiet_NaN();
+      const dem::ClosingSpeeds closing = coupled.fill() != nullptr ? coupled.fill()->largest_closing_speeds()
+                                                                   : dem::ClosingSpeeds{none, none};
+      summary.add("largest_wall_closing_speed_m_s", closing.wall).add("largest_pair_closing_speed_m_s", closing.pair);
       run.print_summary(summary);
       if (!run.json() && !run.quiet())
         std::cout << p.structure.model << (coupled.has_particles() ? " + damper" : "") << " at " << r.frequency_hz

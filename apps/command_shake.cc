@@ -89,12 +89,15 @@ namespace pdamp
       setup.stepper.inside_size  = inside_size(p);
       setup.stepper.options.skin_fraction = p.particles.skin;
       setup.settle_s             = p.time.settle;
-      dem::Particles   particles = initial_fill(p);
-      const StepChoice step      = particles.size() == 0
-                                     ? step_without_contacts(p)
-                                     : choose_step(p, *dem::make_stepper(particles, setup.stepper),
-                                                   two_pi * p.shake.frequency * p.shake.amplitude, fall_gap(p),
-                                                   std::numeric_limits<double>::infinity());
+      dem::Particles particles = initial_fill(p);
+      // The walls move as z(t), one speed and amplitude for either form (sin, 1 - cos).
+      const double            omega = two_pi * p.shake.frequency;
+      const dem::CavityShaking motion{omega * p.shake.amplitude, p.shake.amplitude, omega};
+      const StepChoice         step = particles.size() == 0
+                                        ? step_without_contacts(p)
+                                        : choose_step(p, *dem::make_stepper(particles, setup.stepper),
+                                                      fastest_impacts(p, particles, {motion}), motion.speed,
+                                                      std::numeric_limits<double>::infinity());
       setup.stepper.dt           = step.dt;
       if (!run.quiet())
         warn_if_coarse(step, p);
@@ -167,6 +170,8 @@ namespace pdamp
         .add("steps", static_cast<unsigned long long>(r.steps))
         .add("neighbour_rebuilds", static_cast<unsigned long long>(r.n_rebuilds))
         .add("under_resolved_contacts", static_cast<unsigned long long>(r.n_fast_closings))
+        .add("largest_wall_closing_speed_m_s", r.largest_closing.wall)
+        .add("largest_pair_closing_speed_m_s", r.largest_closing.pair)
         .add("us_per_step", r.us_per_step);
       add_step_choice(summary, step);
       run.print_summary(summary);

@@ -5,6 +5,7 @@
 #include "apps/run_context.h"
 #include "apps/structure_builder.h"
 #include "dem/contact_law_registry.h"
+#include "fem/cavity_envelope.h"
 #include "fem/drive_calibration.h"
 
 #include "core/constants.h"
@@ -77,6 +78,7 @@ namespace pdamp
 
     // The fill, placed in the cavity at the structure's rest position.
     dem::Particles        particles = initial_fill(p);
+    const dem::ImpactSpeeds impacts  = fastest_impacts(p, particles, cavity_motions(particles, frequencies));
     const CavityMotion    rest      = structure_->attachment_motion();
     for (auto& x : particles.position_world)
       x = rest.rotation_world * x + rest.position_world;
@@ -88,19 +90,14 @@ namespace pdamp
     setup.motion      = rest;
     dem_              = dem::make_stepper(std::move(particles), setup);
 
-    // The fastest impact is bounded by the cavity's velocity amplitude of the structure's own
-    // linear response (no particle damping: an upper bound, met near resonance by the ride-along
-    // fill) at the run's frequencies. One structure step per DEM step with particles unless
-    // time/substeps says otherwise; the structure's stable step bounds the automatic step and
-    // refuses a fixed one here, before the fill settles.
-    double cavity_speed = 0.0;
-    for (const double f : frequencies)
-      cavity_speed = std::max(cavity_speed, two_pi * f * std::abs(structure_->tip_receptance(f)) * force_);
+    // The fastest impact (dem/impact_bound.h, from the cavity motions above). One structure step
+    // per DEM step with particles unless time/substeps says otherwise; the structure's stable
+    // step bounds the automatic step and refuses a fixed one here, before the fill settles.
     const unsigned int n_sub = p.time.substeps == 0 ? 1u : p.time.substeps;
     const double       stable = structure_->stable_step();
     // 0.9: the automatic step keeps a margin below the central difference's limit 2 / omega_max,
     // where its highest mode would neither grow nor decay.
-    step_      = choose_step(p, *dem_, cavity_speed, fall_gap(p), 0.9 * stable / n_sub);
+    step_      = choose_step(p, *dem_, impacts, cavity_speed_, 0.9 * stable / n_sub);
     p_.time.dt = step_.dt;
     if (step_.dt * n_sub > stable)
     {
@@ -114,6 +111,36 @@ namespace pdamp
       setup.dt = step_.dt;
       dem_     = dem::make_stepper(dem_->particles(), setup);
     }
+  }
+
+  std::vector<dem::CavityShaking> DampedStructure::cavity_motions(const dem::Particles& fill,
+                                                                 const std::vector<double>& frequencies)
+  {
+    // The walls' fastest motion at each frequency over the structures the fill can make, from the
+    // empty cavity to all of it riding along (fem/cavity_envelope.h): no particle damping, an
+    // upper bound. The farthest wall point is a corner, half the inside diagonal from the centre.
+    double fill_kg = 0.0;
+    for (std::uint32_t i = 0; i < fill.size(); ++i)
+      fill_kg += fill.mass(i);
+    const double                    lever = 0.5 * inside_size(p_).norm();
+    // A rigid fill's rotary inertia per mass, that of the factory's tip body (fem/tip_body.h).
+    const double j = (p_.cavity.length * p_.cavity.length + p_.cavity.height * p_.cavity.height) / 12.0;
+    std::vector<dem::CavityShaking> motions;
+    try
+    {
+      for (const double f : frequencies)
+      {
+        const fem::CavityEnvelope e =
+          fem::cavity_motion_envelope(structure_->attachment_receptance(f), f, force_, fill_kg, lever, j);
+        motions.push_back({e.speed, e.amplitude, two_pi * f});
+        cavity_speed_ = std::max(cavity_speed_, e.speed);
+      }
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw UsageError(e.what());
+    }
+    return motions;
   }
 
   void DampedStructure::add_resolution(JsonObject& summary) const

@@ -10,6 +10,8 @@
 #include "coupling/fill_settling.h"
 #include "coupling/frequency_point.h"
 #include "coupling/transient_window.h"
+#include "dem/impact_bound.h"
+#include "dem/particles.h"
 #include "dem/stepper.h"
 #include "fem/structure.h"
 #include "fem/modal_truncation.h"
@@ -94,9 +96,12 @@ namespace pdamp
   private:
     /// Run a built point to its end and report, with the fill's and settling's figures.
     coupling::PointResult finish(coupling::PointRun& point);
+    /// The cavity's fastest motion at each frequency, for the impact bound (sets cavity_speed_).
+    std::vector<dem::CavityShaking> cavity_motions(const dem::Particles& fill, const std::vector<double>& frequencies);
 
     CaseParameters                   p_;
     double                           force_ = 0.0;
+    double                           cavity_speed_ = 0.0; ///< fastest wall point over the run [m/s]
     StepChoice                       step_;
     coupling::TransientScales        transient_;
     fem::ModeChoice                  modes_;

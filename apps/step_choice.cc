@@ -2,6 +2,7 @@
 
 #include "apps/parameter_file.h"
 #include "core/scene_defaults.h"
+#include "dem/impact_bound.h"
 #include "dem/step_accuracy.h"
 
 #include <algorithm>
@@ -12,14 +13,46 @@
 
 namespace pdamp
 {
-  StepChoice choose_step(const CaseParameters& p, const dem::DemStepper& probe, const double cavity_speed,
-                         const double gap, const double largest_step)
+  dem::ImpactSpeeds fastest_impacts(const CaseParameters& p, const dem::Particles& fill,
+                                    const std::vector<dem::CavityShaking>& motions)
+  {
+    if (fill.size() == 0)
+      throw UsageError("particles/count = 0: no sphere to bound the impacts of");
+    std::vector<double> diameters;
+    for (const double r : fill.radius)
+      diameters.push_back(2.0 * r);
+    const dem::WallRestitution e(p.material, diameters);
+    const double               gap = fall_gap(p, fill);
+    dem::ImpactSpeeds          worst;
+    for (const dem::CavityShaking& m : motions)
+    {
+      const dem::ImpactSpeeds s = dem::largest_impact_speeds(m, gap, 9.81, e);
+      worst.wall                = std::max(worst.wall, s.wall);
+      worst.pair                = std::max(worst.pair, s.pair);
+    }
+    return worst;
+  }
+
+  StepChoice choose_step(const CaseParameters& p, const dem::DemStepper& probe, const dem::ImpactSpeeds& impacts,
+                         const double cavity_speed, const double largest_step)
   {
     StepChoice c;
-    c.has_contacts   = true;
-    c.automatic      = p.time.dt_auto;
-    c.cavity_speed   = cavity_speed;
-    c.impact_speed   = dem::largest_impact_speed(cavity_speed, gap, 9.81);
+    c.has_contacts = true;
+    c.automatic    = p.time.dt_auto;
+    c.cavity_speed = cavity_speed;
+    c.impacts      = impacts;
+    c.impact_speed = impacts.fastest();
+    if (!std::isfinite(c.impact_speed))
+    {
+      std::ostringstream msg;
+      msg << "material/contact_law = " << p.material.contact_law
+          << ": the fastest impact of this scene cannot be bounded (its wall restitution returns a sphere pumped by "
+             "walls moving at "
+          << cavity_speed << " m/s faster than 30 m/s, where no restitution is measured)";
+      throw UsageError(msg.str());
+    }
+    // One time for both kinds at the faster speed, the shorter of pair and wall: the error
+    // envelope counts a pair impact's steps so (dem/impact.cc, collision_time at the relative speed).
     c.collision_time = probe.collision_time(c.impact_speed);
     c.auto_dt        = c.collision_time / dem::steps_for_accuracy(p.material, p.time.accuracy);
     c.dt             = c.automatic ? std::min(c.auto_dt, largest_step) : p.time.dt;
@@ -45,7 +78,13 @@ namespace pdamp
     return c;
   }
 
-  double fall_gap(const CaseParameters& p) { return std::max(0.0, p.cavity.height - p.particles.diameter); }
+  double fall_gap(const CaseParameters& p, const dem::Particles& fill)
+  {
+    double d = p.cavity.height;
+    for (const double r : fill.radius)
+      d = std::min(d, 2.0 * r);
+    return std::max(0.0, p.cavity.height - d);
+  }
 
   void warn_if_coarse(const StepChoice& c, const CaseParameters& p)
   {
@@ -74,6 +113,9 @@ namespace pdamp
       .add("dt_auto", c.automatic)
       .add("predicted_dt_error", c.has_contacts ? c.predicted_error : none)
       .add("steps_per_contact", c.has_contacts ? c.steps_per_contact : none)
-      .add("largest_impact_speed_m_s", c.has_contacts ? c.impact_speed : none);
+      .add("largest_impact_speed_m_s", c.has_contacts ? c.impact_speed : none)
+      .add("largest_wall_impact_speed_m_s", c.has_contacts ? c.impacts.wall : none)
+      .add("largest_pair_impact_speed_m_s", c.has_contacts ? c.impacts.pair : none)
+      .add("cavity_speed_m_s", c.has_contacts ? c.cavity_speed : none);
   }
 } // namespace pdamp

@@ -16,6 +16,7 @@ add_library(pdamp_dem
   initial_fill.cc
   impact.cc
   step_accuracy.cc
+  impact_bound.cc
   ledger_guard.cc
   shake.cc
   settle.cc

@@ -56,6 +56,10 @@ namespace pdamp::dem
     std::size_t                n_touching_walls() const override { return lists_.walls().n_touching(); }
     double                     collision_time(double speed) const override;
     std::uint64_t              n_fast_closings() const override { return guard_.fast_closings; }
+    ClosingSpeeds              largest_closing_speeds() const override
+    {
+      return {guard_.closing_pair, guard_.closing_wall};
+    }
 
   private:
     /** @brief dt^2/8 sum (|F|^2/m + |T|^2/I) at the current step (energy_ledger.h) [J]. */

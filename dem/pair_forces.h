@@ -145,7 +145,7 @@ namespace pdamp::dem
           continue;
         }
         const auto k = static_cast<std::size_t>(c.lane[e]);
-        guard.check(c, k, on[r] != 0, guard.fast_pair);
+        guard.check(c, k, on[r] != 0, guard.fast_pair, guard.closing_pair);
         if (i != held)
         {
           write_back();

@@ -144,6 +144,7 @@ namespace pdamp::dem
     r.cpu_us_per_step = 1e6 * static_cast<double>(cpu_stop - cpu_start) / CLOCKS_PER_SEC / n_timed;
     r.n_rebuilds = stepper->n_rebuilds();
     r.n_fast_closings = stepper->n_fast_closings();
+    r.largest_closing = stepper->largest_closing_speeds();
     r.mean_contacts = n_counted > 0 ? contacts_sum / static_cast<double>(n_counted) : 0.0;
     return r;
   }

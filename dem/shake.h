@@ -77,6 +77,7 @@ namespace pdamp::dem
     std::uint64_t  n_rebuilds;           ///< neighbour rebuilds [-]
     std::uint64_t  n_fast_closings;      ///< contacts closed too fast for the step, settling included (DemStepper::n_fast_closings) [-]
     double         mean_contacts;        ///< touching pairs + wall contacts, mean over the shaking steps (every 100th step counted) [-]
+    ClosingSpeeds  largest_closing;      ///< the fastest approach speeds contacts closed at, settling included (DemStepper::largest_closing_speeds) [m/s]
   };
 
   /**

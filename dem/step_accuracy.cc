@@ -49,15 +49,6 @@ namespace pdamp::dem
     }
   } // namespace
 
-  double largest_impact_speed(const double cavity_speed, const double gap, const double gravity)
-  {
-    if (!(cavity_speed >= 0.0) || !std::isfinite(cavity_speed))
-      reject_parameter("cavity speed", cavity_speed, "must be finite and not negative");
-    if (!(gap >= 0.0) || !std::isfinite(gap))
-      reject_parameter("cavity gap", gap, "must be finite and not negative");
-    return 2.0 * cavity_speed + std::sqrt(2.0 * std::abs(gravity) * gap);
-  }
-
   double predicted_impact_error(const MaterialParameters& material, const double steps)
   {
     const auto& e = envelope(material);

@@ -2,7 +2,7 @@
 /**
  * @file step_accuracy.h
  * @brief How well a DEM step resolves a scene's contacts (docs/speed-accuracy/README.md): the
- * fastest impact a scene can produce, the steps its contact gets, and the error of the energy
+ * steps the fastest contact a scene can produce gets (impact_bound.h), and the error of the energy
  * lost per impact (1 - e^2) that this many steps carries, read from the measured envelope of
  * chart (a). Used before any work to refuse a step that cannot resolve the contacts, to warn of
  * one that is coarse, and by `time/dt = auto`.
@@ -11,23 +11,13 @@
 
 namespace pdamp::dem
 {
-  /// A contact resolved by fewer steps is not resolved at all (the issue-13 rule; the measured
+  /// A contact resolved by fewer steps is not resolved at all (the refusal; the measured
   /// error at 3 steps per contact is 24-56 % of the energy lost, docs/speed-accuracy/impacts.md).
   inline constexpr double min_steps_per_contact = 3.0;
 
   /// Run-time guard: contacts that close faster than this many steps are counted and warned of
   /// (measured worst error 10-18 % of the energy lost per impact at 5 steps).
   inline constexpr double warn_steps_per_contact = 5.0;
-
-  /**
-   * @brief The fastest relative impact a fill in a moving cavity can produce: a sphere that
-   * leaves a wall at the cavity's peak velocity and meets it again at the opposite peak,
-   * having fallen over the free gap: 2 v_cavity + sqrt(2 g gap) [m/s].
-   * @param[in] cavity_speed amplitude of the cavity's velocity [m/s], not negative
-   * @param[in] gap          free height a sphere can fall through [m], not negative
-   * @param[in] gravity      |g| [m/s^2]
-   */
-  double largest_impact_speed(double cavity_speed, double gap, double gravity);
 
   /**
    * @brief Worst measured relative error of the energy lost per impact at `steps` or more steps

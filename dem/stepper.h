@@ -28,6 +28,13 @@ namespace pdamp::dem
     bool   reorder_on_rebuild = false; ///< sort particles by cell at each rebuild (locality for large n)
   };
 
+  /** @brief Approach speeds (relative normal velocity) of closing contacts, by kind [m/s]. */
+  struct ClosingSpeeds
+  {
+    double pair = 0.0; ///< particle-particle
+    double wall = 0.0; ///< particle-wall
+  };
+
   /** @brief Everything a stepper is built from besides the particles. */
   struct StepperSetup
   {
@@ -136,5 +143,12 @@ namespace pdamp::dem
      * construction (a copy carries its count).
      */
     virtual std::uint64_t n_fast_closings() const = 0;
+
+    /**
+     * @brief The largest approach speeds at which a contact closed since construction (a copy
+     * carries them), pairs and walls apart: what the fastest-impact bound of step_accuracy.h
+     * must hold [m/s].
+     */
+    virtual ClosingSpeeds largest_closing_speeds() const = 0;
   };
 } // namespace pdamp::dem

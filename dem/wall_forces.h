@@ -197,7 +197,7 @@ namespace pdamp::dem
           continue;
         }
         const auto k = static_cast<std::size_t>(ch.lane[e]);
-        guard.check(ch, k, on[r] != 0, guard.fast_wall);
+        guard.check(ch, k, on[r] != 0, guard.fast_wall, guard.closing_wall);
         double     n_w[3], arm[3];
         geometry(r, n_w, arm);
         // Back to the world frame: f_t = Q f_t,cavity; f = f_n n_w + f_t; tq = n_w x f_t.

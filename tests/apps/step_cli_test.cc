@@ -29,7 +29,7 @@ namespace
 
 TEST(StepChoice, AStepThatCannotResolveTheContactsIsRefusedBeforeWork)
 {
-  // 64 x 1.59 mm spheres: the fastest contact (~0.47 m/s) lasts ~4.7 us, so 2 us is 2.4 steps.
+  // 64 x 1.59 mm spheres: the fastest contact (~2.4 m/s, a pair) lasts ~3.4 us, so 2 us is 1.7 steps.
   const std::string dir = scratch_dir("step_refused");
   for (const std::string command : {"run", "sweep"})
   {
@@ -48,12 +48,13 @@ TEST(StepChoice, AStepThatCannotResolveTheContactsIsRefusedBeforeWork)
 
 TEST(StepChoice, AStepAboveTheStructuresStableStepIsRefusedBeforeTheFillSettles)
 {
-  // The 1-sphere fill (6.35 mm, ~30 us contacts) resolves 5 us steps; the EB beam's stable step
-  // is ~1.4 us. Settling 100 s would take minutes: the refusal must come before it.
+  // The 1-sphere fill (6.35 mm: ~14 us contacts at the fastest impact it can produce, 1.9 m/s)
+  // resolves 3 us steps; the EB beam's stable step is ~1.4 us. Settling 100 s would take
+  // minutes: the refusal must come before it.
   const std::string h5 = scratch_dir("step_stable") + "/run.h5";
-  const auto        r  = run_pdamp("run " + cases + "one_sphere_200mV.prm --set structure/model=eb --set time/dt=5e-6 "
+  const auto        r  = run_pdamp("run " + cases + "one_sphere_200mV.prm --set structure/model=eb --set time/dt=3e-6 "
                                    "--set time/settle=100 --set time/settle_max=100 -o '" + h5 + "'");
-  expect_refused(r, "pdamp: error: time/dt = 5e-06: the structure step 5e-06 s exceeds the structure's stable step",
+  expect_refused(r, "pdamp: error: time/dt = 3e-06: the structure step 3e-06 s exceeds the structure's stable step",
                  h5);
 }
 
@@ -65,20 +66,40 @@ TEST(StepChoice, AutoPicksAStepThatMeetsTheAccuracyAndRecordsIt)
   EXPECT_NE(r.out.find("\"dt_auto\":true"), std::string::npos) << r.out;
   const double dt = json_number(r.out, "dt_s"), n = json_number(r.out, "steps_per_contact");
   EXPECT_LE(json_number(r.out, "predicted_dt_error"), 0.05 * (1.0 + 1e-9)) << r.out;
-  // 0.79 mm spheres, fastest impact ~0.57 m/s: a ~2.3 us contact over the ~9-10 steps that 5 %
-  // needs, i.e. between the paper's 0.5 us and a tenth of it.
+  // 0.79 mm spheres, fastest impact ~4.8 m/s (a pair): a ~1.5 us contact over the ~9-10 steps
+  // that 5 % needs, i.e. between the paper's 0.5 us and a tenth of it.
   EXPECT_GT(dt, 5e-8) << r.out;
   EXPECT_LT(dt, 5e-7) << r.out;
   EXPECT_GT(n, 3.0) << r.out;
   EXPECT_GT(json_number(r.out, "largest_impact_speed_m_s"), 0.0) << r.out;
 
-  // A fixed step says what it resolves, and warns when that is coarser than time/accuracy.
-  const auto fixed = run_pdamp("run --json " + cases + "spheres512_400mV.prm --set structure/model=lumped" + short_point);
+  // A fixed step says what it resolves, and warns when that is coarser than time/accuracy: the
+  // paper's 0.5 us gives the 64 fill's fastest contact ~6.3 steps, ~30 % (the 512 fill's, 2.96
+  // steps, it refuses).
+  const auto fixed = run_pdamp("run --json " + cases + "spheres64_400mV.prm --set structure/model=lumped" + short_point);
   ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
   EXPECT_NE(fixed.out.find("\"dt_auto\":false"), std::string::npos) << fixed.out;
   EXPECT_DOUBLE_EQ(json_number(fixed.out, "dt_s"), 5e-7);
   EXPECT_NE(fixed.err.find("pdamp: warning: time/dt = 5e-07 s resolves the fastest contact"), std::string::npos)
     << fixed.err;
+}
+
+TEST(StepChoice, NoContactOfABouncingCoupledPointClosesFasterThanTheBound)
+{
+  // The 64 fill at the 400mV point where it damps most (37.54 Hz, lumped beam), 1 s from the
+  // linear steady start: it lifts off, bounces and damps (tip amplitude 0.23 mm over the second, 0.41 mm with the fill rigid).
+  // The bound (dem/impact_bound.h) takes the walls at the loaded structure's resonance peak,
+  // 0.096 m/s (fem/cavity_envelope.h); measured fastest closings, settling included, ~0.2 (wall)
+  // and ~0.3 m/s (pair) against 1.8 and 3.7 m/s.
+  const auto r = run_pdamp("run --json --quiet " + cases + "spheres64_400mV.prm --set structure/model=lumped "
+                           "--set drive/frequency=37.54 --set time/min=1 --set time/max=1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_LT(json_number(r.out, "tip_amplitude_m"), 0.29e-3) << "the fill must bounce and damp: " << r.out;
+  EXPECT_LE(json_number(r.out, "largest_wall_closing_speed_m_s"), json_number(r.out, "largest_wall_impact_speed_m_s"))
+    << r.out;
+  EXPECT_LE(json_number(r.out, "largest_pair_closing_speed_m_s"), json_number(r.out, "largest_pair_impact_speed_m_s"))
+    << r.out;
+  EXPECT_GT(json_number(r.out, "cavity_speed_m_s"), 0.09) << "the loaded resonance's peak: " << r.out;
 }
 
 TEST(StepChoice, TimeDtTextOtherThanAutoOrSecondsIsRefused)
@@ -193,9 +214,9 @@ TEST(ContactGuards, AnOverlapBeyondTenPercentStopsTheRunWithExitOne)
 
 TEST(ContactGuards, ContactsClosingFasterThanTheStepResolvesAreCountedAndWarnedOf)
 {
-  // The peers' 512 gas (0.79 mm) at 0.6 us: its fastest impact (bound 0.80 m/s, ~2.5 us contact)
-  // gets 4.2 steps, so the step is accepted, but impacts faster than ~0.32 m/s get fewer than 5
-  // (7 of them in the first 0.05 s of shaking; the 1 - cos shake starts at rest).
+  // The peers' 512 gas (0.79 mm) at 0.6 us: its fastest contact (bound 3.9 m/s, a pair; ~1.8 us
+  // contact) gets 3.05 steps, so the step is accepted, but impacts faster than ~0.32 m/s get
+  // fewer than 5 (7 of them in the first 0.05 s of shaking; the 1 - cos shake starts at rest).
   const std::string peers = PDAMP_SOURCE_DIR "/apps/cases/peers/";
   const auto        r     = run_pdamp("shake --json '" + peers + "shake_fill512.prm' --set particles/start_file='" +
                                       peers + "data.fill512' --set time/dt=6e-7 --set shake/duration=0.05 "

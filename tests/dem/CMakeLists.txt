@@ -14,6 +14,7 @@ pdamp_add_test(test_dem
           step_kernels_test.cc
           contact_kernels_test.cc
           step_accuracy_test.cc
+          impact_bound_test.cc
           contact_guard_test.cc
           ledger_guard_test.cc
   LIBS pd::dem)

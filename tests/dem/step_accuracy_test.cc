@@ -1,6 +1,6 @@
 // The step-accuracy rule (dem/step_accuracy.h): the measured envelope read back consistently,
-// the impact-speed bound against its closed form, and the automatic step checked against fresh
-// impacts: at the step chosen for an accuracy, the energy lost per impact is within it.
+// and the automatic step checked against fresh impacts: at the step chosen for an accuracy, the
+// energy lost per impact is within it.
 #include "dem/impact.h"
 #include "dem/step_accuracy.h"
 
@@ -78,15 +78,6 @@ TEST(StepAccuracy, StepsForAccuracyInvertsThePrediction)
     }
   EXPECT_THROW(steps_for_accuracy(law("olson"), 0.0), std::invalid_argument);
   EXPECT_THROW(steps_for_accuracy(law("olson"), 1.0), std::invalid_argument);
-}
-
-TEST(StepAccuracy, LargestImpactSpeedIsTwiceTheCavitySpeedPlusTheFall)
-{
-  // 2 v + sqrt(2 g h): 2 x 0.1 + sqrt(2 x 9.81 x 0.05) = 0.2 + 0.990454...
-  EXPECT_NEAR(largest_impact_speed(0.1, 0.05, 9.81), 0.2 + std::sqrt(0.981), 1e-15);
-  EXPECT_DOUBLE_EQ(largest_impact_speed(0.0, 0.0, 9.81), 0.0);
-  EXPECT_THROW(largest_impact_speed(-1.0, 0.0, 9.81), std::invalid_argument);
-  EXPECT_THROW(largest_impact_speed(0.0, NAN, 9.81), std::invalid_argument);
 }
 
 TEST(StepAccuracy, TheAutomaticStepMeetsTheAccuracyOnFreshImpacts)
