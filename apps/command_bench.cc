@@ -22,8 +22,10 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 namespace pdamp
 {
@@ -169,13 +171,19 @@ namespace pdamp
       return fill;
     }
 
-    /// A case of the validation set on the lumped beam at f for a fixed drive time.
-    std::unique_ptr<ParameterFile> coupled_case(const BenchOptions& b, const unsigned int n, const double duration)
+    /// A case of the validation set on the lumped beam at f for a fixed drive time, at the
+    /// bench's step (its time/dt: `--set time/dt=...` reaches the coupled scene too).
+    std::unique_ptr<ParameterFile> coupled_case(const BenchOptions& b, const unsigned int n, const double duration,
+                                                const double dt)
     {
-      auto file = std::make_unique<ParameterFile>();
+      auto               file = std::make_unique<ParameterFile>();
+      std::ostringstream step;
+      step.precision(17);
+      step << "time/dt=" << dt;
       file->parse_file(b.case_dir + "/spheres" + std::to_string(n) + "_400mV.prm");
       for (const std::string& s : {std::string("structure/model=lumped"), std::string("drive/frequency=37.5"),
-                                   "time/min=" + std::to_string(duration), "time/max=" + std::to_string(duration)})
+                                   "time/min=" + std::to_string(duration), "time/max=" + std::to_string(duration),
+                                   step.str()})
         file->set(s);
       file->validate();
       return file;
@@ -190,9 +198,9 @@ namespace pdamp
      * difference is what coupling costs: the structure, the drive, the cavity kinematics, the
      * steady-state statistics.
      */
-    JsonObject bench_coupled(const unsigned int n, const BenchOptions& b, const bool print)
+    JsonObject bench_coupled(const unsigned int n, const BenchOptions& b, const double dt, const bool print)
     {
-      const auto      file = coupled_case(b, n, b.coupled_duration);
+      const auto      file = coupled_case(b, n, b.coupled_duration, dt);
       DampedStructure damped(file->values(), {37.5});
       std::vector<CavityMotion>        motions;
       std::unique_ptr<dem::DemStepper> first;
@@ -295,7 +303,20 @@ namespace pdamp
         JsonObject fills;
         for (const unsigned int n : bench->fills)
           if (n > 1)
-            fills.add(std::to_string(n), bench_coupled(n, *bench, print));
+            try
+            {
+              fills.add(std::to_string(n), bench_coupled(n, *bench, dt, print));
+            }
+            catch (const UsageError& e)
+            {
+              // A step the case refuses (the 512 fill at 0.5 us: its fastest possible contact
+              // gets 2.96 steps) is a result of the bench, not its end: the other fills run.
+              JsonObject refused;
+              refused.add("refused", std::string(e.what()));
+              fills.add(std::to_string(n), refused);
+              if (print)
+                std::cout << "coupled " << std::setw(4) << n << "  refused: " << e.what() << "\n";
+            }
         JsonObject c;
         c.add("fills", fills).add("duration_s", bench->coupled_duration).add("frequency_hz", 37.5);
         summary.add("coupled", c);
