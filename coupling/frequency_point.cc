@@ -32,10 +32,10 @@ namespace pdamp::coupling
 
     /** @brief The ledgers checked at a cycle end (dem/ledger_guard.h): the particles' to its
      * tolerance, the structure's for finite energies (its step is stable by construction). */
-    void check_ledgers(const fem::Structure& structure, const dem::DemStepper* particles, const double time_s)
+    void check_ledgers(const fem::Structure& structure, dem::DemStepper* particles, const double time_s)
     {
       if (particles != nullptr)
-        dem::check_ledger(particles->ledger(), time_s);
+        particles->check_ledger(time_s);
       const fem::StructureEnergies s = structure.energies();
       if (!std::isfinite(s.kinetic + s.strain + s.dissipated + s.drive_work + s.wrench_work))
         throw std::runtime_error("the structure went unstable (non-finite energy) at t = " + std::to_string(time_s) +

@@ -15,6 +15,7 @@
 #include "dem/contact_work.h"
 #include "dem/full_step_velocities.h"
 #include "dem/kick_tables.h"
+#include "dem/ledger_guard.h"
 #include "dem/neighbour_list.h"
 #include "dem/particle_view.h"
 #include "dem/stepper.h"
@@ -48,6 +49,7 @@ namespace pdamp::dem
     const BoxCavity&           cavity() const override { return cavity_; }
     const pdamp::CavityWrench& wrench() const override { return wrench_; }
     EnergyLedger               ledger() const override;
+    void                       check_ledger(double time_s) override;
     double                     time() const override { return time_; }
     double                     dt() const override { return dt_; }
     std::uint64_t              n_steps() const override { return n_steps_; }
@@ -85,6 +87,7 @@ namespace pdamp::dem
     ContactGuard           guard_; // overlap and fast-closing checks of the contact loops
     double                 time_ = 0.0, initial_mechanical_ = 0.0;
     double                 initial_end_term_ = 0.0; ///< verlet_end_term() at the start
+    DissipationMark        checked_;                ///< the ledger at the last check_ledger()
     std::uint64_t          n_steps_ = 0;
   };
 

@@ -4,6 +4,7 @@
  * @brief Definitions of GranularStepper<Law> (include only where instantiated).
  */
 #include "dem/granular_stepper.h"
+#include "dem/ledger_guard.h"
 #include "dem/step_accuracy.h"
 #include "core/invalid_parameter.h"
 #include "dem/pair_forces.h"
@@ -66,6 +67,7 @@ namespace pdamp::dem
     contact_forces(nullptr);
     initial_mechanical_ = ledger().mechanical();
     initial_end_term_   = verlet_end_term();
+    checked_            = dissipation_mark(ledger(), time_);
   }
 
   template <class Law>
@@ -75,7 +77,7 @@ namespace pdamp::dem
     a.expect_equal(dt_, "DEM step time/dt");
     a.expect_equal(p_.size(), "number of spheres");
     a(p_, cavity_, lists_, velocities_, wrench_, work_, guard_, time_, initial_mechanical_, initial_end_term_,
-      n_steps_);
+      n_steps_, checked_);
     kicks_.invalidate();
   }
 
@@ -201,6 +203,15 @@ namespace pdamp::dem
     L.initial_mechanical     = initial_mechanical_;
     L.verlet_end_terms       = verlet_end_term() + initial_end_term_;
     return L;
+  }
+
+  template <class Law>
+  void GranularStepper<Law>::check_ledger(const double time_s)
+  {
+    const EnergyLedger now = ledger();
+    pdamp::dem::check_ledger(now, time_s);
+    check_dissipation(now, checked_, time_s);
+    checked_ = dissipation_mark(now, time_s);
   }
 
   template <class Law>

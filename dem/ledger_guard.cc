@@ -36,4 +36,33 @@ namespace pdamp::dem
         << " J the particles turned over (limit " << ledger_tolerance << "): the run went unstable (reduce time/dt)";
     throw std::runtime_error(why.str());
   }
+
+  DissipationMark dissipation_mark(const EnergyLedger& l, const double time_s)
+  {
+    return {l.dissipated_normal, l.dissipated_friction_pp, l.dissipated_friction_pw, l.verlet_end_terms, time_s};
+  }
+
+  void check_dissipation(const EnergyLedger& now, const DissipationMark& before, const double time_s)
+  {
+    const double allowed = 2.0 * (before.end_terms + now.verlet_end_terms) + ledger_tolerance * turnover(now);
+    struct Mechanism
+    {
+      const char* name;
+      double      then, now;
+    };
+    for (const Mechanism& m : {Mechanism{"normal", before.normal, now.dissipated_normal},
+                               Mechanism{"friction particle-particle", before.friction_pp, now.dissipated_friction_pp},
+                               Mechanism{"friction particle-wall", before.friction_pw, now.dissipated_friction_pw}})
+    {
+      const double fell = m.then - m.now;
+      if (fell <= allowed) // a NaN anywhere fails
+        continue;
+      std::ostringstream why;
+      why << "energy ledger at t = " << time_s << " s: " << m.name << " dissipation fell by " << fell << " J since t = "
+          << before.time_s << " s (allowed " << allowed << " J: twice the integrator's end terms and "
+          << ledger_tolerance << " of the " << turnover(now)
+          << " J the particles turned over): the contact law created energy (reduce time/dt)";
+      throw std::runtime_error(why.str());
+    }
+  }
 } // namespace pdamp::dem

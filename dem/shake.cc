@@ -2,7 +2,6 @@
 
 #include "dem/contact_kinematics.h"
 #include "dem/contact_law_registry.h"
-#include "dem/ledger_guard.h"
 #include "dem/settle.h"
 
 #include <chrono>
@@ -109,7 +108,7 @@ namespace pdamp::dem
       // end; a checkpoint may be written there too (never on a contact-counting step, % 100 == 1).
       if ((k - n_settle) % 10000 == 0 || k == n_total)
       {
-        check_ledger(stepper->ledger(), stepper->time());
+        stepper->check_ledger(stepper->time());
         if (setup.at_checkpoint && k < n_total)
         {
           k_first = k + 1;

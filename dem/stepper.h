@@ -113,6 +113,16 @@ namespace pdamp::dem
     /** @brief Energy account now (computes the stored energies, O(n_contacts)). */
     virtual EnergyLedger ledger() const = 0;
 
+    /**
+     * @brief The run-time ledger checks of a check point (dem/ledger_guard.h): the residual
+     * (check_ledger) and no mechanism's dissipation fallen since the last call (or since
+     * construction: check_dissipation); this ledger is the next call's reference (a copy and a
+     * checkpoint carry it). Call it where the run checks, not more often: the reference moves.
+     * @param[in] time_s the run's time, for the messages [s]
+     * @throws std::runtime_error from either check
+     */
+    virtual void check_ledger(double time_s) = 0;
+
     /** @brief Simulated time since construction [s]. */
     virtual double time() const = 0;
 
