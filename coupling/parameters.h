@@ -74,7 +74,7 @@ namespace pdamp::coupling
     std::string mode        = "fresh";   ///< `fresh`, `up`, `down` or `both`
     /// fresh points: the starts each frequency is run from (`steady`, `rest`, `thrown`), comma-separated
     std::string  starts        = "steady, rest";
-    unsigned int refine_rounds = 6; ///< most rounds of refinement and other starts (0: the grid only) [-]
+    unsigned int refine_rounds = 8; ///< most rounds of refinement and other starts (0: the grid only) [-]
 
     /** @brief The frequency list [Hz], ascending as written; throws std::invalid_argument. */
     std::vector<double> frequency_list() const;

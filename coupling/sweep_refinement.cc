@@ -65,8 +65,7 @@ namespace pdamp::coupling
     return r;
   }
 
-  std::vector<double> refinement_frequencies(const std::vector<CurvePoint>& c, const double previous_peak,
-                                             const RefinementRules& rules)
+  std::vector<double> refinement_frequencies(const std::vector<CurvePoint>& c, const RefinementRules& rules)
   {
     std::vector<double> wanted;
     if (c.size() < 2)
@@ -78,21 +77,17 @@ namespace pdamp::coupling
 
     if (peak.interior)
     {
-      const bool coarse = c[p].frequency - c[p - 1].frequency > h || c[p + 1].frequency - c[p].frequency > h;
-      const bool moving = previous_peak >= 0.0 && std::abs(peak.amplitude - previous_peak) >
-                                                    std::max(peak.amplitude_stderr, rules.amplitude_resolution * peak.amplitude);
-      if (coarse)
-      {
-        if (c[p].frequency - c[p - 1].frequency > h)
-          halve(p - 1);
-        if (c[p + 1].frequency - c[p].frequency > h)
-          halve(p);
-      }
-      else if (moving)
-      {
+      // Resolved when both neighbours lie within the amplitude resolution of the peak (or their
+      // difference is noise): no point between them can then rise above it by more than that.
+      const auto level = [&](const std::size_t i) {
+        return std::abs(c[p].amplitude - c[i].amplitude) <=
+               std::max(2.0 * std::hypot(c[p].error, c[i].error), rules.amplitude_resolution * c[p].amplitude);
+      };
+      const bool flat = level(p - 1) && level(p + 1);
+      if (c[p].frequency - c[p - 1].frequency > h || !flat)
         halve(p - 1);
+      if (c[p + 1].frequency - c[p].frequency > h || !flat)
         halve(p);
-      }
     }
     for (std::size_t i = 0; i + 1 < c.size(); ++i)
     {

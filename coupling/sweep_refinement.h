@@ -12,9 +12,11 @@
  *   is read off the curve (linear interpolation to A_peak / sqrt 2 on each side; one side
  *   doubled when the other is missing; the grid's span when both are);
  * - the intervals next to the peak are halved until both are at most `peak_resolution` x W (the
- *   peak frequency is then bracketed to that), and then further while the last round moved the
- *   peak amplitude by more than its standard error or `amplitude_resolution` of itself (the
- *   floor for deterministic curves, whose standard error is rounding);
+ *   peak frequency is then bracketed to that), and further until both neighbours lie within
+ *   `amplitude_resolution` of the peak amplitude, or within two standard errors of their
+ *   difference (no point between them can then rise above the peak by more than that: its
+ *   amplitude is resolved to its own error, or to the resolution for a deterministic curve, whose
+ *   error is rounding; a Lorentzian peak needs neighbours within W/44 for 1e-3);
  * - any interval whose ends differ by more than `jump_fraction` of the peak amplitude, beyond
  *   three standard errors of the difference, is halved until it is at most `peak_resolution` x W
  *   wide: a jump between branches, or a steep flank.
@@ -28,7 +30,7 @@ namespace pdamp::coupling
   struct RefinementRules
   {
     double peak_resolution      = 0.1;  ///< interval at the peak and at jumps, in half-power widths [-]
-    double amplitude_resolution = 1e-3; ///< relative peak change below which a deterministic peak is final [-]
+    double amplitude_resolution = 1e-3; ///< relative difference of the peak's neighbours below which it is resolved [-]
     double jump_fraction        = 0.2;  ///< neighbour difference, of the peak amplitude, that is refined [-]
     double min_step             = 1e-3; ///< no two frequencies closer than this [Hz]
   };
@@ -61,10 +63,8 @@ namespace pdamp::coupling
   /**
    * @brief The frequencies to add to a curve (sorted, none closer than rules.min_step to a
    * point of the curve or to each other); empty when the curve is resolved.
-   * @param[in] curve          sorted by frequency
-   * @param[in] previous_peak  the peak amplitude before the last round [m]; negative for none
-   * @param[in] rules          thresholds
+   * @param[in] curve sorted by frequency
+   * @param[in] rules thresholds
    */
-  std::vector<double> refinement_frequencies(const std::vector<CurvePoint>& curve, double previous_peak,
-                                             const RefinementRules& rules = {});
+  std::vector<double> refinement_frequencies(const std::vector<CurvePoint>& curve, const RefinementRules& rules = {});
 } // namespace pdamp::coupling

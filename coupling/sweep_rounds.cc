@@ -8,23 +8,13 @@ namespace pdamp::coupling
 {
   namespace
   {
-    /// The curve's points as the refinement sees them; the peak before the last round (-1 if the
-    /// curve has only one round so far).
+    /// The curve's points as the refinement sees them.
     std::vector<CurvePoint> as_curve(const std::vector<std::size_t>& indices, const std::vector<PointOutcome>& outcomes,
-                                     const std::vector<SweepPoint>& plan, double& previous_peak)
+                                     const std::vector<SweepPoint>& plan)
     {
       std::vector<CurvePoint> c;
-      unsigned int            last = 0;
       for (const std::size_t k : indices)
-      {
         c.push_back({plan[k].frequency, outcomes[k].amplitude, outcomes[k].error});
-        last = std::max(last, plan[k].round);
-      }
-      previous_peak = -1.0;
-      if (last > 0)
-        for (const std::size_t k : indices)
-          if (plan[k].round < last)
-            previous_peak = std::max(previous_peak, outcomes[k].amplitude);
       return c;
     }
   } // namespace
@@ -95,8 +85,7 @@ namespace pdamp::coupling
       const SweepPoint& first = plan[curve.front()];
       if (first.direction == 0 && std::find(starts.begin(), starts.end(), first.start) == starts.end())
         continue; // the thrown points: a few frequencies, not a curve
-      double                  previous = -1.0;
-      const std::vector<double> f = refinement_frequencies(as_curve(curve, outcomes, plan, previous), previous, rules);
+      const std::vector<double> f = refinement_frequencies(as_curve(curve, outcomes, plan), rules);
       if (first.direction == 0)
         fresh_frequencies.insert(fresh_frequencies.end(), f.begin(), f.end());
       else

@@ -35,15 +35,20 @@ sys.path.insert(0, HERE)
 import plot_sweep  # noqa: E402
 from sweep_runner import run_sweep  # noqa: E402
 
-CASES = ["undamped", "added_mass", "one_sphere", "spheres64", "spheres512"]
+CASES = ["undamped", "added_mass", "one_sphere", "spheres64", "spheres512", "one_sphere_fresh"]
 LABELS = {"undamped": "undamped", "added_mass": "added mass", "one_sphere": "1 x 6.35 mm",
-          "spheres64": "64 x 1.59 mm", "spheres512": "512 x 0.79 mm"}
+          "spheres64": "64 x 1.59 mm", "spheres512": "512 x 0.79 mm", "one_sphere_fresh": "1 x 6.35 mm, fresh"}
+# Cases that are another case's file run another way: the single sphere also fresh, from the
+# steady start and from rest (and thrown where those disagree), the paper's own processing.
+VARIANTS = {"one_sphere_fresh": ("one_sphere", {"sweep/mode": "fresh"})}
 # The paper's figures: 4 and 6 compare the undamped, added-mass and one-sphere beams; 5 and 7
 # the three dampers.
 FIGURES = {"fig4": ("200mV", ["undamped", "added_mass", "one_sphere"]),
            "fig5": ("200mV", ["one_sphere", "spheres64", "spheres512"]),
            "fig6": ("400mV", ["undamped", "added_mass", "one_sphere"]),
-           "fig7": ("400mV", ["one_sphere", "spheres64", "spheres512"])}
+           "fig7": ("400mV", ["one_sphere", "spheres64", "spheres512"]),
+           "branches200": ("200mV", ["one_sphere_fresh"]),
+           "branches400": ("400mV", ["one_sphere_fresh"])}
 # Settings per particle case and profile (the structure-only cases keep the case file's
 # settings: they cost well under a second a point). The damped curves peak where the fill stops
 # riding along as added mass (~1 g at the cavity, near the added-mass resonance 37.5 Hz,
@@ -51,13 +56,15 @@ FIGURES = {"fig4": ("200mV", ["undamped", "added_mass", "one_sphere"]),
 # (coupling/sweep_refinement.h), so the grids are coarse. `both` continues up and down as the
 # test's increasing and decreasing sweeps did; the 512 fill (~80 s of wall per simulated second)
 # runs fresh from the steady start only, one round of refinement, 6 s at most per point (its
-# points stop unconverged with their error bars as they are).
+# points stop unconverged with their error bars as they are), at 0.45 us: at the paper's 0.5 us
+# its fastest possible contact at 400mV gets fewer than 3 steps, which pdamp refuses.
 PROFILES = {"full": {},
             "reduced": {"one_sphere": {"sweep/frequencies": "34, 35, 36, 36.5, 37:38:0.2, 38.5, 39, 40, 42",
                                        "sweep/mode": "both"},
                         "spheres64": {"sweep/frequencies": "36, 36.5, 37:38:0.2, 38.5, 39", "sweep/mode": "both"},
-                        "spheres512": {"sweep/frequencies": "36, 37:38:0.2, 39", "sweep/starts": "steady",
-                                       "sweep/refine_rounds": "1", "time/max": "6"}},
+                        "spheres512": {"sweep/frequencies": "36.5, 37:38:0.2, 38.5", "sweep/starts": "steady",
+                                       "sweep/refine_rounds": "1", "time/max": "6", "time/dt": "4.5e-7"},
+                        "one_sphere_fresh": {"sweep/frequencies": "36, 36.5, 37:38:0.2, 38.5, 39"}},
             "quick": {"one_sphere": {"sweep/frequencies": "35, 36.5, 37:38:0.25, 39, 40", "sweep/starts": "steady",
                                      "sweep/refine_rounds": "1", "time/max": "6"},
                       "spheres64": {"sweep/frequencies": "36.5, 37.25, 37.5, 37.75, 38.5", "sweep/starts": "steady",
@@ -137,11 +144,13 @@ def main(argv):
         for level in levels:
             for case in cases:
                 name = f"{case}_{level}"
+                base, variant = VARIANTS.get(case, (case, {}))
                 settings = [f"structure/model={model}"]
+                settings += [f"{k}={v}" for k, v in variant.items()]
                 settings += [f"{k}={v}" for k, v in PROFILES[args.profile].get(case, {}).items()]
                 settings += args.set
                 output = os.path.join(args.out, model, name + ".h5")
-                case_file = os.path.join(ROOT, "apps", "cases", "olson2003", name + ".prm")
+                case_file = os.path.join(ROOT, "apps", "cases", "olson2003", f"{base}_{level}.prm")
                 if args.no_run:
                     if not os.path.isfile(output):
                         continue
@@ -166,9 +175,9 @@ def main(argv):
             entries = [(os.path.join(args.out, model, f"{c}_{level}.h5"), LABELS[c]) for c in members
                        if c in cases and os.path.isfile(os.path.join(args.out, model, f"{c}_{level}.h5"))]
             if entries and level in levels:
-                plot_sweep.plot(entries, os.path.join(args.out, f"{fig}_{model}.png"),
-                                f"Olson (2003) {fig.replace('fig', 'Fig. ')} ({level}), pdamp {model}",
-                                paper_processing=True)
+                title = (f"Olson (2003) {fig.replace('fig', 'Fig. ')} ({level}), pdamp {model}" if fig.startswith("fig")
+                         else f"Branches of the single sphere ({level}): fresh points by start, pdamp {model}")
+                plot_sweep.plot(entries, os.path.join(args.out, f"{fig}_{model}.png"), title, paper_processing=True)
 
     with open(os.path.join(args.out, "table.md"), "w") as t:
         t.write(f"| model | level | curve | resonance [Hz] +- bracket | peak [mm] +- s.e. | accelerometer peak [mm] | "

@@ -34,14 +34,12 @@ namespace
     std::vector<CurvePoint> c;
     for (const double f : grid)
       c.push_back({f, shape(f), error});
-    double previous = -1.0;
     for (rounds = 0; rounds < 12; ++rounds)
     {
       std::sort(c.begin(), c.end(), [](const CurvePoint& a, const CurvePoint& b) { return a.frequency < b.frequency; });
-      const std::vector<double> add = refinement_frequencies(c, previous);
+      const std::vector<double> add = refinement_frequencies(c);
       if (add.empty())
         break;
-      previous = curve_peak(c).amplitude;
       for (const double f : add)
         c.push_back({f, shape(f), error});
     }
@@ -106,7 +104,7 @@ TEST(SweepRefinement, LeavesAlonePeaksOutsideTheGridAndNoise)
   const std::vector<CurvePoint> noisy = {{37.0, 1.00, 0.1}, {37.2, 0.6, 0.1}, {37.4, 1.02, 0.1}, {37.6, 0.95, 0.1}};
   // The peak (37.4) is interior, so its intervals are halved, but the 0.4 drop at 37.2 is within
   // 3 x hypot(0.1, 0.1) = 0.42 and is not refined as a jump: only the peak's two midpoints come.
-  const std::vector<double> add = refinement_frequencies(noisy, -1.0);
+  const std::vector<double> add = refinement_frequencies(noisy);
   ASSERT_EQ(add.size(), 2u);
   EXPECT_DOUBLE_EQ(add[0], 37.3);
   EXPECT_DOUBLE_EQ(add[1], 37.5);
@@ -119,7 +117,7 @@ TEST(SweepRefinement, KeepsTheMinimumStep)
   rules.min_step = 0.05;
   const std::vector<CurvePoint> c = {{37.50, 0.5, 0.0}, {37.58, 1.0, 0.0}, {37.66, 0.2, 0.0}};
   // Midpoints 37.54 and 37.62 are 0.04 from their neighbours: refused.
-  EXPECT_TRUE(refinement_frequencies(c, -1.0, rules).empty());
+  EXPECT_TRUE(refinement_frequencies(c, rules).empty());
   rules.min_step = 0.01;
-  EXPECT_EQ(refinement_frequencies(c, -1.0, rules).size(), 2u);
+  EXPECT_EQ(refinement_frequencies(c, rules).size(), 2u);
 }
