@@ -19,6 +19,8 @@ namespace pdamp
     j.add("frequency_hz", r.frequency_hz)
       .add("tip_amplitude_m", r.tip_amplitude_m)
       .add("tip_amplitude_stderr_m", r.tip_amplitude_stderr_m)
+      .add("tip_amplitude_cycle_mean_m", r.tip_amplitude_cycle_mean_m)
+      .add("regime", option_keyword(r.regime))
       .add("n_batches", static_cast<unsigned long long>(r.n_batches))
       .add("batch_cycles", static_cast<unsigned long long>(r.batch_cycles))
       .add("tip_phase_rad", r.tip_phase_rad)
@@ -46,6 +48,8 @@ namespace pdamp
     f.write_scalar(g + "/frequency", r.frequency_hz, "Hz");
     f.write_scalar(g + "/tip_amplitude", r.tip_amplitude_m, "m");
     f.write_scalar(g + "/tip_amplitude_stderr", r.tip_amplitude_stderr_m, "m");
+    f.write_scalar(g + "/tip_amplitude_cycle_mean", r.tip_amplitude_cycle_mean_m, "m");
+    f.write_scalar(g + "/regime", static_cast<double>(r.regime), "1");
     f.write_scalar(g + "/n_batches", static_cast<double>(r.n_batches), "1");
     f.write_scalar(g + "/averaged_time", r.averaged_time_s, "s");
     f.write_scalar(g + "/settle_time", r.settle_time_s, "s");
