@@ -168,6 +168,7 @@ namespace pdamp
       const bool        solid  = is_solid_model(run.parameters().structure.model);
       const std::string shapes = !run.output_path().empty() && solid ? shapes_stem(run.output_path()) : std::string();
       CaseModes report;
+      fem::ModeChoice chosen;
       std::optional<fem::StableStepMeasurement> probe;
       // UFF mode shapes are written at the beam's nodes; the solid's shapes go to XDMF (-o).
       if (!uff->empty() && solid)
@@ -175,9 +176,10 @@ namespace pdamp
                          "eb-modal); for " + run.parameters().structure.model + " use -o (HDF5 + XDMF)");
       try
       {
-        // structure/modes = auto: chosen over sweep/frequencies, the band the modes are for.
+        // structure/modes = auto: the K that serves every frequency of sweep/frequencies, the
+        // band the modes are for (each point of a fresh sweep may keep fewer), with the case's fill.
         fem::StructureInputs c = structure_inputs(run.parameters());
-        (void)resolve_modes(c, run.parameters().sweep.frequency_list());
+        chosen = resolve_modes(c, run.parameters().sweep.frequency_list(), fill_load(run.parameters()));
         report = describe_case_modes(run.parameters(), c, shapes);
         if (*measure)
           probe = measure_case_stable_step(run.parameters(), c);
@@ -197,7 +199,8 @@ namespace pdamp
         .add("frequencies_hz", f)
         .add("modal_masses_kg", mm)
         .add("effective_masses_kg", me)
-        .add("stable_step_s", report.stable_step());
+        .add("stable_step_s", report.stable_step())
+        .add("predicted_truncation_error", chosen.truncation_error); // null for a fixed K
       if (report.solid)
       {
         const fem::SolidModesReport& s = *report.solid;

@@ -46,15 +46,33 @@ namespace pdamp
   DampedStructure::DampedStructure(const CaseParameters& p, const std::vector<double>& frequencies)
     : p_(p)
   {
+    const bool     simulated = p.particles.count > 0 && !p.particles.rigid;
+    dem::Particles particles = simulated ? initial_fill(p) : dem::Particles{};
     try
     {
       // The drive levels are calibrated on the empty-cavity beam (docs/design.md section 1).
-      force_ = fem::level_tip_force(p.drive.level, p.drive.force, fem::calibrated_tip_force(p.beam, p.cavity));
-      fem::StructureInputs c = structure_inputs(p);
+      force_  = fem::level_tip_force(p.drive.level, p.drive.force, fem::calibrated_tip_force(p.beam, p.cavity));
+      inputs_ = structure_inputs(p);
       if (p.particles.rigid)
-        c.added_mass = fill_mass(p);
-      modes_     = resolve_modes(c, frequencies);
-      structure_ = make_case_structure(p, c);
+        inputs_.added_mass = fill_mass(p);
+      fill_ = fill_load(p);
+      if (simulated)
+      {
+        fill_.mass = 0.0; // the fill as it will run (a start file's spheres may differ from the nominal)
+        for (std::uint32_t i = 0; i < particles.size(); ++i)
+          fill_.mass += particles.mass(i);
+      }
+      // structure/modes = auto: each frequency's own K (a point's K does not depend on the run's
+      // other frequencies), one structure per K. The points of a continued sweep share one state,
+      // so one structure with the largest K of them all.
+      shared_modes_ = p.sweep.mode != "fresh" && frequencies.size() > 1;
+      if (shared_modes_)
+      {
+        fem::StructureInputs c = inputs_;
+        shared_                = resolve_modes(c, frequencies, fill_).modes;
+      }
+      for (const double f : frequencies)
+        (void)select(f);
     }
     catch (const std::invalid_argument& e)
     {
@@ -63,23 +81,21 @@ namespace pdamp
     step_ = step_without_contacts(p);
     try
     {
-      const bool simulated = p.particles.count > 0 && !p.particles.rigid;
-      transient_           = free_response(p, simulated ? fill_mass(p) : 0.0);
+      transient_ = free_response(p, simulated ? fill_mass(p) : 0.0);
     }
     catch (const std::invalid_argument& e)
     {
       throw UsageError(e.what());
     }
-    if (p.particles.count == 0 || p.particles.rigid)
+    if (!simulated)
     {
       p_.time.dt = step_.dt;
       return;
     }
 
-    // The fill, placed in the cavity at the structure's rest position.
-    dem::Particles        particles = initial_fill(p);
-    const dem::ImpactSpeeds impacts  = fastest_impacts(p, particles, cavity_motions(particles, frequencies));
-    const CavityMotion    rest      = structure_->attachment_motion();
+    // The fill, placed in the cavity at the structure's rest position (the same for every K).
+    const dem::ImpactSpeeds impacts = fastest_impacts(p, particles, cavity_motions(frequencies));
+    const CavityMotion      rest    = structure_->attachment_motion();
     for (auto& x : particles.position_world)
       x = rest.rotation_world * x + rest.position_world;
     dem::StepperSetup setup;
@@ -93,8 +109,10 @@ namespace pdamp
     // The fastest impact (dem/impact_bound.h, from the cavity motions above). One structure step
     // per DEM step with particles unless time/substeps says otherwise; the structure's stable
     // step bounds the automatic step and refuses a fixed one here, before the fill settles.
-    const unsigned int n_sub = p.time.substeps == 0 ? 1u : p.time.substeps;
-    const double       stable = structure_->stable_step();
+    const unsigned int n_sub  = p.time.substeps == 0 ? 1u : p.time.substeps;
+    double             stable = std::numeric_limits<double>::infinity(); // the most modes' step binds
+    for (const Built& b : structures_)
+      stable = std::min(stable, b.structure->stable_step());
     // 0.9: the automatic step keeps a margin below the central difference's limit 2 / omega_max,
     // where its highest mode would neither grow nor decay.
     step_      = choose_step(p, *dem_, impacts, cavity_speed_, 0.9 * stable / n_sub);
@@ -113,15 +131,36 @@ namespace pdamp
     }
   }
 
-  std::vector<dem::CavityShaking> DampedStructure::cavity_motions(const dem::Particles& fill,
-                                                                 const std::vector<double>& frequencies)
+  fem::Structure& DampedStructure::select(const double frequency)
+  {
+    auto at = std::find_if(modes_.begin(), modes_.end(), [&](const auto& m) { return m.first == frequency; });
+    if (at == modes_.end())
+    {
+      fem::StructureInputs c = inputs_;
+      fem::ModeChoice      m = resolve_modes(c, {frequency}, fill_);
+      if (shared_modes_ && std::isfinite(m.truncation_error)) // chosen by auto (a fixed K: NaN)
+        m = {shared_, fem::case_truncation_error(inputs_, shared_, frequency, fill_)};
+      modes_.emplace_back(frequency, m);
+      at = std::prev(modes_.end());
+    }
+    fem::StructureInputs c = inputs_;
+    c.structure.modes      = at->second.modes;
+    c.structure.modes_auto = false;
+    auto built = std::find_if(structures_.begin(), structures_.end(), [&](const Built& b) { return b.modes == c.structure.modes; });
+    if (built == structures_.end())
+    {
+      structures_.push_back({c.structure.modes, make_case_structure(p_, c)});
+      built = std::prev(structures_.end());
+    }
+    structure_ = built->structure.get();
+    return *structure_;
+  }
+
+  std::vector<dem::CavityShaking> DampedStructure::cavity_motions(const std::vector<double>& frequencies)
   {
     // The walls' fastest motion at each frequency over the structures the fill can make, from the
     // empty cavity to all of it riding along (fem/cavity_envelope.h): no particle damping, an
     // upper bound. The farthest wall point is a corner, half the inside diagonal from the centre.
-    double fill_kg = 0.0;
-    for (std::uint32_t i = 0; i < fill.size(); ++i)
-      fill_kg += fill.mass(i);
     const double                    lever = 0.5 * inside_size(p_).norm();
     // A rigid fill's rotary inertia per mass, that of the factory's tip body (fem/tip_body.h).
     const double j = (p_.cavity.length * p_.cavity.length + p_.cavity.height * p_.cavity.height) / 12.0;
@@ -131,7 +170,7 @@ namespace pdamp
       for (const double f : frequencies)
       {
         const fem::CavityEnvelope e =
-          fem::cavity_motion_envelope(structure_->attachment_receptance(f), f, force_, fill_kg, lever, j);
+          fem::cavity_motion_envelope(select(f).attachment_receptance(f), f, force_, fill_.mass, lever, j);
         motions.push_back({e.speed, e.amplitude, two_pi * f});
         cavity_speed_ = std::max(cavity_speed_, e.speed);
       }
@@ -143,13 +182,31 @@ namespace pdamp
     return motions;
   }
 
+  fem::ModeChoice DampedStructure::mode_choice() const
+  {
+    fem::ModeChoice most{0, 0.0};
+    for (const auto& [f, m] : modes_)
+    {
+      most.modes = std::max(most.modes, m.modes);
+      // A fixed K has no prediction (NaN), and so has the run.
+      most.truncation_error = std::isnan(m.truncation_error) ? m.truncation_error
+                                                             : std::max(most.truncation_error, m.truncation_error);
+    }
+    return most;
+  }
+
   void DampedStructure::add_resolution(JsonObject& summary) const
   {
     add_step_choice(summary, step_);
-    const bool   modal = p_.structure.model == "eb-modal" || p_.structure.model == "solid-modal";
-    const double none  = std::numeric_limits<double>::quiet_NaN(); // null in JSON
-    summary.add("modes", modal ? static_cast<double>(modes_.modes) : none)
-      .add("predicted_truncation_error", modal ? modes_.truncation_error : none);
+    const bool            modal = p_.structure.model == "eb-modal" || p_.structure.model == "solid-modal";
+    const double          none  = std::numeric_limits<double>::quiet_NaN(); // null in JSON
+    const fem::ModeChoice most  = mode_choice();
+    std::vector<double>   by_frequency;
+    for (const auto& [f, m] : modes_)
+      by_frequency.push_back(static_cast<double>(m.modes));
+    summary.add("modes", modal ? static_cast<double>(most.modes) : none)
+      .add("predicted_truncation_error", modal ? most.truncation_error : none)
+      .add("modes_by_frequency", modal ? by_frequency : std::vector<double>{});
   }
 
   coupling::PointResult DampedStructure::finish(coupling::PointRun& point)
@@ -175,6 +232,19 @@ namespace pdamp
       settled_->checkpoint(a);
     if (dem_ != nullptr)
       dem_->checkpoint(a);
+    // Which structure holds the state (its K), then the state.
+    unsigned int k = std::find_if(structures_.begin(), structures_.end(), [&](const Built& b) {
+                       return b.structure.get() == structure_;
+                     })->modes;
+    a(k);
+    if (a.loading())
+    {
+      const auto built = std::find_if(structures_.begin(), structures_.end(), [&](const Built& b) { return b.modes == k; });
+      if (built == structures_.end())
+        throw std::invalid_argument("--restart: the checkpoint's structure keeps " + std::to_string(k) +
+                                    " modes, which this run's frequencies do not use");
+      structure_ = built->structure.get();
+    }
     structure_->checkpoint(a);
   }
 
@@ -206,13 +276,17 @@ namespace pdamp
       };
     try
     {
+      fem::Structure& structure = select(frequency);
       if (checkpoint.restore != nullptr)
       {
         // The state, settled bed included, is the checkpoint's: the point is built on the
         // fresh structure and fill as a first run builds it, then everything is overwritten.
         used_ = true;
-        coupling::PointRun point(*structure_, dem_.get(), setup);
+        coupling::PointRun point(structure, dem_.get(), setup);
         this->checkpoint(*checkpoint.restore);
+        if (structure_ != &structure)
+          throw std::invalid_argument("--restart: the checkpoint's structure is not the one of drive/frequency = " +
+                                      std::to_string(frequency) + " Hz");
         point.checkpoint(*checkpoint.restore);
         checkpoint.restore->expect_end();
         return finish(point);

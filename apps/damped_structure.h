@@ -15,9 +15,11 @@
 #include "dem/stepper.h"
 #include "fem/structure.h"
 #include "fem/modal_truncation.h"
+#include "fem/structure_factory.h"
 
 #include <functional>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace pdamp
@@ -73,11 +75,12 @@ namespace pdamp
     const StepChoice& step_choice() const { return step_; }
     /** @brief The slowest free response its points can carry (coupling/transient_window.h). */
     const coupling::TransientScales& transient_scales() const { return transient_; }
-    /** @brief The modes K the modal models keep (structure/modes, or chosen by auto) and, for
-     * auto, the truncation error it predicts (NaN for a fixed K). */
-    const fem::ModeChoice& mode_choice() const { return modes_; }
-    /** @brief The JSON keys of the run's resolution: the step's (add_step_choice) and `modes`,
-     * `predicted_truncation_error` (both null for a model without modes to choose). */
+    /** @brief The most modes K any point keeps (structure/modes, or chosen by auto, each
+     * frequency its own) and, for auto, the largest truncation error predicted (NaN for a fixed K). */
+    fem::ModeChoice mode_choice() const;
+    /** @brief The JSON keys of the run's resolution: the step's (add_step_choice), `modes`,
+     * `predicted_truncation_error` (as mode_choice(); both null for a model without modes to
+     * choose) and `modes_by_frequency` (each frequency's K in the order given; empty then). */
     void add_resolution(JsonObject& summary) const;
     /**
      * @brief Save or restore the state between points (the settled bed, the fill, the structure,
@@ -87,7 +90,8 @@ namespace pdamp
 
     /** @brief True when particles are simulated. */
     bool has_particles() const { return dem_ != nullptr; }
-    /** @brief The structure (for its time series). */
+    /** @brief The structure of the last point run, or of the last frequency given before any
+     * (for its time series and its rest pose, which every K shares). */
     const fem::Structure& structure() const { return *structure_; }
     /** @brief The fill's stepper (its particles() copies the arrays: ask only when needed),
      * nullptr without a simulated fill. */
@@ -97,15 +101,29 @@ namespace pdamp
     /// Run a built point to its end and report, with the fill's and settling's figures.
     coupling::PointResult finish(coupling::PointRun& point);
     /// The cavity's fastest motion at each frequency, for the impact bound (sets cavity_speed_).
-    std::vector<dem::CavityShaking> cavity_motions(const dem::Particles& fill, const std::vector<double>& frequencies);
+    std::vector<dem::CavityShaking> cavity_motions(const std::vector<double>& frequencies);
+    /// The structure of frequency f, built on first use, made the current one.
+    fem::Structure& select(double frequency);
+
+    /// A structure of the case with its K (structure/modes as resolved).
+    struct Built
+    {
+      unsigned int                    modes;
+      std::unique_ptr<fem::Structure> structure;
+    };
 
     CaseParameters                   p_;
     double                           force_ = 0.0;
     double                           cavity_speed_ = 0.0; ///< fastest wall point over the run [m/s]
     StepChoice                       step_;
     coupling::TransientScales        transient_;
-    fem::ModeChoice                  modes_;
-    std::unique_ptr<fem::Structure>  structure_;
+    fem::StructureInputs             inputs_; ///< the case's structure, K unresolved
+    fem::FillLoad                    fill_;   ///< the simulated fill's load, for the mode rule
+    bool                             shared_modes_ = false; ///< a continued sweep: one K for all points
+    unsigned int                     shared_       = 0;     ///< that K
+    std::vector<std::pair<double, fem::ModeChoice>> modes_; ///< each frequency's K, in the order met
+    std::vector<Built>               structures_;           ///< one per K used
+    fem::Structure*                  structure_ = nullptr;  ///< the current one, in structures_
     std::unique_ptr<dem::DemStepper> dem_;
     std::unique_ptr<dem::DemStepper> settled_; ///< the settled bed every fresh point copies
     coupling::SettleReport           settling_;

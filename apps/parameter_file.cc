@@ -144,8 +144,9 @@ namespace pdamp
                         Patterns::Selection("lumped|eb|eb-modal|solid|solid-modal"));
       // `auto` or a count: declared as text, turned into s.modes / modes_auto by its action.
       prm.declare_entry("modes", Patterns::Tools::to_string(s.modes), Patterns::Anything(),
-                        "Modes K kept by the modal models [-], or auto (eb-modal): the fewest whose tip receptance "
-                        "over the run's drive frequencies is within structure/modes_tolerance of all the beam's");
+                        "Modes K kept by the modal models [-], or auto (eb-modal): at each drive frequency the fewest "
+                        "whose truncation error (tip receptance, and the cavity's receptance to the fill's force and "
+                        "moment) is within structure/modes_tolerance of all the beam's");
       prm.add_action("modes", [&s](const std::string& text) {
         if (text == "auto")
         {
@@ -160,8 +161,8 @@ namespace pdamp
         s.modes      = static_cast<unsigned int>(value);
       });
       prm.add_parameter("modes_tolerance", s.modes_tolerance,
-                        "structure/modes = auto: largest truncation error of the tip receptance over the drive "
-                        "frequencies, relative to its peak there [-]",
+                        "structure/modes = auto: largest truncation error at a drive frequency, relative to the "
+                        "point's damped tip amplitude [-]",
                         Patterns::Double(1e-12, 0.5));
       prm.add_parameter("mode_selection", s.mode_selection,
                         "Which K modes solid-modal keeps: first (the lowest K of any class: vertical, lateral, "

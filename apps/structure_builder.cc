@@ -1,20 +1,30 @@
 #include "apps/structure_builder.h"
 
+#include "apps/fill.h"
 #include "apps/mpi_session.h"
 
+#include <cmath>
 #include <limits>
 
 namespace pdamp
 {
   bool is_solid_model(const std::string& model) { return model == "solid" || model == "solid-modal"; }
 
-  fem::ModeChoice resolve_modes(fem::StructureInputs& c, const std::vector<double>& band_hz)
+  fem::FillLoad fill_load(const CaseParameters& p)
+  {
+    if (p.particles.count == 0 || p.particles.rigid)
+      return {};
+    return {fill_mass(p), 0.5 * std::hypot(p.cavity.length, p.cavity.height)};
+  }
+
+  fem::ModeChoice resolve_modes(fem::StructureInputs& c, const std::vector<double>& frequencies,
+                                const fem::FillLoad& fill)
   {
     const std::string& model = c.structure.model;
     // K means nothing to the models that step all their unknowns.
     if (!c.structure.modes_auto || model == "lumped" || model == "eb" || model == "solid")
       return {c.structure.modes, std::numeric_limits<double>::quiet_NaN()};
-    const fem::ModeChoice choice = fem::choose_case_modes(c, band_hz);
+    const fem::ModeChoice choice = fem::choose_case_modes(c, frequencies, fill);
     c.structure.modes            = choice.modes;
     c.structure.modes_auto       = false;
     return choice;

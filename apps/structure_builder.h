@@ -31,12 +31,24 @@ namespace pdamp
     return c;
   }
   /**
-   * @brief Resolve `structure/modes = auto` in c (fem::choose_case_modes over the run's drive
-   * frequencies); a fixed K, or any K of a model that steps all its unknowns (lumped, eb,
-   * solid), is returned as it is, with a NaN truncation error (not computed).
-   * @throws std::invalid_argument for auto on a model it is not chosen for
+   * @brief The simulated fill's load on the cavity as the mode rule bounds it
+   * (fem/modal_truncation.h): its mass, and the farthest wall point from the inside centre in the
+   * bending plane, half the inside length-height diagonal. Zero without a simulated fill (an
+   * empty cavity, or `particles/rigid`, whose mass is in the structure's modes).
    */
-  fem::ModeChoice resolve_modes(fem::StructureInputs& c, const std::vector<double>& band_hz);
+  fem::FillLoad fill_load(const CaseParameters& p);
+
+  /**
+   * @brief Resolve `structure/modes = auto` in c: fem::choose_case_modes at each frequency, the
+   * largest K kept (one frequency: that point's own K; several: the K that serves them all, for
+   * `pdamp modes` over a band and for a continued sweep's branch, whose points share one state),
+   * with the largest truncation error of that K over them. A fixed K, or any K of a model that
+   * steps all its unknowns (lumped, eb, solid), is returned as it is, with a NaN truncation error
+   * (not computed).
+   * @throws std::invalid_argument for auto on a model it is not chosen for, or no frequency
+   */
+  fem::ModeChoice resolve_modes(fem::StructureInputs& c, const std::vector<double>& frequencies,
+                                const fem::FillLoad& fill);
 
   /** @brief Whether `structure/model` names a deal.II solid model (`solid`, `solid-modal`). */
   bool is_solid_model(const std::string& model);

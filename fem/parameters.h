@@ -77,11 +77,12 @@ namespace pdamp::fem
   {
     std::string  model = "lumped"; ///< `lumped`, `eb`, `eb-modal`, `solid`, `solid-modal`
     unsigned int modes = 4;        ///< modes kept by the modal models, K [-]; unused when modes_auto
-    /// `structure/modes = auto`: the fewest modes whose tip receptance over the run's drive
-    /// frequencies is within modes_tolerance of all the model's (fem/modal_truncation.h)
+    /// `structure/modes = auto`: at each drive frequency the fewest modes whose truncation error
+    /// (the drive's tip receptance and the cavity's own receptance to the fill's force and
+    /// moment, fem/modal_truncation.h) is within modes_tolerance
     bool         modes_auto = false;
-    /// of the band's peak response [-]. 1e-3: the default steady/tolerance, so that what the
-    /// truncation leaves out is below what the amplitude is measured to
+    /// relative to the point's damped tip amplitude [-]. 1e-3: the default steady/tolerance, so
+    /// that what the truncation leaves out is below what the amplitude is measured to
     double       modes_tolerance = 1e-3;
     /// which K modes `solid-modal` keeps: `first` (the lowest K of any class) or
     /// `vertical-bending` (the lowest K vertical-bending modes); the beam models have only

@@ -96,13 +96,32 @@ namespace pdamp::fem
     return s;
   }
 
-  ModeChoice choose_case_modes(const StructureInputs& c, const std::vector<double>& band_hz)
+  ModeChoice choose_case_modes(const StructureInputs& c, const std::vector<double>& frequencies,
+                               const FillLoad& fill)
   {
     if (c.structure.model != "eb-modal")
       reject_parameter("structure/modes", "auto",
                        "is chosen for structure/model = eb-modal (set K for solid-modal)");
+    if (frequencies.empty())
+      reject_parameter("structure/modes", "auto", "needs at least one drive frequency");
+    const BeamModel m   = case_beam_model(c);
+    const ModalData all = m.modal_data(m.beam.n_unknowns());
+    ModeChoice      choice{0, 0.0};
+    for (const double f : frequencies)
+      choice.modes = std::max(choice.modes, choose_modes(all, f, c.structure.modes_tolerance, fill).modes);
+    // Each term of eps is a tail of the modal sums, which falls as modes are added (the modes'
+    // static shares fall as 1/omega_i^2): the largest K serves every frequency. Its error at each
+    // is reported as it is.
+    for (const double f : frequencies)
+      choice.truncation_error = std::max(choice.truncation_error, truncation_error(all, choice.modes, f, fill));
+    return choice;
+  }
+
+  double case_truncation_error(const StructureInputs& c, const unsigned int k, const double frequency,
+                               const FillLoad& fill)
+  {
     const BeamModel m = case_beam_model(c);
-    return choose_modes(m.modal_data(m.beam.n_unknowns()), band_hz, c.structure.modes_tolerance);
+    return truncation_error(m.modal_data(m.beam.n_unknowns()), k, frequency, fill);
   }
 
   std::unique_ptr<Structure> make_structure(const StructureInputs& c)

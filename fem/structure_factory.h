@@ -42,12 +42,21 @@ namespace pdamp::fem
   std::unique_ptr<Structure> make_structure(const StructureInputs& c);
 
   /**
-   * @brief `structure/modes = auto` for `eb-modal`: the fewest leading modes of the case's EB
-   * beam whose tip receptance over `band_hz` is within structure/modes_tolerance of all its
-   * 2 x beam/elements modes (fem/modal_truncation.h).
-   * @throws std::invalid_argument for another model, an empty band
+   * @brief `structure/modes = auto` for `eb-modal`: at each drive frequency the fewest leading
+   * modes of the case's EB beam whose truncation error (fem/modal_truncation.h: the drive's tip
+   * receptance and the cavity's own receptance to the fill's force and moment) is within
+   * structure/modes_tolerance, against all its 2 x beam/elements modes; the largest of those K
+   * and the largest error it leaves at any of the frequencies (one frequency: its own K).
+   * @param[in] c           the case's structure (its added mass, if any, is in the modes)
+   * @param[in] frequencies drive frequencies [Hz], at least one
+   * @param[in] fill        the simulated fill's load (zero for none or a rigid fill)
+   * @throws std::invalid_argument for another model, no frequency or one not positive
    */
-  ModeChoice choose_case_modes(const StructureInputs& c, const std::vector<double>& band_hz);
+  ModeChoice choose_case_modes(const StructureInputs& c, const std::vector<double>& frequencies,
+                               const FillLoad& fill);
+
+  /** @brief eps(k, f) of the case's EB beam against all its modes (fem/modal_truncation.h) [-]. */
+  double case_truncation_error(const StructureInputs& c, unsigned int k, double frequency, const FillLoad& fill);
 
   /** @brief What `pdamp modes` reports for a case. */
   struct ModesReport

@@ -94,11 +94,11 @@ namespace
       BadInput{"SphereAsLargeAsTheCavity",
                "run " + olson + "one_sphere_200mV.prm --set particles/diameter=0.00668",
                "particles/diameter = 0.00668: must be smaller than the cavity's smallest inside dimension"},
-      // The step: above the structure's stable step; too coarse for the fastest contact (the
-      // issue's own example: it once settled for 0.02 s before failing).
+      // The step: above the structure's stable step; too coarse for the fastest contact (refused
+      // before any work, not after the fill settled).
       BadInput{"StepAboveTheStructuresStableStep",
-               "run " + olson + "one_sphere_200mV.prm --set structure/model=eb --set time/dt=6e-6",
-               "time/dt = 6e-06: the structure step 6e-06 s exceeds the structure's stable step"},
+               "run " + olson + "one_sphere_200mV.prm --set structure/model=eb --set time/dt=3e-6",
+               "time/dt = 3e-06: the structure step 3e-06 s exceeds the structure's stable step"},
       BadInput{"StepTooCoarseForTheContacts",
                "run " + olson + "spheres64_200mV.prm --set structure/model=eb --set time/dt=1e-2",
                "time/dt = 0.01: resolves the fastest contact this scene can produce"},

@@ -171,13 +171,21 @@ TEST(ContactGuards, AFailedStepOfAListWithOutputLeavesAReadableFileAndNoAbort)
 
 TEST(ModesChoice, AutoRecordsKAndItsTruncationError)
 {
-  // Near the first resonance one mode does (the others' share is ~5e-4 of the peak); the
-  // sweep's band through the second bending mode needs more. `modes` reports what `run` keeps.
+  // At the first resonance one mode does (the others' share of the tip receptance at 38 Hz is
+  // 5.2e-4); the band through the second bending mode needs more. Each point its own K: a fresh
+  // sweep over 34, 38, 42 Hz keeps 5, 1, 5 (off the resonance the others' static share is a
+  // larger part of the answer) and reports the most. `modes` reports what serves its band.
   const std::string modal = "--set structure/model=eb-modal --set structure/modes=auto --set particles/count=0 ";
   const auto r = run_pdamp("run --json --quiet " + modal + "--set drive/frequency=38 --set time/min=0.2 --set time/max=0.2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_DOUBLE_EQ(json_number(r.out, "modes"), 1.0) << r.out;
   EXPECT_LE(json_number(r.out, "predicted_truncation_error"), 1e-3) << r.out;
+  const auto sweep = run_pdamp("sweep --json --quiet " + modal +
+                               "--set 'sweep/frequencies=34, 38, 42' --set time/min=0.05 --set time/max=0.05");
+  ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
+  EXPECT_EQ(json_array(sweep.out, "modes_by_frequency"), (std::vector<double>{5.0, 1.0, 5.0})) << sweep.out;
+  EXPECT_DOUBLE_EQ(json_number(sweep.out, "modes"), 5.0) << sweep.out;
+  EXPECT_LE(json_number(sweep.out, "predicted_truncation_error"), 1e-3) << sweep.out;
   const auto m = run_pdamp("modes --json " + modal + "--set 'sweep/frequencies=230:250:1'");
   ASSERT_EQ(m.exit_code, 0) << m.err;
   EXPECT_GE(json_array(m.out, "frequencies_hz").size(), 2u) << m.out;
