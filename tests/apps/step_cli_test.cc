@@ -186,6 +186,11 @@ TEST(ModesChoice, AutoRecordsKAndItsTruncationError)
   EXPECT_EQ(json_array(sweep.out, "modes_by_frequency"), (std::vector<double>{5.0, 1.0, 5.0})) << sweep.out;
   EXPECT_DOUBLE_EQ(json_number(sweep.out, "modes"), 5.0) << sweep.out;
   EXPECT_LE(json_number(sweep.out, "predicted_truncation_error"), 1e-3) << sweep.out;
+  // A continued sweep carries one state from point to point: one structure, its points' largest K.
+  const auto up = run_pdamp("sweep --json --quiet " + modal + "--set sweep/mode=up "
+                            "--set 'sweep/frequencies=34, 38, 42' --set time/min=0.05 --set time/max=0.05");
+  ASSERT_EQ(up.exit_code, 0) << up.err;
+  EXPECT_EQ(json_array(up.out, "modes_by_frequency"), (std::vector<double>{5.0, 5.0, 5.0})) << up.out;
   const auto m = run_pdamp("modes --json " + modal + "--set 'sweep/frequencies=230:250:1'");
   ASSERT_EQ(m.exit_code, 0) << m.err;
   EXPECT_GE(json_array(m.out, "frequencies_hz").size(), 2u) << m.out;
