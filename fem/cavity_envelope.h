@@ -10,7 +10,7 @@
  * (38.06 Hz empty, 37.5 Hz with the 64 fill, docs/design.md section 1); a bouncing fill adds
  * less mass and damping. Between the two resonances one carried mass puts the drive frequency on
  * resonance, so there the envelope is the resonance peak; the empty structure's receptance alone
- * (no fill) misses it by up to the peak's height (at 37.58 Hz, 400mV: 0.0074 against 0.037 m/s
+ * (no fill) misses it by up to the peak's height (at 37.58 Hz, 200mV: 0.0075 against 0.037 m/s
  * of a real run). A dissipating fill only lowers the peak.
  */
 #include "fem/structure.h"
