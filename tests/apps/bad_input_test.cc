@@ -114,6 +114,10 @@ namespace
                "sweep/frequencies = 34:abc: must be positive numbers"},
       BadInput{"FrequencyRangeBackwards", "sweep " + olson + "spheres64_200mV.prm --set sweep/frequencies=40:34:1",
                "sweep/frequencies = 40:34:1: range must be start:stop:step with stop >= start"},
+      BadInput{"SweepStartUnknown", "sweep " + olson + "spheres64_200mV.prm --set 'sweep/starts=steady, sideways'",
+               "sweep/starts = steady, sideways: must list steady, rest or thrown"},
+      BadInput{"SweepStartTwice", "sweep " + olson + "spheres64_200mV.prm --set 'sweep/starts=rest, rest'",
+               "sweep/starts = rest, rest: names rest twice"},
       // The mesh: missing, unreadable (for modes, which once opened its results file first, and run).
       BadInput{"MeshMissing", "modes " + cases + "beam/bare_beam.prm --set structure/model=solid "
                                                  "--set solid/mesh_file=missing.msh",

@@ -179,6 +179,26 @@ TEST(SweepCommand, FreshPointsAreIndependentOfOrder)
   EXPECT_EQ(amp_a[3], amp_b[1]);
 }
 
+// Two branches at one frequency (one 6.35 mm sphere, 400mV, 37.70 Hz, 3 s a point): from the
+// linear steady start the sphere never lifts off (ride-along at the lift-off amplitude
+// g / omega^2 = 0.175 mm), from rest it bounces. The two outcomes differ, so the next round adds
+// a thrown start there, which bounces too; the points report their start, regime and outcome.
+TEST(SweepCommand, FreshPointsShowEveryBranchAndItsStart)
+{
+  const auto r = run_pdamp("sweep --json --quiet " PDAMP_SOURCE_DIR "/apps/cases/olson2003/one_sphere_400mV.prm "
+                           "--set structure/model=lumped --set sweep/frequencies=37.7 --set time/min=3 --set time/max=3 "
+                           "--set sweep/refine_rounds=1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json_array(r.out, "start"), (std::vector<double>{0, 1, 2}));   // steady, rest, thrown
+  EXPECT_EQ(json_array(r.out, "round"), (std::vector<double>{0, 0, 1}));
+  EXPECT_EQ(json_array(r.out, "regime"), (std::vector<double>{1, 2, 2}));  // ride-along, bouncing, bouncing
+  EXPECT_EQ(json_array(r.out, "outcome"), (std::vector<double>{0, 1, 1}));
+  const auto amp = json_array(r.out, "tip_amplitude_m");
+  ASSERT_EQ(amp.size(), 3u);
+  EXPECT_NEAR(amp[0], 9.81 / std::pow(2.0 * M_PI * 37.7, 2), 0.03 * amp[0]); // riding at lift-off, within 3 %
+  EXPECT_LT(amp[1], 0.85 * amp[0]);                                         // bouncing: attenuated
+}
+
 // `both`: an increasing branch then a decreasing one, each point continuing from the last
 // (the first of each branch from a settled fill); the results file holds every point with its
 // direction and units.
