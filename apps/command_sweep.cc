@@ -26,6 +26,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -133,7 +134,8 @@ namespace pdamp
           round = std::max(round, s.round);
         for (;; ++round)
         {
-          ending_ = run_round(round);
+          // The worse of the round's ending and an error rank 0 met while it waited (its file).
+          ending_ = std::max(ending_, run_round(round));
           const auto worst = static_cast<Ending>(max_over_ranks_idly(static_cast<int>(ending_), [&] { while_waiting(); }));
           if (ending_ == Ending::done && worst != Ending::done && worst != Ending::interrupted)
             failure_ = worst == Ending::unstable ? "another rank's point went unstable" : "another rank stopped with an error";

@@ -179,6 +179,24 @@ TEST(SweepCommand, FreshPointsAreIndependentOfOrder)
   EXPECT_EQ(amp_a[3], amp_b[1]);
 }
 
+// The grid refines itself at a peak: the undamped lumped beam at 200mV (calibrated to peak at
+// 0.2 mm, half-power width 2 zeta f_1 = 0.152 Hz) swept on a 1 Hz grid, which misses the peak by
+// a third, ends with its largest point within 1e-3 of 0.2 mm (the refinement's resolution; the
+// steady start's points are exact to 1e-6) and its frequency bracketed to a tenth of the width.
+TEST(SweepCommand, RefinementResolvesThePeak)
+{
+  const auto r = run_pdamp("sweep --json --quiet " PDAMP_SOURCE_DIR "/apps/cases/olson2003/undamped_200mV.prm "
+                           "--set structure/model=lumped --set sweep/frequencies=36:40:1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto peak = json_array(r.out, "peak_amplitude_m"), bracket = json_array(r.out, "peak_frequency_bracket_hz"),
+             width = json_array(r.out, "peak_half_power_width_hz");
+  ASSERT_EQ(peak.size(), 1u);
+  EXPECT_NEAR(peak[0] / 0.2e-3, 1.0, 1e-3);
+  EXPECT_LE(bracket[0], 0.1 * width[0]);
+  EXPECT_NEAR(width[0], 2.0 * 2e-3 * 38.06, 0.05 * 0.152); // read off the refined curve: within 5 %
+  EXPECT_GT(json_array(r.out, "frequency_hz").size(), 5u);
+}
+
 // Two branches at one frequency (one 6.35 mm sphere, 400mV, 37.70 Hz, 3 s a point): from the
 // linear steady start the sphere never lifts off (ride-along at the lift-off amplitude
 // g / omega^2 = 0.175 mm), from rest it bounces. The two outcomes differ, so the next round adds
