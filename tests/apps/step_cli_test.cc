@@ -175,7 +175,8 @@ TEST(ModesChoice, AutoRecordsKAndItsTruncationError)
   // 5.2e-4); the band through the second bending mode needs more. Each point its own K: a fresh
   // sweep over 34, 38, 42 Hz keeps 5, 1, 5 (off the resonance the others' static share is a
   // larger part of the answer) and reports the most. `modes` reports what serves its band.
-  const std::string modal = "--set structure/model=eb-modal --set structure/modes=auto --set particles/count=0 ";
+  const std::string modal =
+    "--set structure/model=eb-modal --set structure/modes=auto --set particles/count=0 --set sweep/refine_rounds=0 ";
   const auto r = run_pdamp("run --json --quiet " + modal + "--set drive/frequency=38 --set time/min=0.2 --set time/max=0.2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_DOUBLE_EQ(json_number(r.out, "modes"), 1.0) << r.out;

@@ -1,5 +1,6 @@
 // Starting a driven point with a settled fill: the fill carried rigidly to the cavity's new
-// state (DemStepper::carry_with_cavity), and copies of a settled bed (DemStepper::clone).
+// state (DemStepper::carry_with_cavity), a thrown fill (DemStepper::throw_fill), and copies of a
+// settled bed (DemStepper::clone).
 #include "dem/contact_law_registry.h"
 #include "dem/initial_fill.h"
 #include "dem/settle.h"
@@ -73,6 +74,30 @@ TEST(DemCarry, FillKeepsItsStateRelativeToTheCavity)
   }
   EXPECT_EQ(s->n_touching_pairs(), pairs);
   EXPECT_EQ(s->n_touching_walls(), walls);
+  EXPECT_NEAR(s->ledger().residual(), residual, 1e-12 * kinetic);
+}
+
+// A thrown fill (DemStepper::throw_fill): every sphere's velocity gains the throw (its
+// full-step velocity too, to rounding), positions stay, and the ledger's residual is unchanged
+// to rounding of the kinetic energy the throw adds (1e-12 of it).
+TEST(DemCarry, ThrowAddsOneVelocityAndKeepsTheLedgerClosed)
+{
+  const auto            s        = settled_bed(64, 1.59e-3);
+  const auto            before   = s->particles();
+  const double          residual = s->ledger().residual();
+  const Eigen::Vector3d v(0.0, 0.0, 0.15);
+  s->throw_fill(v);
+  const auto& after   = s->particles();
+  double      kinetic = 0.0;
+  for (std::uint32_t k = 0; k < after.size(); ++k)
+  {
+    std::uint32_t i = 0; // the same sphere (a rebuild may reorder)
+    while (before.id[i] != after.id[k])
+      ++i;
+    EXPECT_EQ(after.position_world[k], before.position_world[i]);
+    EXPECT_LT((after.velocity_world[k] - before.velocity_world[i] - v).norm(), 1e-12);
+    kinetic += 0.5 * after.mass(k) * after.velocity_world[k].squaredNorm();
+  }
   EXPECT_NEAR(s->ledger().residual(), residual, 1e-12 * kinetic);
 }
 
