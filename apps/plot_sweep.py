@@ -79,35 +79,48 @@ def peak_with_error(frequency, amplitude, stderr):
     return frequency[k], amplitude[k], float(stderr[k]), bracket
 
 
-def plot(entries, output, title=None, accel=False, paper_processing=False):
+def plot(entries, output, title=None, accel=False, paper_processing=False, zoom=None):
     """One figure of the entries' curves; with paper_processing, each curve's accelerometer
     amplitude (tip acceleration RMS x sqrt 2 / omega^2, the paper's test processing) beside it,
-    dotted, in the same colour."""
-    fig, ax = plt.subplots(figsize=(7, 4.5))
-    for i, (path, label) in enumerate(entries):
-        data = read_sweep(path)
-        accel_curves = curves(data, True)
-        for c, (suffix, f, a, conv, d, se, st) in enumerate(curves(data, accel)):
-            marker = MARKERS[i % len(MARKERS)]
-            open_marker = d < 0 or (st is not None and st > 0)
-            line = ax.errorbar(f, 1e3 * a, yerr=None if accel else 2e3 * se, marker=marker,
-                               linestyle="-" if st in (None, 0) else "--",
-                               linewidth=0.8, elinewidth=0.8, capsize=2,
-                               markerfacecolor="none" if open_marker else None, label=label + suffix)[0]
-            if not np.all(conv):
-                ax.plot(f[conv == 0], 1e3 * a[conv == 0], linestyle="none", marker=marker,
-                        markeredgecolor="grey", markerfacecolor="none", markersize=11)
-            line.set_markersize(5)
-            if paper_processing and not accel:
-                fa, aa = accel_curves[c][1], accel_curves[c][2]
-                ax.plot(fa, 1e3 * aa, linestyle=":", linewidth=0.9, color=line.get_color(),
-                        label=label + suffix + ", accelerometer")
-    ax.set_xlabel("frequency [Hz]")
-    ax.set_ylabel(("tip amplitude from acceleration" if accel else "tip displacement amplitude (+-2 s.e.)") + " [mm]")
-    ax.grid(True, linewidth=0.3)
-    ax.legend(fontsize=7)
+    dotted, in the same colour; with zoom = (f0, f1), a second panel over that band. The
+    amplitude axis ends at 1.25 x the largest amplitude: an error bar longer than that (a point
+    far from steady) runs off it."""
+    panels = 2 if zoom else 1
+    fig, axes = plt.subplots(1, panels, figsize=(7 if panels == 1 else 11, 4.5), squeeze=False)
+    top = 0.0
+    for ax in axes[0]:
+        for i, (path, label) in enumerate(entries):
+            data = read_sweep(path)
+            accel_curves = curves(data, True)
+            for c, (suffix, f, a, conv, d, se, st) in enumerate(curves(data, accel)):
+                marker = MARKERS[i % len(MARKERS)]
+                open_marker = d < 0 or (st is not None and st > 0)
+                line = ax.errorbar(f, 1e3 * a, yerr=None if accel else 2e3 * se, marker=marker,
+                                   linestyle="-" if st in (None, 0) else "--",
+                                   linewidth=0.8, elinewidth=0.6, capsize=2,
+                                   markerfacecolor="none" if open_marker else None, label=label + suffix)[0]
+                if not np.all(conv):
+                    ax.plot(f[conv == 0], 1e3 * a[conv == 0], linestyle="none", marker=marker,
+                            markeredgecolor="grey", markerfacecolor="none", markersize=11)
+                line.set_markersize(5)
+                top = max(top, float(np.max(a)))
+                if paper_processing and not accel:
+                    fa, aa = accel_curves[c][1], accel_curves[c][2]
+                    ax.plot(fa, 1e3 * aa, linestyle=":", linewidth=0.9, color=line.get_color())
+                    top = max(top, float(np.max(aa)))
+        ax.set_xlabel("frequency [Hz]")
+        ax.grid(True, linewidth=0.3)
+    for ax in axes[0]:
+        ax.set_ylim(0.0, 1.25e3 * top)
+    if zoom:
+        axes[0][1].set_xlim(*zoom)
+        axes[0][1].set_title(f"{zoom[0]:g}-{zoom[1]:g} Hz", fontsize=9)
+    axes[0][0].set_ylabel(("tip amplitude from acceleration" if accel else "tip displacement amplitude (+-2 s.e.)")
+                          + " [mm]")
+    axes[0][0].legend(fontsize=7, title="dotted: accelerometer processing" if paper_processing and not accel else None,
+                      title_fontsize=7)
     if title:
-        ax.set_title(title, fontsize=10)
+        fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     fig.savefig(output, dpi=130)
     plt.close(fig)
@@ -121,14 +134,16 @@ def main(argv):
     parser.add_argument("--accel", action="store_true", help="plot the accelerometer-processed amplitude")
     parser.add_argument("--paper-processing", action="store_true",
                         help="draw each curve's accelerometer-processed amplitude beside it (dotted)")
+    parser.add_argument("--zoom", default="", metavar="F0:F1", help="a second panel over this band [Hz]")
     args = parser.parse_args(argv)
     entries = []
     for s in args.sweeps:
         path, _, label = s.partition("=")
         entries.append((path, label or path))
     try:
-        plot(entries, args.output, args.title, args.accel, args.paper_processing)
-    except (OSError, KeyError) as e:
+        zoom = tuple(float(x) for x in args.zoom.split(":")) if args.zoom else None
+        plot(entries, args.output, args.title, args.accel, args.paper_processing, zoom)
+    except (OSError, KeyError, ValueError) as e:
         print(f"plot_sweep.py: error: {e}", file=sys.stderr)
         return 2
     return 0

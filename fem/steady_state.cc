@@ -156,7 +156,6 @@ namespace pdamp::fem
         next_check_ = n;
       if (next_check_ != 0 && n >= next_check_)
       {
-        ++n_checks_;
         converged_  = steady(evaluate());
         next_check_ = std::max(n + 1, static_cast<unsigned int>(std::ceil(check_growth * n)));
       }

@@ -106,14 +106,12 @@ namespace pdamp::fem
     SteadyEstimate estimate() const;
     /** @brief Cycles closed so far [-]. */
     unsigned int n_cycles() const { return static_cast<unsigned int>(cycles_.size()); }
-    /** @brief Checks made so far (each a chance to stop) [-]. */
-    unsigned int n_checks() const { return n_checks_; }
 
     /** @brief Save or restore every cycle's sums and the cycle in progress (core/state_archive.h). */
     void checkpoint(StateArchive& a)
     {
       a(options_, frequency_, start_, cycle_length_, cycle_end_, current_, sum_y2_, n_y_, cycles_, next_check_,
-        n_checks_, converged_);
+        converged_);
     }
 
   private:
@@ -140,7 +138,6 @@ namespace pdamp::fem
     unsigned long      n_y_    = 0;
     std::vector<Cycle> cycles_;
     unsigned int       next_check_ = 0; ///< cycles at which the next check is due (0: not yet set)
-    unsigned int       n_checks_   = 0;
     bool               converged_  = false;
   };
 

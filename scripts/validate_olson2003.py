@@ -177,7 +177,8 @@ def main(argv):
             if entries and level in levels:
                 title = (f"Olson (2003) {fig.replace('fig', 'Fig. ')} ({level}), pdamp {model}" if fig.startswith("fig")
                          else f"Branches of the single sphere ({level}): fresh points by start, pdamp {model}")
-                plot_sweep.plot(entries, os.path.join(args.out, f"{fig}_{model}.png"), title, paper_processing=True)
+                plot_sweep.plot(entries, os.path.join(args.out, f"{fig}_{model}.png"), title, paper_processing=True,
+                                zoom=BAND)
 
     with open(os.path.join(args.out, "table.md"), "w") as t:
         t.write(f"| model | level | curve | resonance [Hz] +- bracket | peak [mm] +- s.e. | accelerometer peak [mm] | "
@@ -210,25 +211,26 @@ def main(argv):
 
 
 def write_before_after(args, rows):
-    """before_after.md: each curve's peak and band mean against the same curve in --before."""
+    """before_after.md: each curve's peak and band mean against the same curve in --before, or,
+    where the earlier set has no such curve (it ran fresh points where this one continues up and
+    down), against its first curve."""
     with open(os.path.join(args.out, "before_after.md"), "w") as t:
-        t.write(f"| model | level | curve | peak before [mm] | peak now [mm] +- s.e. | moved | band mean before [mm] "
-                f"| band mean now [mm] +- s.e. | moved |\n|---|---|---|---|---|---|---|---|---|\n")
+        t.write(f"| model | level | curve | earlier curve | peak before [mm] | peak now [mm] +- s.e. | moved | band mean "
+                f"before [mm] | band mean now [mm] +- s.e. | moved |\n|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             path = os.path.join(args.before, r["model"], f"{r['case']}_{r['level']}.h5")
             if not os.path.isfile(path):
                 continue
-            data = plot_sweep.read_sweep(path)
-            for suffix, f, a, _, _, se, _ in plot_sweep.curves(data):
-                if LABELS[r["case"]] + suffix != r["curve"]:
-                    continue
-                _, ap = plot_sweep.peak(f, a)
-                band, _ = band_mean(f, a, se)
-                moved_band = f"{100 * (r['band'] / band - 1):+.1f} %" if band == band and r["band"] == r["band"] else "-"
-                t.write(f"| {r['model']} | {r['level']} | {r['curve']} | {1e3 * ap:.4f} | {1e3 * r['a']:.4f} +- "
-                        f"{1e3 * r['a_se']:.2g} | {100 * (r['a'] / ap - 1):+.1f} % | {1e3 * band:.4f} | "
-                        f"{1e3 * r['band']:.4f} +- {1e3 * r['band_se']:.2g} | {moved_band} |\n")
-        t.write(f"\nBefore: {args.before}\n")
+            earlier = plot_sweep.curves(plot_sweep.read_sweep(path))
+            same = [c for c in earlier if LABELS[r["case"]] + c[0] == r["curve"]]
+            suffix, f, a, _, _, se, _ = (same or earlier)[0]
+            _, ap = plot_sweep.peak(f, a)
+            band, _ = band_mean(f, a, se)
+            moved_band = f"{100 * (r['band'] / band - 1):+.1f} %" if band == band and r["band"] == r["band"] else "-"
+            t.write(f"| {r['model']} | {r['level']} | {r['curve']} | {LABELS[r['case']] + suffix} | {1e3 * ap:.4f} | "
+                    f"{1e3 * r['a']:.4f} +- {1e3 * r['a_se']:.2g} | {100 * (r['a'] / ap - 1):+.1f} % | {1e3 * band:.4f} | "
+                    f"{1e3 * r['band']:.4f} +- {1e3 * r['band_se']:.2g} | {moved_band} |\n")
+        t.write("\nBefore: the set of the earlier stopping rule and fixed grids (git history of docs/olson2003/set)\n")
     print(open(os.path.join(args.out, "before_after.md")).read())
 
 
