@@ -74,26 +74,66 @@ PROFILES = {"full": {},
 
 
 # The bouncing fill is chaotic: one frequency point can move tens of per cent, so the curves are
-# also compared by their mean amplitude over the band around the resonances (trapezoid rule over
-# the sampled points, linear interpolation at the band's ends).
+# also compared by their mean amplitude over the band around the resonances.
 BAND = (37.0, 38.0)
 
 
+def inverse_square_interpolant(f, a, x):
+    """The amplitude at x from the points (f, a), interpolating 1 / a^2 by the parabola through
+    the interval's two points and the nearer next one. For a linear resonance 1 / |H|^2 =
+    (1 - r^2)^2 + (2 zeta r)^2 is a quadratic in r^2, so this is all but exact where linear
+    interpolation of a is not: on the undamped curve of the set (linear, its band mean known in
+    closed form) linear interpolation is 3 % high on the refined grid and 12 % high on the
+    earlier 0.2 Hz grid, this within 0.05 % on both; the added-mass curve's two grids agree to
+    0.04 % this way and differ by 11 % linearly (docs/olson2003/README.md).
+    None where a parabola turns negative (scattered points), for the caller to fall back."""
+    f, a = np.asarray(f, float), np.asarray(a, float)
+    g = 1.0 / a ** 2
+    j = np.clip(np.searchsorted(f, x), 1, len(f) - 1)
+    left, right = np.clip(j - 2, 0, len(f) - 1), np.clip(j + 1, 0, len(f) - 1)
+    use_left = (j + 1 > len(f) - 1) | ((j - 2 >= 0) & (np.abs(f[left] - x) < np.abs(f[right] - x)))
+    third = np.where(use_left, left, right)
+    if len(f) < 3:
+        return None
+    nodes = [j - 1, j, third]
+    value = np.zeros_like(x)
+    for k in range(3):
+        others = [nodes[m] for m in range(3) if m != k]
+        basis = np.ones_like(x)
+        for o in others:
+            basis *= (x - f[o]) / (f[nodes[k]] - f[o])
+        value += g[nodes[k]] * basis
+    if np.any(value <= 0):
+        return None
+    return 1.0 / np.sqrt(value)
+
+
 def band_mean(f, a, se=None):
-    """The band mean and its standard error: the trapezoid over linearly interpolated points is
-    linear in the amplitudes, mean = sum w_i a_i, so its variance is sum w_i^2 se_i^2
-    (independent points)."""
+    """The band mean and its standard error: the mean over BAND of the inverse-square
+    interpolant (linear interpolation where that fails), its standard error propagated from the
+    points' (independent points) through the derivative of the mean by each amplitude. The
+    frequencies are one curve's: increasing and distinct."""
     lo, hi = BAND
+    f, a = np.asarray(f, float), np.asarray(a, float)
     if f[0] > lo or f[-1] < hi:
         return float("nan"), float("nan")
-    x = np.concatenate(([lo], f[(f > lo) & (f < hi)], [hi]))
-    weights = np.zeros(len(a))
+    x = np.linspace(lo, hi, 2001)
+
+    def mean(amplitudes):
+        y = inverse_square_interpolant(f, amplitudes, x)
+        if y is None:
+            y = np.interp(x, f, amplitudes)
+        return np.trapz(y, x) / (hi - lo)
+
+    value = mean(a)
+    se = np.zeros(len(a)) if se is None else np.asarray(se, float)
+    slopes = np.zeros(len(a))
     for i in range(len(a)):
-        unit = np.zeros(len(a))
-        unit[i] = 1.0
-        weights[i] = np.trapz(np.interp(x, f, unit), x) / (hi - lo)
-    se = np.zeros(len(a)) if se is None else np.asarray(se)
-    return float(weights @ a), float(np.sqrt(weights ** 2 @ se ** 2))
+        step = 1e-6 * a[i]
+        shifted = a.copy()
+        shifted[i] += step
+        slopes[i] = (mean(shifted) - value) / step
+    return float(value), float(np.sqrt(slopes ** 2 @ se ** 2))
 
 
 def curve_selection(data, direction, start):
@@ -230,7 +270,8 @@ def write_before_after(args, rows):
             t.write(f"| {r['model']} | {r['level']} | {r['curve']} | {LABELS[r['case']] + suffix} | {1e3 * ap:.4f} | "
                     f"{1e3 * r['a']:.4f} +- {1e3 * r['a_se']:.2g} | {100 * (r['a'] / ap - 1):+.1f} % | {1e3 * band:.4f} | "
                     f"{1e3 * r['band']:.4f} +- {1e3 * r['band_se']:.2g} | {moved_band} |\n")
-        t.write("\nBefore: the set of the earlier stopping rule and fixed grids (git history of docs/olson2003/set)\n")
+        t.write("\nBefore: the set of the earlier stopping rule and fixed grids (git history of docs/olson2003/set); "
+                "its peak is its curve's largest point, both band means by the same interpolation (band_mean)\n")
     print(open(os.path.join(args.out, "before_after.md")).read())
 
 

@@ -31,3 +31,9 @@ if(PDAMP_PVBATCH)
                    ${CMAKE_CURRENT_BINARY_DIR}/xdmf_in_paraview)
   set_tests_properties(xdmf_in_paraview PROPERTIES LABELS long TIMEOUT 300)
 endif()
+
+# The validation table's band mean against a closed-form resonance (python3-numpy comes with
+# python3-matplotlib).
+add_test(NAME ValidationBandMean
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/band_mean_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(ValidationBandMean PROPERTIES LABELS unit TIMEOUT 60)
