@@ -209,7 +209,7 @@ def main(argv):
                     rows.append(dict(model=model, level=level, case=case, curve=LABELS[case] + suffix, f=fp, a=ap,
                                      a_se=ape, bracket=bracket, accel=float(np.max(accel[c][2])), band=band,
                                      band_se=band_se, n=len(f), conv=int(conv.sum()), bouncing=bouncing,
-                                     sim=float(data["simulated_time"][sel].mean()),
+                                     sim=float(data["simulated_time"][sel].mean()), thrown=st == 2,
                                      wall=float(data["wall_time"][sel].sum())))
         for fig, (level, members) in FIGURES.items():
             entries = [(os.path.join(args.out, model, f"{c}_{level}.h5"), LABELS[c]) for c in members
@@ -228,7 +228,11 @@ def main(argv):
         for r in rows:
             ref = [u for u in rows if u["model"] == r["model"] and u["level"] == r["level"] and u["case"] == "undamped"]
             att = "-"
-            if ref:
+            # A thrown start runs only where the steady start and rest disagree: its few points
+            # are a branch's, not a curve, and have no peak to compare.
+            if r["thrown"]:
+                att = "(points where the other starts disagree)"
+            elif ref:
                 ratio = ref[0]["a"] / r["a"]
                 # Independent points: the ratio's relative error is that of the two peaks, in quadrature.
                 err = ratio * math.hypot(ref[0]["a_se"] / ref[0]["a"], r["a_se"] / r["a"])
@@ -240,8 +244,12 @@ def main(argv):
                     f"{1e3 * r['a_se']:.2g} | {1e3 * r['accel']:.4f} | {att} | {1e3 * r['band']:.4f} +- "
                     f"{1e3 * r['band_se']:.2g} | {batt} | {r['n']} ({r['conv']}, {r['bouncing']}) | {r['sim']:.2f} | "
                     f"{r['wall']:.0f} |\n")
-        t.write(f"\nProfile `{args.profile}`, {args.ranks} rank(s). Total wall time {time.time() - total:.0f} s on "
-                f"{os.cpu_count()} cores.\n\nCommands:\n\n")
+        if args.no_run:
+            t.write("\nRedrawn from the sweeps already in the folder (--no-run): their commands and wall times are "
+                    "those of the runs that made them (the folder's README).\n\nSweeps:\n\n")
+        else:
+            t.write(f"\nProfile `{args.profile}`, {args.ranks} rank(s). Total wall time {time.time() - total:.0f} s on "
+                    f"{os.cpu_count()} cores.\n\nCommands:\n\n")
         for c in commands:
             t.write(f"    {c}\n")
     print(open(os.path.join(args.out, "table.md")).read())
