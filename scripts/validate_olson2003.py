@@ -54,16 +54,17 @@ FIGURES = {"fig4": ("200mV", ["undamped", "added_mass", "one_sphere"]),
 # riding along as added mass (~1 g at the cavity, near the added-mass resonance 37.5 Hz,
 # half-power width 0.15 Hz); the sweep refines its own grid there and at jumps
 # (coupling/sweep_refinement.h), so the grids are coarse. `both` continues up and down as the
-# test's increasing and decreasing sweeps did; the 512 fill (~80 s of wall per simulated second)
-# runs fresh from the steady start only, one round of refinement, 6 s at most per point (its
-# points stop unconverged with their error bars as they are), at 0.45 us: at the paper's 0.5 us
-# its fastest possible contact at 400mV gets fewer than 3 steps, which pdamp refuses.
+# test's increasing and decreasing sweeps did; the 512 fill (~90 s of wall per simulated second)
+# runs fresh from the steady start only, 5 points over 37-38 Hz without refinement, 6 s at most
+# per point (its points stop unconverged with their error bars as they are; ~27 min per level
+# on 2 ranks), at 0.45 us: at the paper's 0.5 us its fastest possible contact at 400mV gets
+# fewer than 3 steps, which pdamp refuses.
 PROFILES = {"full": {},
             "reduced": {"one_sphere": {"sweep/frequencies": "34, 35, 36, 36.5, 37:38:0.2, 38.5, 39, 40, 42",
                                        "sweep/mode": "both"},
                         "spheres64": {"sweep/frequencies": "36, 36.5, 37:38:0.2, 38.5, 39", "sweep/mode": "both"},
-                        "spheres512": {"sweep/frequencies": "36.5, 37:38:0.2, 38.5", "sweep/starts": "steady",
-                                       "sweep/refine_rounds": "1", "time/max": "6", "time/dt": "4.5e-7"},
+                        "spheres512": {"sweep/frequencies": "37:38:0.25", "sweep/starts": "steady",
+                                       "sweep/refine_rounds": "0", "time/max": "6", "time/dt": "4.5e-7"},
                         "one_sphere_fresh": {"sweep/frequencies": "36, 36.5, 37:38:0.2, 38.5, 39"}},
             "quick": {"one_sphere": {"sweep/frequencies": "35, 36.5, 37:38:0.25, 39, 40", "sweep/starts": "steady",
                                      "sweep/refine_rounds": "1", "time/max": "6"},
