@@ -7,8 +7,8 @@ one point at 37.5 Hz at the fixed 0.5 us and at `time/dt = auto`, the same short
 per-impact error and the wall time per DEM step of the drive. Every case (structure-only ones
 too) on eb-modal with `structure/modes = auto` over its own frequency grid gives K and its
 predicted truncation error. The validation set's wall time with auto is then each curve's
-measured point time in the committed lumped set (docs/olson2003/set/lumped/*.h5, `wall_time`,
-2930 s of wall on 2 ranks for 5503 s of point time) times the case's measured cost ratio per
+measured point time in the committed lumped set (docs/olson2003/set/lumped/*.h5, the sum of
+`wall_time`; docs/speed-accuracy/README.md names the set it was run on) times the case's measured cost ratio per
 simulated second, (us per step at auto / dt auto) / (us per step at 0.5 us / 0.5 us): the same
 simulated time per point is assumed (the stopping rule's length does not follow dt). Curves
 without particles keep the fixed step (auto has no contact to resolve).
