@@ -238,6 +238,10 @@ def main(argv):
                 # Independent points: the ratio's relative error is that of the two peaks, in quadrature.
                 err = ratio * math.hypot(ref[0]["a_se"] / ref[0]["a"], r["a_se"] / r["a"])
                 att = f"{ratio:.3f} +- {err:.3f} x ({20 * math.log10(ratio):.2f} dB)"
+                # A peak bracketed wider than the half-power width (0.15 Hz) is the grid's, not
+                # the curve's: its true peak lies at or above it.
+                if r["bracket"] == r["bracket"] and r["bracket"] > 0.1:
+                    att += ", an upper bound (the peak is a grid point)"
             mass = [u for u in rows if u["model"] == r["model"] and u["level"] == r["level"] and u["case"] == "added_mass"]
             batt = f"{mass[0]['band'] / r['band']:.3f} x" if mass and r["band"] == r["band"] else "-"
             bracket = f"{r['bracket']:.3f}" if r["bracket"] == r["bracket"] else "grid end"
