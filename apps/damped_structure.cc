@@ -56,12 +56,8 @@ namespace pdamp
       if (p.particles.rigid)
         inputs_.added_mass = fill_mass(p);
       fill_ = fill_load(p);
-      if (simulated)
-      {
-        fill_.mass = 0.0; // the fill as it will run (a start file's spheres may differ from the nominal)
-        for (std::uint32_t i = 0; i < particles.size(); ++i)
-          fill_.mass += particles.mass(i);
-      }
+      if (simulated) // the fill as it will run (a start file's spheres may differ from the nominal)
+        fill_.mass = particles.total_mass();
       // structure/modes = auto: each frequency's own K (a point's K does not depend on the run's
       // other frequencies), one structure per K. The points of a continued sweep share one state,
       // so one structure with the largest K of them all.

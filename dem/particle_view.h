@@ -55,13 +55,7 @@ namespace pdamp::dem
     double mass(std::uint32_t i) const noexcept { return state_->mass(i); }
 
     /** @brief Mass of all the spheres [kg]. */
-    double total_mass() const noexcept
-    {
-      double m = 0.0;
-      for (std::uint32_t i = 0; i < size(); ++i)
-        m += mass(i);
-      return m;
-    }
+    double total_mass() const noexcept { return state_->total_mass(); }
 
     /** @brief Velocity of sphere i at time t [m/s]. */
     Eigen::Vector3d velocity(std::uint32_t i) const noexcept { return full_->velocity(*state_, i); }

@@ -47,6 +47,14 @@ namespace pdamp::dem
 
     /** @brief Mass of sphere i [kg]. */
     double mass(std::uint32_t i) const noexcept { return 1.0 / inv_mass[i]; }
+    /** @brief Mass of all the spheres [kg]. */
+    double total_mass() const noexcept
+    {
+      double m = 0.0;
+      for (std::uint32_t i = 0; i < size(); ++i)
+        m += mass(i);
+      return m;
+    }
 
     /**
      * @brief Reorder all arrays: new index k holds what index new_to_old[k] held.
