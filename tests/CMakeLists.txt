@@ -1,6 +1,6 @@
 # GoogleTest suites, one executable per module, registered with ctest by gtest_discover_tests so
 # that ctest lists every test case. Long studies carry the ctest label `long` and are left out of
-# the default run (README: "Long studies").
+# the default run (docs/tests.md).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -33,6 +33,17 @@ set_tests_properties(layering PROPERTIES LABELS unit)
 # The exit code is not checked once a pass expression is set: the expression names all four.
 set_tests_properties(layering_detects_planted_include PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "core/a.h: core/ may not include dem/particles.h.*dem/b.cc: dem/ may not include fem/structure.h.*fem/c.h: fem/ may not include dem/stepper.h.*coupling/d.cc: coupling/ may not include apps/json.h.*4 forbidden include")
+
+# The parameter reference docs/reference/parameters.prm is the output of `pdamp params`
+# (scripts/check_generated_reference.cmake), so that it cannot drift from the program. apps/ is
+# added before tests/, so the target is known here when deal.II is on.
+if(TARGET pdamp)
+  add_test(NAME parameter_reference
+           COMMAND ${CMAKE_COMMAND} -DPDAMP=$<TARGET_FILE:pdamp>
+                   -DREFERENCE=${PROJECT_SOURCE_DIR}/docs/reference/parameters.prm
+                   -P ${PROJECT_SOURCE_DIR}/scripts/check_generated_reference.cmake)
+  set_tests_properties(parameter_reference PROPERTIES LABELS unit)
+endif()
 
 add_subdirectory(dem)
 add_subdirectory(fem)
