@@ -34,6 +34,24 @@ set_tests_properties(layering PROPERTIES LABELS unit)
 set_tests_properties(layering_detects_planted_include PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "core/a.h: core/ may not include dem/particles.h.*dem/b.cc: dem/ may not include fem/structure.h.*fem/c.h: fem/ may not include dem/stepper.h.*coupling/d.cc: coupling/ may not include apps/json.h.*4 forbidden include")
 
+# The paths the docs, comments and scripts cite exist, and no text cites an issue number
+# (scripts/check_cited_paths.py): on the source tree, and on a planted tree with one missing path
+# and one issue number, which it must name. The planted text is put together from variables so
+# that this file itself cites neither.
+add_test(NAME cited_paths
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_cited_paths.py ${PROJECT_SOURCE_DIR})
+set(cited_planted ${CMAKE_CURRENT_BINARY_DIR}/cited_paths_planted)
+set(planted_page no_such_page)
+set(planted_issue 7)
+file(WRITE ${cited_planted}/docs/guide.md
+     "The steps: docs/${planted_page}.md.\nAs asked in issue ${planted_issue}.\n")
+add_test(NAME cited_paths_detects_planted
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_cited_paths.py ${cited_planted})
+set_tests_properties(cited_paths PROPERTIES LABELS unit)
+# The exit code is not checked once a pass expression is set: the expression names both.
+set_tests_properties(cited_paths_detects_planted PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "docs/guide.md:1: cites docs/no_such_page.md, which does not exist.*docs/guide.md:2: cites an issue number.*2 finding")
+
 # The parameter reference docs/reference/parameters.prm is the output of `pdamp params`
 # (scripts/check_generated_reference.cmake), so that it cannot drift from the program. apps/ is
 # added before tests/, so the target is known here when deal.II is on.
