@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file checkpointing.h
- * @brief Checkpoint and restart of `run`, `shake` and `sweep` (README "Checkpoint and restart").
+ * @brief Checkpoint and restart of `run`, `shake` and `sweep` (docs/reference/checkpoint.md).
  *
  * - `--checkpoint-every SECONDS` (wall clock) writes the whole state at the first safe point
  *   (a drive-cycle end of `run` and `sweep`, every 10000 steps of `shake`) after each interval,

@@ -1,4 +1,4 @@
-// `pdamp bench`: speed in the regimes damper runs spend their time in (README.md, "Benchmarks").
+// `pdamp bench`: speed in the regimes damper runs spend their time in (docs/benchmarks/README.md).
 // Shaken-cavity scenes on the peers' box, law and start files (apps/cases/peers/data.fill*):
 //   gas   - settle 0.02 s, then 5 g at 40 Hz: a granular gas, few contacts at a time;
 //   dense - settle 0.1 s, then A = 1e-9 m: a resting bed, ~2-3 enduring contacts per sphere;

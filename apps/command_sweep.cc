@@ -90,7 +90,7 @@ namespace pdamp
         , starts_(effective_starts())
         , results_(coupling::plan_sweep(p_.sweep.frequency_list(), p_.sweep.mode,
                                         continuation_ ? std::vector<coupling::PointStart>{p_.time.start} : starts_))
-        // Checkpoints (README "Checkpoint and restart"): the sweep's file holds the plan and the
+        // Checkpoints (docs/reference/checkpoint.md): the sweep's file holds the plan and the
         // finished points (rank 0 writes it with the results file); a branch's round in progress
         // has its own file, written by the rank that runs it at its cycle ends and between its
         // points. Started again with the same command, the sweep takes the plan and the finished

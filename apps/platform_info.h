@@ -1,7 +1,7 @@
 #pragma once
 /**
  * @file platform_info.h
- * @brief What a result depends on besides its inputs and sources (issue 14, reproducibility):
+ * @brief What a result depends on besides its inputs and sources (for reproducibility):
  * the compiler that built the program, the CPU features it runs with and the kernel clone the
  * loader picks for them (dem/kernel_clones.h: the contact and step kernels exist as a generic
  * and an AVX2 build, the same bits by construction, different speed). Recorded in every results

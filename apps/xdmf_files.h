@@ -5,7 +5,7 @@
  * `STEM.xdmf` holds every object, at each time a spatial collection of their grids (ParaView's
  * Xdmf3ReaderT makes each a block named by its grid); `STEM_NAME.xdmf` holds one object alone,
  * a temporal collection of its grids, for Xdmf3ReaderS, which reads all grids of a file as the
- * pieces of one partitioned dataset without names (measured with pvbatch 5.11: README "Export").
+ * pieces of one partitioned dataset without names (measured with pvbatch 5.11: docs/reference/export.md).
  */
 #include <fstream>
 #include <functional>

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Same physics before and after a change, for the chaotic fills (issue 12, item 4).
+"""Same physics before and after a change, for the chaotic fills.
 
 One damped point or shaken window of a bouncing fill moves by per cent under a 1e-13 m change of
 one sphere, so two builds are compared by ensembles, not by single runs: for each binary,

@@ -12,8 +12,8 @@ namespace pdamp::dem
   PDAMP_KERNEL_CLONES
   void pair_kinematics(ContactChunk& c, const std::size_t n) noexcept
   {
-    // The expressions of the per-contact loop before the chunks (Eigen's dot and norm sum
-    // (x + y) + z), so the bits are those.
+    // The expressions of the per-contact formulas (Eigen's dot and norm sum (x + y) + z), so
+    // the bits are those.
     for (std::size_t k = 0; k < n; ++k)
     {
       const double dist = std::sqrt(c.r2[k]);

@@ -14,6 +14,6 @@ namespace pdamp::dem
 {
   /// `olson`: eqs. 11-12 normal, eq. 13 sliding (Olson 2003).
   using OlsonLaw = ContactLaw<OlsonViscoelasticNormal, CoulombSliding>;
-  /// `hertz-mindlin`: the peers' LAMMPS/LIGGGHTS law (peers/README.md).
+  /// `hertz-mindlin`: the peers' LAMMPS/LIGGGHTS law (bench/in.lammps; docs/benchmarks/README.md).
   using HertzMindlinLaw = ContactLaw<HertzTsujiNormal, MindlinTangential>;
 } // namespace pdamp::dem

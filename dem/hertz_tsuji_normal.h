@@ -2,7 +2,7 @@
 /**
  * @file hertz_tsuji_normal.h
  * @brief Hertz normal force with Tsuji damping from a restitution coefficient, as LAMMPS'
- * `pair granular hertz kn e ... damping tsuji` (the peers' law, peers/README.md).
+ * `pair granular hertz kn e ... damping tsuji` (the peers' law; bench/in.lammps).
  */
 #include "dem/contact_chunk.h"
 #include "dem/contact_kinematics.h"

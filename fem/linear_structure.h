@@ -53,7 +53,7 @@ namespace pdamp::fem
     /// At most small_size unknowns: the products of a step are formed coefficient by coefficient
     /// (lazyProduct) rather than by Eigen's general matrix-vector kernel, whose dispatch costs
     /// more than the arithmetic there: with the lumped model's 1 x 1 matrices the products were
-    /// most of the structure's share of a coupled step (README, "Where the time goes").
+    /// most of the structure's share of a coupled step (docs/benchmarks/README.md, "Where the time goes").
     static constexpr Eigen::Index small_size = 8;
     bool                          small_     = false;
     /// One unknown (the lumped model): the products as scalar arithmetic, the same bits.

@@ -30,8 +30,8 @@
  * error is a fifth of the tolerance: even fully correlated batches would meet it), and the
  * standard error is at most `tolerance` times the amplitude. Checks are made at the first cycle
  * end after max(min_time, min_window), then whenever the cycles have grown by a fifth, not at
- * every cycle end: each check is another chance to stop on a fluctuation (checking at every
- * cycle end made +-2 standard errors cover the truth in ~82 % of runs). max_time ends the run
+ * every cycle end: each check is another chance to stop on a fluctuation (with a check at every
+ * cycle end +-2 standard errors would cover the truth in only ~82 % of runs). max_time ends the run
  * regardless (converged false).
  */
 #include "fem/harmonic_fit.h"

@@ -1,4 +1,4 @@
-# Layering check (README "Layout"): a module may include only the modules below it.
+# Layering check (README.md, "Layout"; docs/code-structure.md section 1): a module may include only the modules below it.
 #   core     -> (nothing of the project)
 #   dem, fem -> core
 #   coupling -> core, dem, fem

@@ -12,7 +12,7 @@ Parts (run one after the other, never at once: each is one core):
   `series/energy_residual`, `work_walls`, `kinetic`, the three dissipations) and two particle
   snapshots only (shake/snapshot_interval = settle + duration: the start and the last step).
 - coupled: the 64 x 1.59 mm damper at 400mV (apps/cases/olson2003/spheres64_400mV.prm: the fill
-  bounces, above 1 g, at this level; README "Validation") on the lumped structure at 37.5 Hz (the
+  bounces, above 1 g, at this level; docs/olson2003/README.md) on the lumped structure at 37.5 Hz (the
   added-mass resonance) for 100 s of drive (--quick: 1 s): `pdamp run --set drive/frequency=37.5
   --set time/min=T --set time/max=T -o`. `run -o` writes no ledger series (only tip
   displacement, acceleration, drive force and the last 5 cycles' snapshots), so the ledger is read

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Speed against accuracy: work-precision charts and measured stability limits (issue 13).
+"""Speed against accuracy: work-precision charts and measured stability limits.
 
     pdamp study speed-accuracy [--quick] [--parts a,b,c,d] [--out docs/speed-accuracy]
     scripts/speed_accuracy.py --pdamp build/apps/pdamp [same options]

@@ -42,9 +42,9 @@ add_test(NAME cited_paths
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_cited_paths.py ${PROJECT_SOURCE_DIR})
 set(cited_planted ${CMAKE_CURRENT_BINARY_DIR}/cited_paths_planted)
 set(planted_page no_such_page)
-set(planted_issue 7)
+set(planted_number 7)
 file(WRITE ${cited_planted}/docs/guide.md
-     "The steps: docs/${planted_page}.md.\nAs asked in issue ${planted_issue}.\n")
+     "The steps: docs/${planted_page}.md.\nAs asked in issue ${planted_number}.\n")
 add_test(NAME cited_paths_detects_planted
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_cited_paths.py ${cited_planted})
 set_tests_properties(cited_paths PROPERTIES LABELS unit)

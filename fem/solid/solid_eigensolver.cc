@@ -72,8 +72,8 @@ namespace pdamp::fem
     to_petsc(mass, m);
 
     // Direct Cholesky factorisation of K - 0 M inside the spectral transformation, chosen by
-    // options (solid_eigensolver.h). MUMPS where PETSc has it (measured 1.6 s against 2.2 s for
-    // PETSc's own on refinement 1; through options it does not crash as set_solver does),
+    // options (solid_eigensolver.h). MUMPS where PETSc has it (faster than PETSc's own
+    // factorisation on refinement 1; through options it does not crash as set_solver does),
     // else PETSc's own with nested-dissection ordering.
     set_option("-st_ksp_type", "preonly");
     set_option("-st_pc_type", "cholesky");

@@ -1,4 +1,4 @@
-// Every class of bad input (issue 14 item 1), refused as a user meets it: exit code 2, one line
+// Every class of bad input, refused as a user meets it: exit code 2, one line
 // `pdamp: error: <entry> = <value>: <why>` on stderr, nothing on stdout (no progress, no
 // summary), and no file written: neither the results file of `-o` nor anything else in the
 // run's directory. The checks run in the order parse, consistency pass, work, so a refusal

@@ -18,7 +18,7 @@ def resonance(f, fn=38.056, zeta=0.002):
 
 
 failures = []
-# The paper's beam (38.056 Hz, 0.2 % damping) on the earlier 0.2 Hz grid with the undamped
+# The paper's beam (38.056 Hz, 0.2 % damping) on a 0.2 Hz grid with the undamped
 # case's refinement at the peak: the closed-form mean by a 1e6-point trapezoid.
 grid = np.unique(np.round(np.concatenate([np.arange(36.0, 40.01, 0.2), np.arange(37.95, 38.16, 0.025)]), 6))
 exact = np.trapz(resonance(np.linspace(37, 38, 10 ** 6 + 1)), np.linspace(37, 38, 10 ** 6 + 1))

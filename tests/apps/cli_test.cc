@@ -156,7 +156,7 @@ INSTANTIATE_TEST_SUITE_P(
     BadInput{"unwritable_output", nullptr, "-o DIR/no/such/dir.h5", "-o"}),
   [](const ::testing::TestParamInfo<BadInput>& param_info) { return std::string(param_info.param.name); });
 
-// An output that cannot be written is refused before any work (issue 14): every subcommand that
+// An output that cannot be written is refused before any work: every subcommand that
 // writes -o checks it after parsing, before a structure is built or a fill settles (a sweep would
 // otherwise find out after its first point), with one line, exit 2, and no file left behind.
 TEST(OutputPath, AnUnwritableOutputIsRefusedBeforeAnyWork)

@@ -1,4 +1,4 @@
-// Export (README 'Export') as a user runs it: `--uff` of modes, sweep and run parsed back by a
+// Export (docs/reference/export.md) as a user runs it: `--uff` of modes, sweep and run parsed back by a
 // minimal reader of the Universal File Format; `run -o` series with units and an XDMF file whose
 // every HDF5 reference exists in the results file with the shape it claims.
 #include "core/constants.h"

@@ -209,8 +209,8 @@ TEST(Reproducibility, OneAndTwoMpiRanksWriteIdenticalSweepFiles)
 
 // A run that fails part-way with -o (here its checkpoint directory is removed under it, as a full
 // or vanished disk would fail it) exits 1 with the one-line message, and the results file it
-// leaves is closed and readable with what it held (issue 15 item 3; before, an error with the
-// file open aborted in deal.II's HDF5 destructor). Input errors with -o leave no file at all
+// leaves is closed and readable with what it held (the error closes it first: left open, deal.II's
+// HDF5 destructor would abort during the exception). Input errors with -o leave no file at all
 // (bad_input_test.cc; params and impact here).
 TEST(FailureWithOutput, EachCommandClosesItsFileAndKeepsWhatItHolds)
 {

@@ -50,7 +50,7 @@ TEST(SolidModesCommand, FirstVerticalBendingWithinOnePercentOfEulerBernoulli)
     EXPECT_NE(solid.out.find(std::string("\"") + key + "\":"), std::string::npos) << key;
   const double f_eb = json_number(eb.out, "frequencies_hz");
   const double f_s  = json_number(solid.out, "frequencies_hz");
-  EXPECT_NEAR(f_eb, 38.0559, 1e-4); // the empty-cavity beam (README), 6 digits
+  EXPECT_NEAR(f_eb, 38.0559, 1e-4); // the empty-cavity beam (docs/reference/commands.md, "Cases"), 6 digits
   EXPECT_NEAR(f_s / f_eb, 1.0, 0.01);
   EXPECT_GT(f_s, f_eb); // stiffer, never softer: the clamp only adds restraint
 }

@@ -293,7 +293,7 @@ TEST(SweepCommand, BadModeExitsTwoNamingIt)
   EXPECT_NE(r.err.find("sweep/mode"), std::string::npos) << r.err;
 }
 
-// More MPI ranks than points: warned of before any work (issue 14), and the sweep still runs
+// More MPI ranks than points: warned of before any work, and the sweep still runs
 // (the numbers are a serial run's; the third rank builds its structure and waits).
 TEST(SweepCommand, MoreRanksThanPointsIsWarnedOf)
 {

@@ -3,7 +3,7 @@
 # pvbatch is installed): both Xdmf3 readers make 64 vertex cells of the 64 spheres and the
 # cavity's 12 edges over its 8 corners, and the beam's 20 segments; Xdmf3ReaderT names the
 # blocks (beam[k], particles[k], cavity[k]). Xdmf3ReaderS reads every grid as a piece of one
-# dataset, without names, by design (README "Export"): the files with one object each
+# dataset, without names, by design (docs/reference/export.md): the files with one object each
 # (shake_particles.xdmf, run_beam.xdmf, ...) give it one dataset per file, named by the file.
 #   tests/apps/xdmf_in_paraview.sh PDAMP PVBATCH OUTDIR
 set -euo pipefail

@@ -223,7 +223,7 @@ TEST(CoupledRun, RestingSphereActsAsAddedMass)
 // the particles' force on the cavity equals minus their change of momentum plus the impulse of
 // their weight (velocity Verlet updates momentum exactly by the forces it applies, so only
 // rounding remains: 1e-9 of the weight's impulse); (2) the energy ledger closes: residual below
-// 1e-3 of the energy dissipated (the coupling's acceptance bound, README 'Coupled runs'), with
+// 1e-3 of the energy dissipated (the coupling's acceptance bound, coupling/README.md), with
 // one DEM step per structure step.
 TEST(CoupledRun, BouncingFillConservesMomentumAndEnergy)
 {

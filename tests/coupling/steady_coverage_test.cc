@@ -101,7 +101,7 @@ namespace
   }
 } // namespace
 
-// Every scenario the review found the old rule failing on, and the fluctuation a resonant
+// The scenarios that defeat a simpler stopping rule (beats, modulation, relaxation), and the fluctuation a resonant
 // structure carries: +-2 reported standard errors cover the true amplitude in at least 90 % of
 // 60 runs (the binomial spread of 60 runs at 95 % is +-2.8 %: a rule covering 90 % passes with
 // probability ~0.9 at 84 %, so 84 % is the line a 90 % rule must clear). Measured with 200 runs

@@ -145,7 +145,7 @@ TEST(DemContactKernels, OlsonChunkEqualsPerContact)
 
 TEST(DemContactKernels, PairKinematicsEqualsThePerContactFormulas)
 {
-  // The pair loop's kinematics before the chunks, in Eigen: n = d/|d|, overlap, v_n, v_t.
+  // The pair kinematics written per contact, in Eigen: n = d/|d|, overlap, v_n, v_t.
   RandomContacts random;
   ContactChunk   c{};
   const std::size_t n = ContactChunk::N - 1;

@@ -69,8 +69,8 @@ namespace
   void check_shaken_ledger(const char* law)
   {
     // 64 spheres of 1.59 mm shaken at 5 g, 40 Hz (the peers' level) for 0.03 s after 0.01 s of
-    // settling. Residual below 1e-3 of the dissipated energy (the DEM acceptance target, README
-    // 'Tests'); by construction it is the O(dt^2) end term dt^2/8 sum |f|^2/m, far smaller.
+    // settling. Residual below 1e-3 of the dissipated energy (the DEM acceptance target,
+    // docs/tests.md); by construction it is the O(dt^2) end term dt^2/8 sum |f|^2/m, far smaller.
     ShakeSetup s;
     s.stepper.material.contact_law = law;
     s.settle_s                     = 0.01;

@@ -167,7 +167,7 @@ TEST(FemSteadyStart, CarriedMassStartIsTheAddedMassSteadyState)
 }
 
 // Phase-continuous drive: a change of frequency keeps the phase, so the drive force has no
-// jump. Before, the phase was 2 pi f t of the absolute time, a jump of 2 pi frac(f_new T0)
+// jump. A phase of 2 pi f t of the absolute time would jump by 2 pi frac(f_new T0)
 // (292 degrees at 37.0 -> 37.1 Hz after 8.1 s).
 TEST(FemSteadyStart, DrivePhaseRunsOnThroughAChangeOfFrequency)
 {

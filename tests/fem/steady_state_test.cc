@@ -188,7 +188,8 @@ TEST(FemSteadyState, DetectorHonoursMinAndMaxTime)
 namespace
 {
   // Drive response plus a start transient at the beam's f1 decaying with 1/(zeta omega_1) =
-  // 2.1 s: the beat that made the old window rule stop at +26 % (the 1-sphere curve at 37.7 Hz).
+  // 2.1 s: a beat that a window shorter than two decay times stops on far from the steady
+  // amplitude (+26 % for the 1-sphere curve at 37.7 Hz).
   double beating(const double t, const double f, const double amplitude, const double transient)
   {
     const double f1 = 38.06, tau = 1.0 / (2e-3 * 2.0 * pi * f1);

@@ -1,4 +1,4 @@
-# Seeded mutation fuzzers (ctest label `fuzz`, not `unit`: README "Tests"). fuzz_inputs needs no
+# Seeded mutation fuzzers (ctest label `fuzz`, not `unit`: docs/tests.md). fuzz_inputs needs no
 # deal.II (frequency lists, LAMMPS start files) and runs in every build, the sanitizer build of
 # .ci/run included; fuzz_parameter_file (case files, --set overrides, the start file through the
 # program's fill) needs deal.II. Each runs PDAMP_FUZZ_SECONDS (default 30 s) from the fixed seed

@@ -1,4 +1,4 @@
-// Fuzz targets that need no deal.II (README "Tests", the `fuzz` label): frequency lists
+// Fuzz targets that need no deal.II (docs/tests.md, the `fuzz` label): frequency lists
 // (pdamp::parse_number_list) and LAMMPS data start files (pdamp::dem::read_lammps_data and
 // particles_from_lammps, what `particles/start_file` goes through). Harness and options:
 // fuzz_harness.h.

@@ -1,4 +1,4 @@
-// Fuzz targets of the program's input that need deal.II (README "Tests", the `fuzz` label): case
+// Fuzz targets of the program's input that need deal.II (docs/tests.md, the `fuzz` label): case
 // files (ParameterFile::parse_file), `--set section/key=value` overrides (ParameterFile::set), and
 // start files through the program's fill (pdamp::initial_fill, apps/fill.cc). Harness and
 // options: fuzz_harness.h.
