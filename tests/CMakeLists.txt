@@ -18,7 +18,8 @@ function(pdamp_add_test name)
 endfunction()
 
 # The module layering (scripts/check_layering.cmake): on the source tree, and on a planted tree
-# with one forbidden include of each kind and one allowed include, which it must name.
+# with one forbidden include of each kind (relative paths and fem -> fem/solid among them) and
+# allowed ones beside them; it must name exactly the forbidden ones.
 add_test(NAME layering
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/scripts/check_layering.cmake)
 set(planted ${CMAKE_CURRENT_BINARY_DIR}/layering_planted)
@@ -27,12 +28,15 @@ file(WRITE ${planted}/dem/b.cc "#include \"core/constants.h\"\n#include \"fem/st
 file(WRITE ${planted}/fem/c.h "#include <Eigen/Core>\n#  include \"dem/stepper.h\"\n")
 file(WRITE ${planted}/coupling/d.cc "#include \"dem/stepper.h\"\n#include \"apps/json.h\"\n")
 file(WRITE ${planted}/apps/e.cc "#include \"coupling/frequency_point.h\"\n")
+file(WRITE ${planted}/fem/f.cc "#include \"../dem/particles.h\"\n#include \"../core/constants.h\"\n")
+file(WRITE ${planted}/fem/g.h "#include \"fem/solid/solid_factory.h\"\n")
+file(WRITE ${planted}/fem/solid/h.cc "#include \"../structure.h\"\n#include \"../../coupling/sweep_plan.h\"\n")
 add_test(NAME layering_detects_planted_include
          COMMAND ${CMAKE_COMMAND} -DROOT=${planted} -P ${PROJECT_SOURCE_DIR}/scripts/check_layering.cmake)
 set_tests_properties(layering PROPERTIES LABELS unit)
-# The exit code is not checked once a pass expression is set: the expression names all four.
+# The exit code is not checked once a pass expression is set: the expression names all seven.
 set_tests_properties(layering_detects_planted_include PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "core/a.h: core/ may not include dem/particles.h.*dem/b.cc: dem/ may not include fem/structure.h.*fem/c.h: fem/ may not include dem/stepper.h.*coupling/d.cc: coupling/ may not include apps/json.h.*4 forbidden include")
+  PASS_REGULAR_EXPRESSION "core/a.h: core/ may not include dem/particles.h.*dem/b.cc: dem/ may not include fem/structure.h.*fem/c.h: fem/ may not include dem/stepper.h.*fem/f.cc: fem/ may not include ../dem/particles.h.*fem/g.h: fem/ may not include fem/solid/solid_factory.h.*fem/solid/h.cc: fem/solid/ may not include ../../coupling/sweep_plan.h.*coupling/d.cc: coupling/ may not include apps/json.h.*7 forbidden include")
 
 add_subdirectory(dem)
 add_subdirectory(fem)
