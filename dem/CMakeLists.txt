@@ -11,11 +11,11 @@ add_library(pdamp_dem
   contact_kernels.cc
   kick_tables.cc
   full_step_velocities.cc
-  granular_stepper.cc
   contact_law_registry.cc
   initial_fill.cc
   impact.cc
   step_accuracy.cc
+  step_envelopes.cc
   impact_bound.cc
   ledger_guard.cc
   shake.cc

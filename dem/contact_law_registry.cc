@@ -1,9 +1,13 @@
 #include "dem/contact_law_registry.h"
 
-#include "dem/granular_stepper.h"
+#include "dem/granular_stepper_impl.h"
 
 namespace pdamp::dem
 {
+  // The stepper of each row, instantiated here beside its row (the tests build them directly).
+  template class GranularStepper<OlsonLaw>;
+  template class GranularStepper<HertzMindlinLaw>;
+
   namespace
   {
     template <class Law>
@@ -16,9 +20,9 @@ namespace pdamp::dem
   const std::vector<ContactLawEntry>& contact_law_registry()
   {
     static const std::vector<ContactLawEntry> table = {
-      {"olson", &create<OlsonLaw>,
+      {"olson", &create<OlsonLaw>, &olson_step_envelope,
        "Lee-Radok viscoelastic Hertz (Olson 2003 eqs. 11-12) + Coulomb sliding (eq. 13)"},
-      {"hertz-mindlin", &create<HertzMindlinLaw>,
+      {"hertz-mindlin", &create<HertzMindlinLaw>, &hertz_mindlin_step_envelope,
        "Hertz + Tsuji damping from restitution + Mindlin spring with Coulomb limit (peers' law)"},
     };
     return table;

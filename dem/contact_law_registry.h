@@ -3,10 +3,11 @@
  * @file contact_law_registry.h
  * @brief Run-time choice of the contact law: one table, keyword -> factory of the stepper
  * templated on that law (docs/code-structure.md section 2, like LAMMPS
- * gran_sub_mod_register.cpp). A new law = one header + one row here + one instantiation in
- * granular_stepper.cc + one test.
+ * gran_sub_mod_register.cpp): its name, its stepper, its measured step-accuracy envelope and its
+ * help line. How to add a law: dem/README.md.
  */
 #include "dem/particles.h"
+#include "dem/step_envelopes.h"
 #include "dem/stepper.h"
 
 #include <memory>
@@ -23,6 +24,8 @@ namespace pdamp::dem
   {
     const char*    name;        ///< value of material/contact_law
     StepperFactory create;      ///< builds GranularStepper<Law>
+    /// The law's measured step-accuracy envelope (step_envelopes.h), used by step_accuracy.h
+    const StepEnvelope& (*step_envelope)(const MaterialParameters&);
     const char*    description; ///< one line for `pdamp params` / help strings
   };
 

@@ -7,7 +7,7 @@
  * loops (pair_forces.h, wall_forces.h), the ledger's work (contact_work.h) and stored energy
  * (stored_energy.h), the kick tables of the flat step loop (kick_tables.h) and the full-step
  * velocities (full_step_velocities.h); it keeps the time loop. Definitions in
- * granular_stepper_impl.h, instantiated for the laws of contact_laws.h in granular_stepper.cc.
+ * granular_stepper_impl.h, instantiated for each law beside its row in contact_law_registry.cc.
  */
 #include "dem/contact_chunk.h"
 #include "dem/contact_guard.h"
@@ -90,7 +90,4 @@ namespace pdamp::dem
     DissipationMark        checked_;                ///< the ledger at the last check_ledger()
     std::uint64_t          n_steps_ = 0;
   };
-
-  extern template class GranularStepper<OlsonLaw>;
-  extern template class GranularStepper<HertzMindlinLaw>;
 } // namespace pdamp::dem

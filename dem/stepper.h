@@ -12,6 +12,7 @@
 #include "dem/particle_view.h"
 #include "dem/particles.h"
 #include "core/cavity_boundary.h"
+#include "core/constants.h"
 
 #include <Eigen/Core>
 
@@ -23,7 +24,7 @@ namespace pdamp::dem
   /** @brief Numerical settings of the stepper. */
   struct StepperOptions
   {
-    Eigen::Vector3d gravity_world = Eigen::Vector3d(0.0, 0.0, -9.81); ///< [m/s^2] (docs/design.md section 1)
+    Eigen::Vector3d gravity_world = Eigen::Vector3d(0.0, 0.0, -gravity); ///< [m/s^2] (docs/design.md section 1)
     double skin_fraction = 0.025;      ///< neighbour skin / largest diameter [-] (peers: 0.025 best; measured best here too)
     bool   reorder_on_rebuild = false; ///< sort particles by cell at each rebuild (locality for large n)
   };

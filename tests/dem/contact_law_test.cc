@@ -1,6 +1,7 @@
 // Unit checks of the contact laws against their closed forms (docs/code-structure.md section 6),
 // one contact at a time, no integrator.
 #include "dem/contact_law_registry.h"
+#include "dem/step_accuracy.h"
 #include "dem/contact_laws.h"
 #include "dem/initial_fill.h"
 
@@ -154,4 +155,33 @@ TEST(DemContactLaw, RegistryBuildsEachLawAndRejectsUnknown)
   EXPECT_EQ(std::string(contact_law_registry().front().name), "olson");
   s.material.contact_law = "dashpot";
   EXPECT_THROW(make_stepper(p, s), std::invalid_argument);
+}
+
+// Each row carries its own measured envelope (no law falls back on another's): a real error table
+// is positive, below 1 (an error of the energy lost can exceed 100 % only unresolved, which the
+// refusal below 3 steps per contact covers) and falls with the steps (more steps never resolve
+// an impact worse in the worst case, docs/speed-accuracy/impacts.md).
+TEST(DemContactLaw, EveryRegisteredLawHasItsOwnFallingStepEnvelope)
+{
+  MaterialParameters m;
+  for (const ContactLawEntry& e : contact_law_registry())
+  {
+    ASSERT_NE(e.step_envelope, nullptr) << e.name;
+    m.contact_law                 = e.name;
+    const StepEnvelope& envelope = e.step_envelope(m);
+    for (std::size_t k = 0; k < envelope.error.size(); ++k)
+    {
+      EXPECT_GT(envelope.error[k], 0.0) << e.name << " at " << envelope_steps[k] << " steps";
+      EXPECT_LT(envelope.error[k], 1.0) << e.name << " at " << envelope_steps[k] << " steps";
+      if (k > 0)
+      {
+        EXPECT_LT(envelope.error[k], envelope.error[k - 1]) << e.name << " at " << envelope_steps[k] << " steps";
+      }
+    }
+    // The prediction reads the row's table (times its margin) at a tabulated step.
+    EXPECT_NEAR(predicted_impact_error(m, envelope_steps[8]), 1.25 * envelope.error[8], 1e-12) << e.name; // round-off of log/pow
+  }
+  const StepEnvelope& olson_midpoint = olson_step_envelope(m);
+  m.olson_increment                  = OlsonIncrement::exact;
+  EXPECT_NE(&olson_step_envelope(m), &olson_midpoint); // olson's envelope follows its increment
 }
