@@ -47,7 +47,7 @@ namespace pdamp
     double amplitude_for(const double g_level)
     {
       const double w = 2.0 * pi * shake_frequency;
-      return g_level * 9.81 / (w * w);
+      return g_level * gravity / (w * w);
     }
 
     std::vector<Scene> all_scenes()

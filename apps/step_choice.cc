@@ -4,6 +4,7 @@
 #include "core/scene_defaults.h"
 #include "dem/impact_bound.h"
 #include "dem/step_accuracy.h"
+#include "core/constants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,7 +27,7 @@ namespace pdamp
     dem::ImpactSpeeds          worst;
     for (const dem::CavityShaking& m : motions)
     {
-      const dem::ImpactSpeeds s = dem::largest_impact_speeds(m, gap, 9.81, e);
+      const dem::ImpactSpeeds s = dem::largest_impact_speeds(m, gap, gravity, e);
       worst.wall                = std::max(worst.wall, s.wall);
       worst.pair                = std::max(worst.pair, s.pair);
     }

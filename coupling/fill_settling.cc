@@ -2,6 +2,7 @@
 
 #include "core/invalid_parameter.h"
 #include "dem/settle.h"
+#include "core/constants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +21,6 @@ namespace pdamp::coupling
     const dem::ParticleView v        = fill.view();
     const double            mass     = v.total_mass();
     const double            diameter = v.size() > 0 ? 2.0 * *std::max_element(v.radius.begin(), v.radius.end()) : 0.0;
-    constexpr double gravity = 9.81; // [m/s^2], the stepper's default (dem/stepper.h)
 
     SettleReport report;
     report.kinetic_limit_j = rules.kinetic_fraction * mass * gravity * diameter;
