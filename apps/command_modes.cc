@@ -75,11 +75,11 @@ namespace pdamp
       const Eigen::VectorXd     f  = s.modes.frequencies_hz();
       const std::vector<double> mm = cavity_modal_masses(s.modes);
       const Eigen::VectorXd     me = s.modes.effective_masses();
-      std::cout << "modes of " << s.model << ": Q" << s.mesh.degree << " " << s.mesh.source << " mesh, refinement "
+      std::cout << "modes of " << option_keyword(s.model) << ": Q" << s.mesh.degree << " " << s.mesh.source << " mesh, refinement "
                 << s.mesh.refinement << ", " << s.mesh.n_cells << " cells, " << s.mesh.n_unknowns
                 << " unknowns; SLEPc " << s.solve_seconds << " s (" << s.mass << " mass)\n"
                 << "  stable explicit step " << s.stable_step << " s";
-      if (s.model == "solid-modal")
+      if (fem::traits(s.model).modal)
         std::cout << " (2/omega_K; the full mesh's: " << s.explicit_stable_step << " s)";
       std::cout << "\n  mode   frequency [Hz]   class                 modal mass [kg]   effective mass z [kg]\n";
       bool any_without_z = false;
@@ -144,7 +144,7 @@ namespace pdamp
       const std::unique_ptr<fem::Structure> s  = make_case_structure(p, c);
       auto* const                           cd = dynamic_cast<fem::CentralDifferenceStructure*>(s.get());
       if (cd == nullptr)
-        throw UsageError("--measure-stability: structure/model = " + p.structure.model +
+        throw UsageError(std::string("--measure-stability: structure/model = ") + option_keyword(p.structure.model) +
                          " is not stepped by central differences");
       return fem::measure_stable_step(*cd);
     }
@@ -173,7 +173,7 @@ namespace pdamp
       // UFF mode shapes are written at the beam's nodes; the solid's shapes go to XDMF (-o).
       if (!uff->empty() && solid)
         throw UsageError("--uff = " + *uff + ": mode shapes in UFF are written for the beam models (lumped, eb, "
-                         "eb-modal); for " + run.parameters().structure.model + " use -o (HDF5 + XDMF)");
+                         "eb-modal); for " + option_keyword(run.parameters().structure.model) + " use -o (HDF5 + XDMF)");
       try
       {
         // structure/modes = auto: the K that serves every frequency of sweep/frequencies, the
@@ -195,7 +195,7 @@ namespace pdamp
       const auto me = to_std(report.modes().effective_masses());
 
       JsonObject summary;
-      summary.add("model", report.model())
+      summary.add("model", option_keyword(report.model()))
         .add("frequencies_hz", f)
         .add("modal_masses_kg", mm)
         .add("effective_masses_kg", me)
@@ -230,7 +230,7 @@ namespace pdamp
           print_solid(*report.solid);
         else
         {
-          std::cout << "modes of " << report.model() << " (stable explicit step " << report.stable_step()
+          std::cout << "modes of " << option_keyword(report.model()) << " (stable explicit step " << report.stable_step()
                     << " s)\n"
                     << "  mode   frequency [Hz]   modal mass [kg]   effective mass z [kg]\n";
           for (std::size_t i = 0; i < f.size(); ++i)
@@ -248,7 +248,7 @@ namespace pdamp
           results->write_scalar("modes/measured_stable_step", probe->measured_s, "s");
           results->write_scalar("modes/measured_unstable_step", probe->unstable_s, "s");
         }
-        results->set_attribute("modes", "model", report.model());
+        results->set_attribute("modes", "model", option_keyword(report.model()));
         if (report.solid)
         {
           write_solid(*results, *report.solid, shapes);

@@ -49,7 +49,7 @@ namespace pdamp
         warn_if_coarse(coupled.step_choice(), p);
       Checkpointer checkpointer(*checkpoint_options, run);
       ResultsFile* results = run.results();
-      Progress              progress("run " + p.structure.model + " at " + JsonObject::number(p.drive.frequency) +
+      Progress              progress("run " + std::string(option_keyword(p.structure.model)) + " at " + JsonObject::number(p.drive.frequency) +
                                        " Hz",
                                      run.quiet() || run.json());
       const Eigen::Vector3d    tip_rest = coupled.structure().attachment_motion().position_world;
@@ -63,7 +63,7 @@ namespace pdamp
         if (results != nullptr)
           series->write(*results);
         if (!uff->empty())
-          write_run_uff(*uff, *series, tip_rest, p.structure.model, p.drive.frequency);
+          write_run_uff(*uff, *series, tip_rest, option_keyword(p.structure.model), p.drive.frequency);
       };
       // The archive: the series first (whether there are any must agree), then the point's state.
       const auto save_series = [&](StateArchive& a) {
@@ -98,7 +98,7 @@ namespace pdamp
 
       JsonObject summary = point_summary(r);
       coupled.add_resolution(summary);
-      summary.add("model", p.structure.model).add("tip_force_n", coupled.tip_force());
+      summary.add("model", option_keyword(p.structure.model)).add("tip_force_n", coupled.tip_force());
       // What the impact bound held against (settling included): null without a simulated fill.
       const double none = std::numeric_limits<double>::quiet_NaN();
       const dem::ClosingSpeeds closing = coupled.fill() != nullptr ? coupled.fill()->largest_closing_speeds()
@@ -106,7 +106,7 @@ namespace pdamp
       summary.add("largest_wall_closing_speed_m_s", closing.wall).add("largest_pair_closing_speed_m_s", closing.pair);
       run.print_summary(summary);
       if (!run.json() && !run.quiet())
-        std::cout << p.structure.model << (coupled.has_particles() ? " + damper" : "") << " at " << r.frequency_hz
+        std::cout << option_keyword(p.structure.model) << (coupled.has_particles() ? " + damper" : "") << " at " << r.frequency_hz
                   << " Hz, tip force " << coupled.tip_force() << " N: tip amplitude " << r.tip_amplitude_m
                   << " +- " << r.tip_amplitude_stderr_m << " m, phase " << r.tip_phase_rad << " rad, " << (r.converged ? "steady" : "NOT steady")
                   << " after " << r.simulated_time_s << " s (" << r.steps << " steps, " << r.wall_time_s

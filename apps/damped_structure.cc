@@ -29,7 +29,7 @@ namespace pdamp
     coupling::TransientScales free_response(const CaseParameters& p, const double carried_mass)
     {
       fem::StructureInputs c = structure_inputs(p);
-      c.structure.model      = "lumped";
+      c.structure.model      = fem::StructureModel::lumped;
       c.added_mass           = p.particles.rigid ? fill_mass(p) : 0.0;
       const fem::ModalData empty = fem::describe_modes(c).modes;
       c.added_mass += carried_mass;
@@ -61,7 +61,7 @@ namespace pdamp
       // structure/modes = auto: each frequency's own K (a point's K does not depend on the run's
       // other frequencies), one structure per K. The points of a continued sweep share one state,
       // so one structure with the largest K of them all.
-      shared_modes_ = p.sweep.mode != "fresh" && frequencies.size() > 1;
+      shared_modes_ = coupling::is_continuation(p.sweep.mode) && frequencies.size() > 1;
       if (shared_modes_)
       {
         fem::StructureInputs c = inputs_;
@@ -194,7 +194,7 @@ namespace pdamp
   void DampedStructure::add_resolution(JsonObject& summary) const
   {
     add_step_choice(summary, step_);
-    const bool            modal = p_.structure.model == "eb-modal" || p_.structure.model == "solid-modal";
+    const bool            modal = fem::traits(p_.structure.model).modal;
     const double          none  = std::numeric_limits<double>::quiet_NaN(); // null in JSON
     const fem::ModeChoice most  = mode_choice();
     std::vector<double>   by_frequency;

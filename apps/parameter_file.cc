@@ -138,10 +138,10 @@ namespace pdamp
     void declare_structure(ParameterHandler& prm, fem::StructureParameters& s, fem::SolidParameters& solid)
     {
       prm.enter_subsection("structure");
-      prm.add_parameter("model", s.model,
-                        "Structure carrying the cavity: lumped (paper Fig. 3), eb (Euler-Bernoulli FE), "
-                        "eb-modal, solid (deal.II 3D), solid-modal",
-                        Patterns::Selection("lumped|eb|eb-modal|solid|solid-modal"));
+      std::string models;
+      for (const fem::StructureModelTraits& t : fem::structure_models)
+        models += (models.empty() ? "" : "; ") + std::string(t.keyword) + ": " + t.description;
+      prm.add_parameter("model", s.model, "Structure carrying the cavity: " + models);
       // `auto` or a count: declared as text, turned into s.modes / modes_auto by its action.
       prm.declare_entry("modes", Patterns::Tools::to_string(s.modes), Patterns::Anything(),
                         "Modes K kept by the modal models [-], or auto (eb-modal): at each drive frequency the fewest "
@@ -257,8 +257,7 @@ namespace pdamp
       prm.add_parameter("frequencies", c.sweep.frequencies, "Frequencies [Hz]: comma-separated frequencies or `start:stop:step` ranges",
                         Patterns::Anything());
       prm.add_parameter("mode", c.sweep.mode,
-                        "fresh: new start per point (paper); up/down/both: continue from the previous point",
-                        Patterns::Selection("fresh|up|down|both"));
+                        "fresh: new start per point (paper); up/down/both: continue from the previous point");
       prm.add_parameter("starts", c.sweep.starts,
                         "Fresh points: the starts each frequency runs from, comma-separated (steady, rest, thrown); "
                         "where the first two end on different outcomes a thrown start is added. A structure "

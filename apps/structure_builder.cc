@@ -8,7 +8,7 @@
 
 namespace pdamp
 {
-  bool is_solid_model(const std::string& model) { return model == "solid" || model == "solid-modal"; }
+  bool is_solid_model(const fem::StructureModel model) { return fem::traits(model).needs_deal_ii; }
 
   fem::FillLoad fill_load(const CaseParameters& p)
   {
@@ -20,9 +20,8 @@ namespace pdamp
   fem::ModeChoice resolve_modes(fem::StructureInputs& c, const std::vector<double>& frequencies,
                                 const fem::FillLoad& fill)
   {
-    const std::string& model = c.structure.model;
     // K means nothing to the models that step all their unknowns.
-    if (!c.structure.modes_auto || model == "lumped" || model == "eb" || model == "solid")
+    if (!c.structure.modes_auto || !fem::traits(c.structure.model).modal)
       return {c.structure.modes, std::numeric_limits<double>::quiet_NaN()};
     const fem::ModeChoice choice = fem::choose_case_modes(c, frequencies, fill);
     c.structure.modes            = choice.modes;

@@ -51,7 +51,7 @@ namespace pdamp
                                 const fem::FillLoad& fill);
 
   /** @brief Whether `structure/model` names a deal.II solid model (`solid`, `solid-modal`). */
-  bool is_solid_model(const std::string& model);
+  bool is_solid_model(fem::StructureModel model);
 
   /**
    * @brief The steppable structure of a case.
@@ -67,7 +67,7 @@ namespace pdamp
     std::optional<fem::ModesReport>      beam;  ///< `lumped`, `eb`, `eb-modal`: shapes at the EB nodes
     std::optional<fem::SolidModesReport> solid; ///< `solid`, `solid-modal`: classes, mesh, timings
 
-    const std::string&    model() const { return beam ? beam->model : solid->model; }
+    fem::StructureModel   model() const { return beam ? beam->model : solid->model; }
     const fem::ModalData& modes() const { return beam ? beam->modes : solid->modes; }
     /** @brief Largest explicit step of the model as stepped [s]. */
     double stable_step() const { return beam ? beam->stable_step : solid->stable_step; }

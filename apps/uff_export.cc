@@ -73,7 +73,7 @@ namespace pdamp
   {
     std::ostringstream out;
     uff::write_units_si(out);
-    const bool         lumped  = r.model == "lumped";
+    const bool         lumped  = fem::traits(r.model).stable_step == fem::StableStepRule::single_mode; // no beam nodes
     const Eigen::Index n_beam  = lumped ? 0 : r.node_coordinates.size();
     std::vector<uff::Node> nodes;
     for (Eigen::Index i = 0; i < n_beam; ++i)
@@ -93,10 +93,10 @@ namespace pdamp
       const double scale    = unit_tip ? 1.0 / phi_c : 1.0;
 
       uff::NormalMode mode;
-      mode.id           = {"pdamp modes: mode " + std::to_string(m + 1) + " of " + r.model,
+      mode.id           = {"pdamp modes: mode " + std::to_string(m + 1) + " of " + option_keyword(r.model),
                            unit_tip ? "shape scaled to unit cavity z displacement; modal mass [kg]"
                                     : "shape mass-normalised (cavity z vanishes); modal mass 1 kg",
-                           date, model_line(r.model),
+                           date, model_line(option_keyword(r.model)),
                            "nodes 1..: beam axis from the root, 1001: cavity centre; ry = -dw/dx (about +y)"};
       mode.mode_number  = static_cast<int>(m + 1);
       mode.frequency_hz = r.modes.omega[m] / two_pi;

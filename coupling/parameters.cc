@@ -82,7 +82,5 @@ namespace pdamp::coupling
   {
     (void)frequency_list();
     (void)start_list();
-    if (mode != "fresh" && mode != "up" && mode != "down" && mode != "both")
-      reject_parameter("sweep/mode", mode, "must be fresh, up, down or both");
   }
 } // namespace pdamp::coupling

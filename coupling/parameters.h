@@ -7,6 +7,7 @@
  */
 #include "core/scene_defaults.h"
 #include "coupling/point_start.h"
+#include "coupling/sweep_mode.h"
 
 #include <string>
 #include <vector>
@@ -71,7 +72,7 @@ namespace pdamp::coupling
   struct SweepParameters
   {
     std::string frequencies = "30:46:1"; ///< `f1, f2, ...` or `start:stop:step` [Hz]
-    std::string mode        = "fresh";   ///< `fresh`, `up`, `down` or `both`
+    SweepMode   mode        = SweepMode::fresh; ///< how the points follow each other
     /// fresh points: the starts each frequency is run from (`steady`, `rest`, `thrown`), comma-separated
     std::string  starts        = "steady, rest";
     unsigned int refine_rounds = 8; ///< most rounds of refinement and other starts (0: the grid only) [-]

@@ -6,7 +6,7 @@
 
 namespace pdamp::coupling
 {
-  std::vector<SweepPoint> plan_sweep(const std::vector<double>& frequencies, const std::string& mode,
+  std::vector<SweepPoint> plan_sweep(const std::vector<double>& frequencies, const SweepMode mode,
                                      const std::vector<PointStart>& starts)
   {
     if (frequencies.empty())
@@ -24,23 +24,20 @@ namespace pdamp::coupling
         plan.push_back({f[k], direction, branch, k == 0, starts.front(), 0,
                         k == 0 ? -1 : static_cast<std::int64_t>(plan.size()) - 1});
     };
-    if (mode == "fresh")
+    switch (mode)
     {
-      for (const double f : frequencies)
-        for (const PointStart s : starts)
-          plan.push_back({f, 0, static_cast<unsigned int>(plan.size()), true, s, 0, -1});
+      case SweepMode::fresh:
+        for (const double f : frequencies)
+          for (const PointStart s : starts)
+            plan.push_back({f, 0, static_cast<unsigned int>(plan.size()), true, s, 0, -1});
+        break;
+      case SweepMode::up: add_branch(frequencies, +1); break;
+      case SweepMode::down: add_branch(frequencies, -1); break;
+      case SweepMode::both:
+        add_branch(frequencies, +1);
+        add_branch(frequencies, -1);
+        break;
     }
-    else if (mode == "up")
-      add_branch(frequencies, +1);
-    else if (mode == "down")
-      add_branch(frequencies, -1);
-    else if (mode == "both")
-    {
-      add_branch(frequencies, +1);
-      add_branch(frequencies, -1);
-    }
-    else
-      reject_parameter("sweep/mode", mode, "must be fresh, up, down or both");
     return plan;
   }
 

@@ -19,6 +19,7 @@
  * its `predecessor` left, the point of the branch just before it in the branch's direction.
  */
 #include "coupling/point_start.h"
+#include "coupling/sweep_mode.h"
 
 #include <cstdint>
 #include <string>
@@ -43,12 +44,12 @@ namespace pdamp::coupling
   /**
    * @brief The points of a sweep's grid in output order (branch by branch).
    * @param[in] frequencies the list of sweep/frequencies (any order; up/down sort it)
-   * @param[in] mode        `fresh`, `up`, `down` or `both`
+   * @param[in] mode        sweep/mode
    * @param[in] starts      fresh points: the starts each frequency is run from (at least one);
    *                        continuation: the first's is the branches' first point's
-   * @throws std::invalid_argument for another mode, an empty list or no start
+   * @throws std::invalid_argument for an empty list or no start
    */
-  std::vector<SweepPoint> plan_sweep(const std::vector<double>& frequencies, const std::string& mode,
+  std::vector<SweepPoint> plan_sweep(const std::vector<double>& frequencies, SweepMode mode,
                                      const std::vector<PointStart>& starts = {PointStart::steady});
 
   /**

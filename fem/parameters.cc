@@ -38,9 +38,6 @@ namespace pdamp::fem
 
   void StructureParameters::validate() const
   {
-    if (model != "lumped" && model != "eb" && model != "eb-modal" && model != "solid" &&
-        model != "solid-modal")
-      reject_parameter("structure/model", model, "must be lumped, eb, eb-modal, solid or solid-modal");
     if (!modes_auto && modes < 1)
       reject_parameter("structure/modes", modes, "must be at least 1");
     if (!(modes_tolerance > 0.0 && modes_tolerance < 1.0))

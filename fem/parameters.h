@@ -10,6 +10,7 @@
  */
 #include "core/named_options.h"
 #include "core/scene_defaults.h"
+#include "fem/structure_model.h"
 
 #include <array>
 
@@ -75,7 +76,7 @@ namespace pdamp::fem
   /** @brief Section `structure`: which structure model carries the cavity. */
   struct StructureParameters
   {
-    std::string  model = "lumped"; ///< `lumped`, `eb`, `eb-modal`, `solid`, `solid-modal`
+    StructureModel model = StructureModel::lumped; ///< the table of fem/structure_model.h
     unsigned int modes = 4;        ///< modes kept by the modal models, K [-]; unused when modes_auto
     /// `structure/modes = auto`: at each drive frequency the fewest modes whose truncation error
     /// (the drive's tip receptance and the cavity's own receptance to the fill's force and

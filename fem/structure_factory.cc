@@ -23,10 +23,10 @@ namespace pdamp::fem
                               c.beam.mass_matrix, c.drive_location);
     }
 
-    void refuse_solid(const std::string& model)
+    void refuse_solid(const StructureModel model)
     {
-      if (model == "solid" || model == "solid-modal")
-        reject_parameter("structure/model", model,
+      if (traits(model).needs_deal_ii)
+        reject_parameter("structure/model", option_keyword(model),
                          "is built by the deal.II solid library, not by pdamp_fem");
     }
 
@@ -65,13 +65,14 @@ namespace pdamp::fem
     const BeamModel empty        = c.added_mass > 0.0 ? case_beam_model(empty_inputs) : m;
     LinearSystem    s;
     Eigen::MatrixXd q_map; // beam unknowns per unit of the system's unknowns
-    if (c.structure.model == "eb")
+    const StableStepRule rule = traits(c.structure.model).stable_step;
+    if (rule == StableStepRule::all_unknowns) // eb
     {
       s         = m.system;
       s.damping = empty.system.damping; // the same unknowns
       q_map     = Eigen::MatrixXd::Identity(m.beam.n_unknowns(), m.beam.n_unknowns());
     }
-    else if (c.structure.model == "eb-modal")
+    else if (rule == StableStepRule::kept_modes) // eb-modal
     {
       const unsigned int k = kept_modes(c, m);
       s     = modal_system(m.modal_data(k));
@@ -83,7 +84,7 @@ namespace pdamp::fem
         s.damping               = 0.5 * (d + d.transpose()); // exact symmetry, as modal_damping_matrix()
       }
     }
-    else // lumped (validate() admits nothing else): the coordinate is the cavity z of mode 1
+    else // lumped (the only single-mode Eigen model): the coordinate is the cavity z of mode 1
     {
       const ModalData  mode1  = m.modal_data(1);
       LumpedEquivalent lumped = lumped_equivalent(mode1);
@@ -99,9 +100,10 @@ namespace pdamp::fem
   ModeChoice choose_case_modes(const StructureInputs& c, const std::vector<double>& frequencies,
                                const FillLoad& fill)
   {
-    if (c.structure.model != "eb-modal")
+    if (!traits(c.structure.model).modes_auto)
       reject_parameter("structure/modes", "auto",
-                       "is chosen for structure/model = eb-modal (set K for solid-modal)");
+                       (std::string("is not chosen for structure/model = ") + option_keyword(c.structure.model) +
+                        " (set K)").c_str());
     if (frequencies.empty())
       reject_parameter("structure/modes", "auto", "needs at least one drive frequency");
     const BeamModel m   = case_beam_model(c);
@@ -135,8 +137,9 @@ namespace pdamp::fem
     const BeamModel m = case_beam_model(c);
     ModesReport     r;
     r.model = c.structure.model;
+    const StableStepRule rule = traits(c.structure.model).stable_step;
 
-    if (c.structure.model == "lumped")
+    if (rule == StableStepRule::single_mode) // lumped
     {
       const LumpedEquivalent l = lumped_equivalent(m.modal_data(1));
       const LinearSystem     s = lumped_system(l, m.system.attachment_rest_world);
@@ -150,12 +153,12 @@ namespace pdamp::fem
       return r;
     }
 
-    const unsigned int k = c.structure.model == "eb-modal"
+    const unsigned int k = rule == StableStepRule::kept_modes
                              ? kept_modes(c, m)
                              : std::min(c.structure.modes, m.beam.n_unknowns());
     r.modes = m.modal_data(k);
     // The EB model is stepped with all its unknowns, the modal one with the kept modes.
-    r.stable_step = c.structure.model == "eb" ? 2.0 / m.modes.omega.maxCoeff()
+    r.stable_step = rule == StableStepRule::all_unknowns ? 2.0 / m.modes.omega.maxCoeff()
                                               : 2.0 / r.modes.omega[k - 1];
     r.node_coordinates = m.beam.node_coordinates();
     const Eigen::Index n_nodes = r.node_coordinates.size();

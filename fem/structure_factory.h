@@ -61,7 +61,7 @@ namespace pdamp::fem
   /** @brief What `pdamp modes` reports for a case. */
   struct ModesReport
   {
-    std::string model;       ///< `lumped`, `eb`, `eb-modal`
+    StructureModel model;    ///< one of the Eigen models (fem/structure_model.h)
     ModalData   modes;       ///< frequencies, masses, projections (modal_data.h)
     double      stable_step; ///< 2 / omega_max of the model as stepped [s]
     /** @brief Node x coordinates [m], root included (lumped: the cavity centre only). */

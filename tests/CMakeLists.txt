@@ -38,6 +38,20 @@ set_tests_properties(layering PROPERTIES LABELS unit)
 set_tests_properties(layering_detects_planted_include PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "core/a.h: core/ may not include dem/particles.h.*dem/b.cc: dem/ may not include fem/structure.h.*fem/c.h: fem/ may not include dem/stepper.h.*fem/f.cc: fem/ may not include ../dem/particles.h.*fem/g.h: fem/ may not include fem/solid/solid_factory.h.*fem/solid/h.cc: fem/solid/ may not include ../../coupling/sweep_plan.h.*coupling/d.cc: coupling/ may not include apps/json.h.*7 forbidden include")
 
+# Structure models and sweep modes compared as strings (scripts/check_option_strings.cmake): the
+# tree, and a planted tree with one comparison of each order, which it must name, beside an
+# assignment of a keyword and a comparison of another option's keyword, which it must not.
+add_test(NAME option_strings
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/scripts/check_option_strings.cmake)
+set(planted_options ${CMAKE_CURRENT_BINARY_DIR}/option_strings_planted)
+file(WRITE ${planted_options}/fem/a.cc "if (model == \"eb-modal\") return;\nmass = \"lumped\";\n")
+file(WRITE ${planted_options}/apps/b.cc "bool c = \"fresh\" != mode;\nif (law == \"olson\") return;\n")
+add_test(NAME option_strings_detects_planted
+         COMMAND ${CMAKE_COMMAND} -DROOT=${planted_options} -P ${PROJECT_SOURCE_DIR}/scripts/check_option_strings.cmake)
+set_tests_properties(option_strings PROPERTIES LABELS unit)
+set_tests_properties(option_strings_detects_planted PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "fem/a.cc: compares an option keyword as a string: if \\(model == \"eb-modal\"\\).*apps/b.cc: compares an option keyword as a string: bool c = \"fresh\" != mode.*2 keyword comparison")
+
 add_subdirectory(dem)
 add_subdirectory(fem)
 add_subdirectory(coupling)

@@ -14,8 +14,8 @@ namespace pdamp::fem
     void require_solid(const StructureInputs& c)
     {
       c.structure.validate();
-      if (c.structure.model != "solid" && c.structure.model != "solid-modal")
-        reject_parameter("structure/model", c.structure.model,
+      if (!traits(c.structure.model).needs_deal_ii)
+        reject_parameter("structure/model", option_keyword(c.structure.model),
                          "is not a solid model (solid or solid-modal)");
     }
 
@@ -45,7 +45,7 @@ namespace pdamp::fem
       r.explicit_stable_step = full.stable_step();
       r.power_iterations     = full.power_iterations();
 
-      const bool       modal = c.structure.model == "solid-modal";
+      const bool       modal = traits(c.structure.model).modal;
       const SolidModes modes =
         modal ? m.modes_for(SolidMass::consistent, which, k) : lumped;
       const std::vector<unsigned int> kept =
@@ -72,7 +72,7 @@ namespace pdamp::fem
   {
     require_solid(c);
     const SolidModel m(c, solid);
-    if (c.structure.model == "solid")
+    if (!traits(c.structure.model).modal) // solid: the full mesh
       return std::make_unique<SolidExplicitStructure>(m.explicit_setup(damped_modes(m)));
     const SolidModes modes = m.modes_for(SolidMass::consistent, which, c.structure.modes);
     return std::make_unique<LinearStructure>(modal_system(modes.selected(which, c.structure.modes)));

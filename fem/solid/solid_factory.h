@@ -44,7 +44,7 @@ namespace pdamp::fem
   /** @brief What `pdamp modes` reports for a solid case. */
   struct SolidModesReport
   {
-    std::string model; ///< `solid` or `solid-modal`
+    StructureModel model; ///< `solid` or `solid-modal`
     /** @brief The reported modes (structure/modes of them, or the selection of
      * `solid-modal`): frequencies, modal and effective masses, projections. */
     ModalData                       modes;

@@ -37,7 +37,7 @@ namespace
   fem::StructureInputs lumped()
   {
     fem::StructureInputs c;
-    c.structure.model = "lumped";
+    c.structure.model = pdamp::fem::StructureModel::lumped;
     return c;
   }
 } // namespace

@@ -30,7 +30,7 @@ namespace
   fem::StructureInputs scene(const std::string& model, const unsigned int elements)
   {
     fem::StructureInputs c;
-    c.structure.model = model;
+    c.structure.model = pdamp::parse_option<pdamp::fem::StructureModel>("structure/model", model);
     c.structure.modes = 4;
     c.beam.elements   = elements;
     return c;

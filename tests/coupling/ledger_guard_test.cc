@@ -57,7 +57,7 @@ namespace
   coupling::PointResult run_point(const double fail_after)
   {
     fem::StructureInputs in;
-    in.structure.model = "lumped";
+    in.structure.model = pdamp::fem::StructureModel::lumped;
     FailingStructure     s(fem::make_structure(in), fail_after);
     coupling::PointSetup setup;
     setup.drive           = fem::HarmonicDrive{1e-3, 38.0};

@@ -28,7 +28,7 @@ TEST(SweepRounds, SameOutcomeNeedsTheSameRegimeAndAgreeingAmplitudes)
 TEST(SweepRounds, DisagreeingStartsGetAThrownStart)
 {
   const std::vector<PointStart> starts = {PointStart::steady, PointStart::rest};
-  auto plan = plan_sweep({37.6, 37.7}, "fresh", starts);
+  auto plan = plan_sweep({37.6, 37.7}, SweepMode::fresh, starts);
   std::vector<PointOutcome> outcomes = {riding(0.17), bouncing(0.12, 0.01), riding(0.10), riding(0.10)};
   RefinementRules none;
   none.jump_fraction = 10.0; // no refinement here: only the starts are looked at
@@ -55,7 +55,7 @@ TEST(SweepRounds, DisagreeingStartsGetAThrownStart)
 // before it in the branch's direction.
 TEST(SweepRounds, ContinuationRefinementContinuesFromThePointBefore)
 {
-  const auto plan = plan_sweep({37.0, 37.2, 37.4, 37.6}, "both");
+  const auto plan = plan_sweep({37.0, 37.2, 37.4, 37.6}, SweepMode::both);
   // Up: 37.0 37.2 37.4 37.6 (indices 0-3); down: 37.6 37.4 37.2 37.0 (4-7). A jump between 37.2
   // and 37.4 on both branches.
   std::vector<PointOutcome> outcomes = {riding(0.1), riding(0.2), riding(1.0), riding(0.3),
@@ -85,7 +85,7 @@ TEST(SweepRounds, ContinuationRefinementContinuesFromThePointBefore)
 // Curves: fresh points by start, continued ones by branch, each sorted by frequency.
 TEST(SweepRounds, CurvesAreStartsAndBranches)
 {
-  auto plan = plan_sweep({38.0, 37.0}, "fresh", {PointStart::steady, PointStart::rest});
+  auto plan = plan_sweep({38.0, 37.0}, SweepMode::fresh, {PointStart::steady, PointStart::rest});
   const auto curves = sweep_curves(plan);
   ASSERT_EQ(curves.size(), 2u);
   EXPECT_EQ(curves[0], (std::vector<std::size_t>{2, 0})); // steady: 37 then 38 Hz

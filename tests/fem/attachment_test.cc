@@ -17,7 +17,7 @@ namespace
   StructureInputs scene()
   {
     StructureInputs c;
-    c.structure.model = "eb";
+    c.structure.model = pdamp::fem::StructureModel::eb;
     c.beam.elements   = 6;
     return c;
   }

@@ -19,7 +19,7 @@ namespace
   StructureInputs scene(const std::string& model)
   {
     StructureInputs c;
-    c.structure.model = model;
+    c.structure.model = pdamp::parse_option<pdamp::fem::StructureModel>("structure/model", model);
     c.structure.modes = 4;
     return c;
   }

@@ -20,7 +20,7 @@ namespace
   StructureInputs small_beam(const std::string& mass_matrix, double zeta)
   {
     StructureInputs c;
-    c.structure.model     = "eb";
+    c.structure.model     = pdamp::fem::StructureModel::eb;
     c.beam.elements       = 2; // 4 unknowns: 10^6 steps in a few tens of milliseconds
     c.beam.mass_matrix    = pdamp::parse_option<MassMatrix>("beam/mass_matrix", mass_matrix);
     c.beam.damping_ratio  = zeta;
@@ -70,7 +70,7 @@ TEST(FemExplicitStepping, RefusedAboveStableStep)
   for (const std::string model : {"eb", "eb-modal", "lumped"})
   {
     StructureInputs c   = small_beam("consistent", 0.002);
-    c.structure.model = model;
+    c.structure.model = pdamp::parse_option<pdamp::fem::StructureModel>("structure/model", model);
     const auto s      = make_structure(c);
     try
     {

@@ -16,7 +16,7 @@ namespace
   StructureInputs scene(const std::string& model, unsigned int modes = 4, unsigned int elements = 20)
   {
     StructureInputs c;
-    c.structure.model = model;
+    c.structure.model = pdamp::parse_option<pdamp::fem::StructureModel>("structure/model", model);
     c.structure.modes = modes;
     c.beam.elements   = elements;
     return c;

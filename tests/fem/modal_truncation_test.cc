@@ -19,7 +19,7 @@ namespace
   StructureInputs beam(const std::string& model)
   {
     StructureInputs c;
-    c.structure.model = model;
+    c.structure.model = pdamp::parse_option<pdamp::fem::StructureModel>("structure/model", model);
     c.structure.modes = 20; // every mode of 10 elements
     c.beam.elements   = 10;
     return c;

@@ -16,9 +16,8 @@ TEST(FemParameters, DefaultsValidate)
 
 TEST(FemParameters, UnknownModelRejected)
 {
-  StructureParameters s;
-  s.model = "timoshenko";
-  EXPECT_THROW(s.validate(), std::invalid_argument);
+  // The keyword is parsed once, from the structure models' one table (structure_model.h).
+  EXPECT_THROW(pdamp::parse_option<StructureModel>("structure/model", "timoshenko"), std::invalid_argument);
 }
 
 TEST(FemParameters, UnknownMassMatrixRejected)

@@ -23,7 +23,7 @@ TEST(FemStabilityProbe, MeasuredLimitBracketsTwoOverOmegaMaxForEveryModel)
   for (const Case& c : {Case{"lumped", 10, 0.002}, Case{"eb", 10, 0.002}, Case{"eb", 20, 0.0}, Case{"eb-modal", 20, 0.002}})
   {
     StructureInputs in;
-    in.structure.model      = c.model;
+    in.structure.model      = pdamp::parse_option<pdamp::fem::StructureModel>("structure/model", c.model);
     in.structure.modes      = 4;
     in.beam.elements        = c.elements;
     in.beam.damping_ratio   = c.zeta;

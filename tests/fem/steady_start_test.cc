@@ -21,7 +21,7 @@ namespace
   StructureInputs scene(const std::string& model, const double added_mass = 0.0, const unsigned int modes = 4)
   {
     StructureInputs c;
-    c.structure.model = model;
+    c.structure.model = pdamp::parse_option<pdamp::fem::StructureModel>("structure/model", model);
     c.structure.modes = modes;
     c.beam.elements   = 10;
     c.added_mass      = added_mass;

@@ -25,7 +25,7 @@ namespace
   StructureInputs scene(const std::string& model, unsigned int elements)
   {
     StructureInputs c;
-    c.structure.model = model;
+    c.structure.model = pdamp::parse_option<pdamp::fem::StructureModel>("structure/model", model);
     c.beam.elements   = elements;
     return c;
   }
@@ -34,7 +34,7 @@ namespace
   double peak_frequency(const StructureInputs& c)
   {
     StructureInputs l   = c;
-    l.structure.model = "lumped";
+    l.structure.model = pdamp::fem::StructureModel::lumped;
     const ModesReport r = describe_modes(l);
     const double      z = r.modes.damping_ratio[0];
     return r.modes.frequencies_hz()[0] * std::sqrt(1.0 - 2.0 * z * z);

@@ -15,7 +15,7 @@ namespace pdamp::fem::test
   inline StructureInputs solid_scene(const std::string& model = "solid-modal", unsigned int modes = 4)
   {
     StructureInputs c;
-    c.structure.model = model;
+    c.structure.model = pdamp::parse_option<pdamp::fem::StructureModel>("structure/model", model);
     c.structure.modes = modes;
     return c;
   }
@@ -43,7 +43,7 @@ namespace pdamp::fem::test
   inline Eigen::VectorXd eb_frequencies_hz(const StructureInputs& c)
   {
     StructureInputs eb   = c;
-    eb.structure.model = "eb";
+    eb.structure.model = pdamp::fem::StructureModel::eb;
     eb.structure.modes = 4;
     eb.beam.elements   = 40;
     return describe_modes(eb).modes.frequencies_hz();
