@@ -82,7 +82,7 @@ namespace pdamp
         , p_(run.parameters())
         , rank_(mpi_rank())
         , n_ranks_(mpi_size())
-        , continuation_(p_.sweep.mode != "fresh")
+        , continuation_(coupling::is_continuation(p_.sweep.mode))
         // One structure + fill per rank for the whole sweep (for the solid, its modes are ~2 s),
         // built before any point so that a bad case fails at once, on every rank alike. A fresh
         // point resets its whole state, so the points a rank takes do not see each other.
@@ -126,7 +126,7 @@ namespace pdamp
                     << " of them will have nothing to do\n";
         if (rank_ == 0 && !run_.quiet())
           warn_if_coarse(structure_.step_choice(), p_);
-        progress_.emplace("sweep " + p_.structure.model + (n_ranks_ > 1 ? " (" + std::to_string(n_ranks_) + " ranks)" : ""),
+        progress_.emplace("sweep " + std::string(option_keyword(p_.structure.model)) + (n_ranks_ > 1 ? " (" + std::to_string(n_ranks_) + " ranks)" : ""),
                           run_.quiet() || run_.json() || rank_ != 0);
 
         unsigned int round = 0;
@@ -179,9 +179,12 @@ namespace pdamp
         const double          tip_force   = structure_.tip_force();
         const Eigen::Vector3d cavity_rest = structure_.structure().attachment_motion().position_world;
         if (rank_ == 0)
-          write_sweep_uff(uff, results_, tip_force, cavity_rest, p_.structure.model);
+          write_sweep_uff(uff, results_, tip_force, cavity_rest, option_keyword(p_.structure.model));
         if (error_)
           std::rethrow_exception(error_);
+        // As `run` does: the points' fast closings are in the file per point; the warning once.
+        if (rank_ == 0)
+          warn_if_under_resolved(results_.under_resolved_contacts(), structure_.step_choice().dt, run_.quiet());
         if (!failure_.empty())
           throw RunFailure(failure_ + " (the results file keeps the " + std::to_string(n_done) + " points finished)");
         if (ending_ == Ending::interrupted)
@@ -192,8 +195,8 @@ namespace pdamp
 
         JsonObject summary = results_.summary();
         structure_.add_resolution(summary);
-        summary.add("model", p_.structure.model)
-          .add("mode", p_.sweep.mode)
+        summary.add("model", option_keyword(p_.structure.model))
+          .add("mode", option_keyword(p_.sweep.mode))
           .add("tip_force_n", tip_force)
           .add("ranks", static_cast<unsigned long long>(n_ranks_))
           .add("resumed_points", static_cast<unsigned long long>(n_resumed_));
@@ -236,7 +239,7 @@ namespace pdamp
         if (rank_ != 0 || (results_.n_done() == n_written_ && !plan_changed))
           return;
         if (!run_.output_path().empty())
-          results_.write(run_.output_path(), run_.record(), p_.structure.model, structure_.tip_force());
+          results_.write(run_.output_path(), run_.record(), option_keyword(p_.structure.model), structure_.tip_force());
         if (checkpointing_)
           checkpointer_.write([&](StateArchive& a) {
             std::vector<double>              plan = results_.packed_plan();

@@ -1,70 +1,108 @@
 #include "apps/point_summary.h"
 
+#include "coupling/point_fields.h"
+
+#include <map>
+
 namespace pdamp
 {
-  JsonObject dissipation_json(const coupling::CoupledEnergies& c)
+  namespace
   {
-    JsonObject d;
-    d.add("structural_damping", c.structural_damping)
-      .add("normal", c.dissipated_normal)
-      .add("friction_particle_particle", c.dissipated_friction_pp)
-      .add("friction_particle_wall", c.dissipated_friction_pw)
-      .add("total", c.dissipated());
-    return d;
-  }
+    using coupling::FieldKind;
+    using coupling::PointField;
+
+    /// Adds each field's JSON value through `add(object, key, field)`, a key `a/b` into the
+    /// object a (made in the order of its first field, added to `j` where its first field is).
+    template <class Add>
+    void add_json(JsonObject& j, const Add& add)
+    {
+      std::vector<std::string>          order; // top-level keys in field order
+      std::map<std::string, JsonObject> nested;
+      std::map<std::string, bool>       is_nested;
+      std::vector<const PointField*>    top;
+      for (const PointField& f : coupling::point_fields())
+      {
+        if (!f.json)
+          continue;
+        const std::string key   = f.json;
+        const std::size_t slash = key.find('/');
+        const std::string head  = key.substr(0, slash);
+        if (!is_nested.count(head))
+        {
+          order.push_back(head);
+          is_nested[head] = slash != std::string::npos;
+          top.push_back(slash == std::string::npos ? &f : nullptr);
+        }
+        if (slash != std::string::npos)
+          add(nested[head], key.substr(slash + 1), f);
+      }
+      for (std::size_t i = 0; i < order.size(); ++i)
+      {
+        if (is_nested[order[i]])
+          j.add(order[i], nested[order[i]]);
+        else
+          add(j, order[i], *top[i]);
+      }
+    }
+
+    bool is_code(const FieldKind k) { return k == FieldKind::flag || k == FieldKind::start || k == FieldKind::regime; }
+  } // namespace
 
   JsonObject point_summary(const coupling::PointResult& r)
   {
     JsonObject j;
-    j.add("frequency_hz", r.frequency_hz)
-      .add("tip_amplitude_m", r.tip_amplitude_m)
-      .add("tip_amplitude_stderr_m", r.tip_amplitude_stderr_m)
-      .add("tip_amplitude_cycle_mean_m", r.tip_amplitude_cycle_mean_m)
-      .add("regime", option_keyword(r.regime))
-      .add("n_batches", static_cast<unsigned long long>(r.n_batches))
-      .add("batch_cycles", static_cast<unsigned long long>(r.batch_cycles))
-      .add("tip_phase_rad", r.tip_phase_rad)
-      .add("tip_amplitude_accel_m", r.tip_amplitude_accel_m)
-      .add("converged", r.converged)
-      .add("simulated_time_s", r.simulated_time_s)
-      .add("averaged_time_s", r.averaged_time_s)
-      .add("start", option_keyword(r.start))
-      .add("settle_time_s", r.settle_time_s)
-      .add("settle_kinetic_energy_j", r.settle_kinetic_energy_j)
-      .add("steps", static_cast<unsigned long long>(r.steps))
-      .add("wall_time_s", r.wall_time_s)
-      .add("dissipated_per_cycle_j", dissipation_json(r.per_cycle))
-      .add("energy_residual_j", r.total.residual())
-      .add("drive_work_j", r.total.drive_work)
-      .add("dissipated_j", r.total.dissipated())
-      .add("coupling_mismatch_j", r.total.coupling_mismatch)
-      .add("substeps", static_cast<unsigned long long>(r.substeps))
-      .add("under_resolved_contacts", static_cast<unsigned long long>(r.fast_closings));
+    add_json(j, [&r](JsonObject& o, const std::string& key, const PointField& f) {
+      const double v = f.get(r);
+      switch (f.kind)
+      {
+        case FieldKind::real: o.add(key, v); break;
+        case FieldKind::count: o.add(key, static_cast<unsigned long long>(v)); break;
+        case FieldKind::flag: o.add(key, v > 0.5); break;
+        case FieldKind::start: o.add(key, option_keyword(r.start)); break;
+        case FieldKind::regime: o.add(key, option_keyword(r.regime)); break;
+      }
+    });
     return j;
   }
 
   void write_point(ResultsFile& f, const std::string& g, const coupling::PointResult& r)
   {
-    f.write_scalar(g + "/frequency", r.frequency_hz, "Hz");
-    f.write_scalar(g + "/tip_amplitude", r.tip_amplitude_m, "m");
-    f.write_scalar(g + "/tip_amplitude_stderr", r.tip_amplitude_stderr_m, "m");
-    f.write_scalar(g + "/tip_amplitude_cycle_mean", r.tip_amplitude_cycle_mean_m, "m");
-    f.write_scalar(g + "/regime", static_cast<double>(r.regime), "1");
-    f.write_scalar(g + "/n_batches", static_cast<double>(r.n_batches), "1");
-    f.write_scalar(g + "/averaged_time", r.averaged_time_s, "s");
-    f.write_scalar(g + "/settle_time", r.settle_time_s, "s");
-    f.write_scalar(g + "/settle_kinetic_energy", r.settle_kinetic_energy_j, "J");
-    f.write_scalar(g + "/tip_phase", r.tip_phase_rad, "rad");
-    f.write_scalar(g + "/tip_amplitude_accel", r.tip_amplitude_accel_m, "m");
-    f.write_scalar(g + "/converged", r.converged ? 1.0 : 0.0, "1");
-    f.write_scalar(g + "/simulated_time", r.simulated_time_s, "s");
-    f.write_scalar(g + "/wall_time", r.wall_time_s, "s");
-    f.write_scalar(g + "/steps", static_cast<double>(r.steps), "1");
-    f.write_scalar(g + "/dissipated_per_cycle_structural", r.per_cycle.structural_damping, "J");
-    f.write_scalar(g + "/dissipated_per_cycle_normal", r.per_cycle.dissipated_normal, "J");
-    f.write_scalar(g + "/dissipated_per_cycle_friction_pp", r.per_cycle.dissipated_friction_pp, "J");
-    f.write_scalar(g + "/dissipated_per_cycle_friction_pw", r.per_cycle.dissipated_friction_pw, "J");
-    f.write_scalar(g + "/energy_residual", r.total.residual(), "J");
-    f.write_scalar(g + "/drive_work", r.total.drive_work, "J");
+    for (const PointField& field : coupling::point_fields())
+      if (field.dataset)
+        f.write_scalar(g + "/" + field.dataset, field.get(r), field.unit);
+  }
+
+  void add_point_arrays(JsonObject& j, const std::vector<coupling::PointResult>& points)
+  {
+    add_json(j, [&points](JsonObject& o, const std::string& key, const PointField& f) {
+      std::vector<double> values;
+      for (const coupling::PointResult& r : points)
+        values.push_back(f.get(r));
+      o.add(key, values);
+    });
+  }
+
+  void write_point_arrays(ResultsFile& f, const std::string& g, const std::vector<coupling::PointResult>& points)
+  {
+    for (const PointField& field : coupling::point_fields())
+    {
+      if (!field.dataset)
+        continue;
+      const std::string name = g + "/" + field.dataset;
+      if (is_code(field.kind))
+      {
+        std::vector<int> values;
+        for (const coupling::PointResult& r : points)
+          values.push_back(static_cast<int>(field.get(r)));
+        f.write_integers(name, values, field.unit);
+      }
+      else
+      {
+        std::vector<double> values;
+        for (const coupling::PointResult& r : points)
+          values.push_back(field.get(r));
+        f.write(name, values, field.unit);
+      }
+    }
   }
 } // namespace pdamp

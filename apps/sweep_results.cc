@@ -1,6 +1,7 @@
 #include "apps/sweep_results.h"
 
 #include "apps/point_summary.h"
+#include "coupling/point_fields.h"
 
 #include <cstdio>
 #include <stdexcept>
@@ -10,87 +11,9 @@ namespace pdamp
 {
   namespace
   {
-    // The numbers of a PointResult in a fixed order; slot 0 is 1, a mark that the numbers are a
-    // packed point.
-    constexpr std::size_t n_energy_fields = 8;
-    constexpr std::size_t n_head          = 20; // slots before the energies
-    constexpr std::size_t n_fields        = n_head + 2 * n_energy_fields;
-
-    void pack_energies(const coupling::CoupledEnergies& e, double* out)
-    {
-      const double v[n_energy_fields] = {e.drive_work,         e.structure_stored,       e.particles_stored,
-                                         e.structural_damping, e.dissipated_normal,      e.dissipated_friction_pp,
-                                         e.dissipated_friction_pw, e.coupling_mismatch};
-      std::copy(v, v + n_energy_fields, out);
-    }
-
-    coupling::CoupledEnergies unpack_energies(const double* in)
-    {
-      coupling::CoupledEnergies e;
-      e.drive_work             = in[0];
-      e.structure_stored       = in[1];
-      e.particles_stored       = in[2];
-      e.structural_damping     = in[3];
-      e.dissipated_normal      = in[4];
-      e.dissipated_friction_pp = in[5];
-      e.dissipated_friction_pw = in[6];
-      e.coupling_mismatch      = in[7];
-      return e;
-    }
-
-    void pack(const coupling::PointResult& r, double* out)
-    {
-      const double v[n_head] = {1.0,
-                            r.frequency_hz,
-                            r.tip_amplitude_m,
-                            r.tip_phase_rad,
-                            r.tip_amplitude_accel_m,
-                            r.converged ? 1.0 : 0.0,
-                            r.simulated_time_s,
-                            static_cast<double>(r.steps), // exact below 2^53
-                            r.wall_time_s,
-                            static_cast<double>(r.substeps),
-                            r.tip_amplitude_stderr_m,
-                            static_cast<double>(r.n_batches),
-                            static_cast<double>(r.batch_cycles),
-                            r.averaged_time_s,
-                            r.settle_time_s,
-                            r.settle_kinetic_energy_j,
-                            static_cast<double>(r.start),
-                            r.tip_amplitude_cycle_mean_m,
-                            static_cast<double>(r.regime),
-                            static_cast<double>(r.fast_closings)}; // exact below 2^53
-      std::copy(v, v + n_head, out);
-      pack_energies(r.per_cycle, out + n_head);
-      pack_energies(r.total, out + n_head + n_energy_fields);
-    }
-
-    coupling::PointResult unpack(const double* in)
-    {
-      coupling::PointResult r;
-      r.frequency_hz          = in[1];
-      r.tip_amplitude_m       = in[2];
-      r.tip_phase_rad         = in[3];
-      r.tip_amplitude_accel_m = in[4];
-      r.converged             = in[5] > 0.5;
-      r.simulated_time_s      = in[6];
-      r.steps                 = static_cast<std::uint64_t>(in[7]);
-      r.wall_time_s           = in[8];
-      r.substeps              = static_cast<unsigned int>(in[9]);
-      r.tip_amplitude_stderr_m  = in[10];
-      r.n_batches               = static_cast<unsigned int>(in[11]);
-      r.batch_cycles            = static_cast<unsigned int>(in[12]);
-      r.averaged_time_s         = in[13];
-      r.settle_time_s           = in[14];
-      r.settle_kinetic_energy_j = in[15];
-      r.start                   = static_cast<coupling::PointStart>(static_cast<int>(in[16]));
-      r.tip_amplitude_cycle_mean_m = in[17];
-      r.regime                  = static_cast<coupling::PointRegime>(static_cast<int>(in[18]));
-      r.fast_closings           = static_cast<std::uint64_t>(in[19]);
-      r.per_cycle             = unpack_energies(in + n_head);
-      r.total                 = unpack_energies(in + n_head + n_energy_fields);
-      return r;
-    }
+    // A packed point: its index in the plan, 1 (a mark that the numbers are a packed point),
+    // then coupling::pack_point().
+    std::size_t n_packed() { return coupling::pack_point(coupling::PointResult{}).size(); }
 
     /// A SweepPoint as numbers (packed_plan()).
     constexpr std::size_t n_plan_fields = 7;
@@ -104,12 +27,12 @@ namespace pdamp
       return option_keyword(s.start);
     }
 
-    /// The finished points as columns, in plan order: what write() and summary() report.
+    /// The finished points in plan order, and their place in the plan: what write() and summary()
+    /// report (the point's own fields from coupling/point_fields.h, the plan's beside them).
     struct Columns
     {
-      std::vector<double> freq, amp, stderr_amp, cycle_mean, phase, accel, sim, averaged, wall, steps, dis_s, dis_n,
-        dis_pp, dis_pw, residual, work, settle_time, settle_kinetic, fast;
-      std::vector<int> converged, direction, branch, n_batches, start, regime, round, outcome, curve;
+      std::vector<coupling::PointResult> points;
+      std::vector<int>                   direction, branch, round, outcome, curve;
     };
 
     /// Each curve's peak, over its finished points (coupling/sweep_refinement.h).
@@ -155,32 +78,9 @@ namespace pdamp
           curve_of[j] = static_cast<int>(q);
       for (std::size_t j = 0; j < f.plan.size(); ++j)
       {
-        const auto& r = *done[f.index[j]];
-        c.freq.push_back(r.frequency_hz);
-        c.amp.push_back(r.tip_amplitude_m);
-        c.stderr_amp.push_back(r.tip_amplitude_stderr_m);
-        c.cycle_mean.push_back(r.tip_amplitude_cycle_mean_m);
-        c.n_batches.push_back(static_cast<int>(r.n_batches));
-        c.averaged.push_back(r.averaged_time_s);
-        c.settle_time.push_back(r.settle_time_s);
-        c.settle_kinetic.push_back(r.settle_kinetic_energy_j);
-        c.phase.push_back(r.tip_phase_rad);
-        c.accel.push_back(r.tip_amplitude_accel_m);
-        c.sim.push_back(r.simulated_time_s);
-        c.wall.push_back(r.wall_time_s);
-        c.steps.push_back(static_cast<double>(r.steps));
-        c.fast.push_back(static_cast<double>(r.fast_closings));
-        c.dis_s.push_back(r.per_cycle.structural_damping);
-        c.dis_n.push_back(r.per_cycle.dissipated_normal);
-        c.dis_pp.push_back(r.per_cycle.dissipated_friction_pp);
-        c.dis_pw.push_back(r.per_cycle.dissipated_friction_pw);
-        c.residual.push_back(r.total.residual());
-        c.work.push_back(r.total.drive_work);
-        c.converged.push_back(r.converged ? 1 : 0);
+        c.points.push_back(*done[f.index[j]]);
         c.direction.push_back(f.plan[j].direction);
         c.branch.push_back(static_cast<int>(f.plan[j].branch));
-        c.start.push_back(static_cast<int>(r.start));
-        c.regime.push_back(static_cast<int>(r.regime));
         c.round.push_back(static_cast<int>(f.plan[j].round));
         c.outcome.push_back(static_cast<int>(outcome[j]));
         c.curve.push_back(curve_of[j]);
@@ -239,6 +139,15 @@ namespace pdamp
     return n;
   }
 
+  std::uint64_t SweepResults::under_resolved_contacts() const
+  {
+    std::uint64_t n = 0;
+    for (const auto& d : done_)
+      if (d)
+        n += d->fast_closings;
+    return n;
+  }
+
   void SweepResults::extend(const std::vector<coupling::SweepPoint>& added)
   {
     plan_.insert(plan_.end(), added.begin(), added.end());
@@ -293,20 +202,20 @@ namespace pdamp
     const auto& r = done_.at(k);
     if (!r)
       throw std::logic_error("SweepResults::packed: point " + std::to_string(k) + " has not finished");
-    std::vector<double> numbers(1 + n_fields);
-    numbers[0] = static_cast<double>(k); // exact: a plan is far shorter than 2^53
-    pack(*r, &numbers[1]);
+    std::vector<double> numbers = {static_cast<double>(k), 1.0}; // k exact: a plan is far shorter than 2^53
+    const std::vector<double> fields = coupling::pack_point(*r);
+    numbers.insert(numbers.end(), fields.begin(), fields.end());
     return numbers;
   }
 
   std::size_t SweepResults::set_packed(const std::vector<double>& numbers)
   {
-    if (numbers.size() != 1 + n_fields || numbers[1] != 1.0 || !(numbers[0] >= 0.0) ||
+    if (numbers.size() != 2 + n_packed() || numbers[1] != 1.0 || !(numbers[0] >= 0.0) ||
         numbers[0] >= static_cast<double>(plan_.size()))
       throw std::invalid_argument("a packed sweep point of " + std::to_string(numbers.size()) +
                                   " numbers does not fit this sweep's plan");
     const auto k = static_cast<std::size_t>(numbers[0]);
-    done_[k]     = unpack(&numbers[1]);
+    done_[k]     = coupling::unpack_point(std::vector<double>(numbers.begin() + 2, numbers.end()));
     return k;
   }
 
@@ -319,38 +228,16 @@ namespace pdamp
       const Columns c = gather(plan_, done_);
       f.set_attribute("sweep", "model", model);
       f.set_attribute("sweep", "points_planned", std::to_string(plan_.size()));
-      f.set_attribute("sweep", "points_done", std::to_string(c.freq.size()));
+      f.set_attribute("sweep", "points_done", std::to_string(c.points.size()));
       f.set_attribute("sweep", "start_codes", codes<coupling::PointStart>());
       f.set_attribute("sweep", "regime_codes", codes<coupling::PointRegime>());
       f.write_scalar("sweep/tip_force", tip_force, "N");
-      f.write("sweep/frequency", c.freq, "Hz");
-      f.write("sweep/tip_amplitude", c.amp, "m");
-      f.write("sweep/tip_amplitude_stderr", c.stderr_amp, "m");
-      f.write("sweep/tip_amplitude_cycle_mean", c.cycle_mean, "m");
-      f.write_integers("sweep/n_batches", c.n_batches, "1");
-      f.write("sweep/averaged_time", c.averaged, "s");
-      f.write("sweep/settle_time", c.settle_time, "s");
-      f.write("sweep/settle_kinetic_energy", c.settle_kinetic, "J");
-      f.write("sweep/tip_phase", c.phase, "rad");
-      f.write("sweep/tip_amplitude_accel", c.accel, "m");
-      f.write_integers("sweep/converged", c.converged, "1");
+      write_point_arrays(f, "sweep", c.points);
       f.write_integers("sweep/direction", c.direction, "1");
       f.write_integers("sweep/branch", c.branch, "1");
-      f.write_integers("sweep/start", c.start, "1");
-      f.write_integers("sweep/regime", c.regime, "1");
       f.write_integers("sweep/round", c.round, "1");
       f.write_integers("sweep/outcome", c.outcome, "1");
       f.write_integers("sweep/curve", c.curve, "1");
-      f.write("sweep/simulated_time", c.sim, "s");
-      f.write("sweep/wall_time", c.wall, "s");
-      f.write("sweep/steps", c.steps, "1");
-      f.write("sweep/under_resolved_contacts", c.fast, "1");
-      f.write("sweep/dissipated_per_cycle_structural", c.dis_s, "J");
-      f.write("sweep/dissipated_per_cycle_normal", c.dis_n, "J");
-      f.write("sweep/dissipated_per_cycle_friction_pp", c.dis_pp, "J");
-      f.write("sweep/dissipated_per_cycle_friction_pw", c.dis_pw, "J");
-      f.write("sweep/energy_residual", c.residual, "J");
-      f.write("sweep/drive_work", c.work, "J");
       const Peaks p = peaks(plan_, done_);
       std::string labels;
       for (const std::string& l : p.label)
@@ -404,26 +291,11 @@ namespace pdamp
     const Columns c = gather(plan_, done_);
     const Peaks   p = peaks(plan_, done_);
     JsonObject    j;
-    j.add("points", static_cast<unsigned long long>(c.freq.size()))
-      .add("frequency_hz", c.freq)
-      .add("tip_amplitude_m", c.amp)
-      .add("tip_amplitude_stderr_m", c.stderr_amp)
-      .add("tip_amplitude_cycle_mean_m", c.cycle_mean)
-      .add("n_batches", as_doubles(c.n_batches))
-      .add("averaged_time_s", c.averaged)
-      .add("tip_phase_rad", c.phase)
-      .add("tip_amplitude_accel_m", c.accel)
-      .add("converged", as_doubles(c.converged))
-      .add("direction", as_doubles(c.direction))
-      .add("start", as_doubles(c.start))
-      .add("regime", as_doubles(c.regime))
+    j.add("points", static_cast<unsigned long long>(c.points.size()));
+    add_point_arrays(j, c.points);
+    j.add("direction", as_doubles(c.direction))
       .add("round", as_doubles(c.round))
       .add("outcome", as_doubles(c.outcome))
-      .add("simulated_time_s", c.sim)
-      .add("wall_time_s", c.wall)
-      .add("settle_time_s", c.settle_time)
-      .add("settle_kinetic_energy_j", c.settle_kinetic)
-      .add("under_resolved_contacts", c.fast)
       .add("peak_curve", p.label)
       .add("peak_frequency_hz", p.freq)
       .add("peak_frequency_bracket_hz", p.bracket)

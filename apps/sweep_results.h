@@ -14,6 +14,7 @@
 
 #include <optional>
 #include <ostream>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,9 @@ namespace pdamp
 
     const std::vector<coupling::SweepPoint>& plan() const { return plan_; }
     std::size_t n_done() const;
+
+    /** @brief Contacts that closed too fast for the step, summed over the finished points. */
+    std::uint64_t under_resolved_contacts() const;
     /** @brief Point k's result, empty while it has not finished. */
     const std::optional<coupling::PointResult>& result(const std::size_t k) const { return done_[k]; }
 

@@ -3,6 +3,7 @@ add_library(pdamp_coupling
   coupled_stepper.cc
   fill_settling.cc
   frequency_point.cc
+  point_fields.cc
   parameters.cc
   sweep_plan.cc
   sweep_refinement.cc

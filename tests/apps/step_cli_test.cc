@@ -239,3 +239,26 @@ TEST(ContactGuards, ContactsClosingFasterThanTheStepResolvesAreCountedAndWarnedO
   EXPECT_GT(json_number(r.out, "under_resolved_contacts"), 0.0) << r.out;
   EXPECT_NE(r.err.find("contacts closed faster than time/dt = 6e-07 s resolves"), std::string::npos) << r.err;
 }
+
+TEST(ContactGuards, ASweepRecordsUnderResolvedContactsPerPointAndWarnsOfThem)
+{
+  // The 6.35 mm sphere at 400mV, 37.6 Hz, thrown and from rest, at 4.5 us: its fastest possible
+  // contact (2.27 m/s) gets 3.06 steps, so the step is accepted, but impacts faster than ~0.5 m/s
+  // get fewer than 5 (24 and 5 of them in these 3 s). Each point keeps its count, in the file
+  // and in JSON, and the sweep warns of their sum once, as `run` does.
+  const std::string dir = scratch_dir("sweep_under_resolved");
+  const auto        r   = run_pdamp("sweep --json '" PDAMP_SOURCE_DIR "/apps/cases/olson2003/one_sphere_400mV.prm' "
+                                    "--set structure/model=lumped --set sweep/frequencies=37.6 "
+                                    "--set 'sweep/starts=thrown, rest' --set sweep/refine_rounds=0 --set time/dt=4.5e-6 "
+                                    "--set time/min=3 --set time/max=3 -o '" + dir + "/s.h5'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<double> counts = json_array(r.out, "under_resolved_contacts");
+  ASSERT_EQ(counts.size(), 2u) << r.out;
+  EXPECT_GT(counts[0], 0.0) << r.out;
+  EXPECT_GT(counts[1], 0.0) << r.out;
+  const std::string total = std::to_string(static_cast<long long>(counts[0] + counts[1]));
+  EXPECT_NE(r.err.find("pdamp: warning: " + total + " contacts closed faster than time/dt = 4.5e-06 s resolves"),
+            std::string::npos) << r.err;
+  dealii::HDF5::File file(dir + "/s.h5", dealii::HDF5::File::FileAccessMode::open);
+  EXPECT_EQ(file.open_dataset("sweep/under_resolved_contacts").read<std::vector<double>>(), counts);
+}
