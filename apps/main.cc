@@ -1,14 +1,14 @@
-// The pdamp program: subcommands registered from apps/command_*.cc, one error policy for all.
+// The pdamp program: subcommands registered from apps/commands/command_*.cc, one error policy for all.
 //   exit 0: done; 1: the run failed (unstable, diverged; results so far are kept); 2: bad input.
-#include "apps/build_info.h"
-#include "apps/checkpointing.h"
-#include "apps/platform_info.h"
-#include "apps/commands.h"
-#include "apps/parameter_file.h"
-#include "apps/results_file.h"
-#include "apps/run_context.h"
+#include "apps/session/build_info.h"
+#include "apps/session/checkpointing.h"
+#include "apps/session/platform_info.h"
+#include "apps/commands/commands.h"
+#include "apps/setup/parameter_file.h"
+#include "apps/output/results_file.h"
+#include "apps/session/run_context.h"
 
-#include "apps/mpi_session.h"
+#include "apps/session/mpi_session.h"
 
 #include <CLI/CLI.hpp>
 

@@ -6,7 +6,7 @@
  * members once, `a(x_, y_, ...)`, and the same list saves and restores them, so the two cannot
  * drift apart. Values are copied bit for bit (a restarted run repeats the uninterrupted one
  * exactly); the bytes are for the same build on the same machine, not a portable format
- * (apps/checkpointing.h refuses a file from another build). Header-only, std and Eigen only.
+ * (apps/session/checkpointing.h refuses a file from another build). Header-only, std and Eigen only.
  *
  * What is copied bitwise: arithmetic types, enums, trivially copyable structs, fixed-size Eigen
  * matrices, and structs that say so with `static constexpr bool checkpoint_bitwise = true;`

@@ -4,7 +4,7 @@
  * @brief What a frequency point reports, listed once: each field of PointResult with its
  * dataset name, JSON key, unit and help, and how to read and write it. Packing between MPI ranks,
  * the HDF5 datasets of `run` and `sweep` (with units) and their JSON keys are all built from
- * this list (apps/point_summary.h, apps/sweep_results.h), so a field added
+ * this list (apps/output/point_summary.h, apps/output/sweep_results.h), so a field added
  * here reaches every output and one left out reaches none (as core/state_archive.h lists each
  * class's members once for both directions of a checkpoint).
  */

@@ -11,7 +11,7 @@
  * start and rest by default: a damper can have two branches at one frequency, and which one a
  * point lands on depends on its start), except without a simulated fill, where the structure is
  * linear and has one steady state. Under MPI a branch is the unit of work a rank takes from the
- * sweep's queue (apps/work_queue.h), so a rank's work is whole branches and every point is
+ * sweep's queue (apps/session/work_queue.h), so a rank's work is whole branches and every point is
  * computed exactly as a serial run computes it.
  *
  * Later rounds (coupling/sweep_rounds.h) add points: other starts where the first disagree, and

@@ -4,7 +4,7 @@
  * @brief Plain parameter structs of the DEM module (sections `particles`, `material`, `impact`,
  * `shake` of the case file; names as in docs/design.md section 6).
  *
- * `dem` cannot see deal.II, so the parameter-file glue lives in apps/parameter_file.cc. Every
+ * `dem` cannot see deal.II, so the parameter-file glue lives in apps/setup/parameter_file.cc. Every
  * struct has a `validate()` that throws std::invalid_argument naming the entry and the value; the
  * glue checks ranges with bounded patterns first, `validate()` checks what a pattern cannot
  * (relations between entries). Defaults are the paper's scene (Olson 2003, section 3).

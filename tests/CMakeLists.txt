@@ -26,7 +26,7 @@ set(planted ${CMAKE_CURRENT_BINARY_DIR}/layering_planted)
 file(WRITE ${planted}/core/a.h "#include \"dem/particles.h\"\n")
 file(WRITE ${planted}/dem/b.cc "#include \"core/constants.h\"\n#include \"fem/structure.h\"\n")
 file(WRITE ${planted}/fem/c.h "#include <Eigen/Core>\n#  include \"dem/stepper.h\"\n")
-file(WRITE ${planted}/coupling/d.cc "#include \"dem/stepper.h\"\n#include \"apps/json.h\"\n")
+file(WRITE ${planted}/coupling/d.cc "#include \"dem/stepper.h\"\n#include \"apps/output/json.h\"\n")
 file(WRITE ${planted}/apps/e.cc "#include \"coupling/frequency_point.h\"\n")
 file(WRITE ${planted}/fem/f.cc "#include \"../dem/particles.h\"\n#include \"../core/constants.h\"\n")
 file(WRITE ${planted}/fem/g.h "#include \"fem/solid/solid_factory.h\"\n")
@@ -36,7 +36,7 @@ add_test(NAME layering_detects_planted_include
 set_tests_properties(layering PROPERTIES LABELS unit)
 # The exit code is not checked once a pass expression is set: the expression names all seven.
 set_tests_properties(layering_detects_planted_include PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "core/a.h: core/ may not include dem/particles.h.*dem/b.cc: dem/ may not include fem/structure.h.*fem/c.h: fem/ may not include dem/stepper.h.*fem/f.cc: fem/ may not include ../dem/particles.h.*fem/g.h: fem/ may not include fem/solid/solid_factory.h.*fem/solid/h.cc: fem/solid/ may not include ../../coupling/sweep_plan.h.*coupling/d.cc: coupling/ may not include apps/json.h.*7 forbidden include")
+  PASS_REGULAR_EXPRESSION "core/a.h: core/ may not include dem/particles.h.*dem/b.cc: dem/ may not include fem/structure.h.*fem/c.h: fem/ may not include dem/stepper.h.*fem/f.cc: fem/ may not include ../dem/particles.h.*fem/g.h: fem/ may not include fem/solid/solid_factory.h.*fem/solid/h.cc: fem/solid/ may not include ../../coupling/sweep_plan.h.*coupling/d.cc: coupling/ may not include apps/output/json.h.*7 forbidden include")
 
 # Structure models and sweep modes compared as strings (scripts/check_option_strings.cmake): the
 # tree, and a planted tree with one comparison of each order, which it must name, beside an
@@ -79,6 +79,11 @@ if(TARGET pdamp)
                    -DREFERENCE=${PROJECT_SOURCE_DIR}/docs/reference/parameters.prm
                    -P ${PROJECT_SOURCE_DIR}/scripts/check_generated_reference.cmake)
   set_tests_properties(parameter_reference PROPERTIES LABELS unit)
+  add_test(NAME point_fields_reference
+           COMMAND ${CMAKE_COMMAND} -DPDAMP=$<TARGET_FILE:pdamp> "-DARGS=params --fields"
+                   -DREFERENCE=${PROJECT_SOURCE_DIR}/docs/reference/point_fields.md
+                   -P ${PROJECT_SOURCE_DIR}/scripts/check_generated_reference.cmake)
+  set_tests_properties(point_fields_reference PROPERTIES LABELS unit)
 endif()
 
 add_subdirectory(dem)

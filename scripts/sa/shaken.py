@@ -20,7 +20,7 @@ import numpy as np
 from . import common
 
 PEERS = os.path.join(common.ROOT, "apps", "cases", "peers")
-SCENES = {  # name: settings of the shake (the bench's scenes, apps/command_bench.cc)
+SCENES = {  # name: settings of the shake (the bench's scenes, apps/commands/command_bench.cc)
     "gas": {"time/settle": 0.02, "shake/form": "one-minus-cos", "shake/amplitude": 7.765318840e-4},
     "ride": {"time/settle": 0.1, "shake/form": "sin", "shake/amplitude": 0.8 * 9.81 / (2 * math.pi * 40.0) ** 2},
 }

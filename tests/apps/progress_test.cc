@@ -1,5 +1,5 @@
 // Progress lines: durations as a person reads them; silence when quiet or when a log run is short.
-#include "apps/progress.h"
+#include "apps/session/progress.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Checkpoint and restart (apps/checkpointing.h) and reproducibility, as a user meets them: a
+// Checkpoint and restart (apps/session/checkpointing.h) and reproducibility, as a user meets them: a
 // run stopped by SIGTERM or SIGINT exits 143 / 130 leaving a readable results file and a
 // checkpoint; `--restart` from it ends with a results file equal, bit for bit, to that of the
 // uninterrupted run (tests/apps/compare_results.py; wall-clock figures aside); a sweep killed

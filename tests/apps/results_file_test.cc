@@ -1,5 +1,5 @@
 // Results files carry how they were made (root attributes) and units on every dataset.
-#include "apps/results_file.h"
+#include "apps/output/results_file.h"
 
 #include "run_pdamp.h"
 
@@ -27,7 +27,7 @@ TEST(ResultsFile, RootAttributesDescribeTheRun)
   EXPECT_TRUE(std::regex_match(file.get_attribute<std::string>("git_commit"), std::regex("[0-9a-f]{40}|unknown")));
   (void)file.get_attribute<bool>("git_dirty"); // present; either value is legitimate
   EXPECT_FALSE(file.get_attribute<std::string>("build_type").empty());
-  // The compiler and the CPU features the kernels ran with (apps/platform_info.h): the
+  // The compiler and the CPU features the kernels ran with (apps/session/platform_info.h): the
   // multi-versioned kernels take their AVX2 clone exactly when the CPU has AVX2.
   EXPECT_TRUE(std::regex_match(file.get_attribute<std::string>("compiler"), std::regex("(GCC|Clang) \\d+\\.\\d+\\.\\d+")))
     << file.get_attribute<std::string>("compiler");

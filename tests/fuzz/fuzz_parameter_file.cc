@@ -1,11 +1,11 @@
 // Fuzz targets of the program's input that need deal.II (docs/tests.md, the `fuzz` label): case
 // files (ParameterFile::parse_file), `--set section/key=value` overrides (ParameterFile::set), and
-// start files through the program's fill (pdamp::initial_fill, apps/fill.cc). Harness and
+// start files through the program's fill (pdamp::initial_fill, apps/setup/fill.cc). Harness and
 // options: fuzz_harness.h.
 #include "fuzz_harness.h"
 
-#include "apps/fill.h"
-#include "apps/parameter_file.h"
+#include "apps/setup/fill.h"
+#include "apps/setup/parameter_file.h"
 #include "dem/initial_fill.h"
 
 #include <cmath>
@@ -147,7 +147,7 @@ namespace
       // The mass is not checked (it over- or underflows for absurd sizes), see fuzz_inputs.cc.
       if (!p.position_world[i].allFinite() || !std::isfinite(r) || !(r > 0.0))
         throw Finding("sphere " + std::to_string(i) + ": position or radius not finite and positive");
-      // The documented round-off allowance of apps/fill.cc: touching a wall to 1e-6 of r.
+      // The documented round-off allowance of apps/setup/fill.cc: touching a wall to 1e-6 of r.
       if ((p.position_world[i].cwiseAbs() - half).maxCoeff() > -r * (1.0 - 1e-6))
         throw Finding("sphere " + std::to_string(i) + " accepted outside the cavity");
     }

@@ -1,0 +1,122 @@
+// `pdamp run`: the structure with the damper at its tip, driven at drive/frequency until steady
+// state (coupling/frequency_point.h). Without particles (particles/count = 0, or
+// particles/rigid) it is the structure alone.
+#include "apps/session/checkpointing.h"
+#include "apps/commands/commands.h"
+#include "apps/setup/damped_structure.h"
+#include "apps/output/point_summary.h"
+#include "apps/session/progress.h"
+#include "apps/session/run_context.h"
+#include "apps/output/run_series.h"
+#include "apps/output/uff_export.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <optional>
+
+namespace pdamp
+{
+  void register_run_command(CLI::App& app, const std::string& command_line)
+  {
+    auto* command = app.add_subcommand("run", "Drive the structure and damper at drive/frequency until steady state");
+    auto  options = std::make_shared<CommonOptions>();
+    add_common_options(*command, *options);
+    auto uff    = std::make_shared<std::string>();
+    auto export_options = std::make_shared<RunSeriesOptions>();
+    add_uff_option(*command, *uff);
+    command
+      ->add_option("--samples-per-cycle", export_options->samples_per_cycle,
+                   "Time series of -o and --uff: samples per drive cycle (about; every m-th structure step)")
+      ->check(CLI::Range(4u, 100000u))
+      ->capture_default_str();
+    command
+      ->add_option("--snapshot-cycles", export_options->snapshot_cycles,
+                   "Snapshots of -o (beam, particles; XDMF): the last this many drive cycles, 20 per cycle; 0: none")
+      ->check(CLI::Range(0u, 1000u))
+      ->capture_default_str();
+    auto checkpoint_options = std::make_shared<CheckpointOptions>();
+    add_checkpoint_options(*command, *checkpoint_options);
+    command->callback([options, command_line, uff, export_options, checkpoint_options] {
+      RunContext            run(*options, "run", command_line);
+      const CaseParameters& p = run.parameters();
+      // The case is checked in full (structure, fill, step, restart file) before the results
+      // file exists.
+      DampedStructure coupled(p, {p.drive.frequency});
+      if (!run.quiet())
+        warn_if_coarse(coupled.step_choice(), p);
+      Checkpointer checkpointer(*checkpoint_options, run);
+      ResultsFile* results = run.results();
+      Progress              progress("run " + std::string(option_keyword(p.structure.model)) + " at " + JsonObject::number(p.drive.frequency) +
+                                       " Hz",
+                                     run.quiet() || run.json());
+      const Eigen::Vector3d    tip_rest = coupled.structure().attachment_motion().position_world;
+      std::optional<RunSeries> series;
+      if (results != nullptr || !uff->empty())
+        series.emplace(p.drive.frequency, coupled.tip_force(), *export_options, coupled.structure());
+      const auto on_step = [&](const double t, const fem::Structure& s) {
+        series->on_step(t, s, coupled.fill());
+      };
+      const auto write_series = [&] {
+        if (results != nullptr)
+          series->write(*results);
+        if (!uff->empty())
+          write_run_uff(*uff, *series, tip_rest, option_keyword(p.structure.model), p.drive.frequency);
+      };
+      // The archive: the series first (whether there are any must agree), then the point's state.
+      const auto save_series = [&](StateArchive& a) {
+        a.expect_equal(series.has_value(), "time series (-o or --uff given)");
+        if (series)
+          series->checkpoint(a);
+      };
+      PointCheckpoint checkpoint;
+      checkpoint.restore      = checkpointer.restore(save_series);
+      checkpoint.at_cycle_end = checkpointer.at_safe_point(save_series, [&] {
+        if (series) // a signal: the series so far are kept, as after a failure
+          write_series();
+      });
+      coupling::PointResult r;
+      try
+      {
+        r = coupled.run(p.drive.frequency, p.time.start, [&](const double f) { progress.update(f); },
+                        series ? std::function<void(double, const fem::Structure&)>(on_step)
+                               : std::function<void(double, const fem::Structure&)>(),
+                        checkpoint);
+      }
+      catch (const RunFailure&)
+      {
+        if (series) // the series so far are kept
+          write_series();
+        throw;
+      }
+      progress.finish();
+      warn_if_under_resolved(r.fast_closings, coupled.step_choice().dt, run.quiet());
+      if (series)
+        write_series();
+
+      JsonObject summary = point_summary(r);
+      coupled.add_resolution(summary);
+      summary.add("model", option_keyword(p.structure.model)).add("tip_force_n", coupled.tip_force());
+      // What the impact bound held against (settling included): null without a simulated fill.
+      const double none = std::numeric_limits<double>::quiet_NaN();
+      const dem::ClosingSpeeds closing = coupled.fill() != nullptr ? coupled.fill()->largest_closing_speeds()
+                                                                   : dem::ClosingSpeeds{none, none};
+      summary.add("largest_wall_closing_speed_m_s", closing.wall).add("largest_pair_closing_speed_m_s", closing.pair);
+      run.print_summary(summary);
+      if (!run.json() && !run.quiet())
+        std::cout << option_keyword(p.structure.model) << (coupled.has_particles() ? " + damper" : "") << " at " << r.frequency_hz
+                  << " Hz, tip force " << coupled.tip_force() << " N: tip amplitude " << r.tip_amplitude_m
+                  << " +- " << r.tip_amplitude_stderr_m << " m, phase " << r.tip_phase_rad << " rad, " << (r.converged ? "steady" : "NOT steady")
+                  << " after " << r.simulated_time_s << " s (" << r.steps << " steps, " << r.wall_time_s
+                  << " s wall), energy residual " << r.total.residual() << " J of " << r.total.drive_work
+                  << " J put in\n";
+      if (results != nullptr)
+        write_point(*results, "summary", r);
+      if (!r.converged && !run.quiet())
+        std::cerr << "pdamp: warning: not steady within time/max = " << p.time.max << " s\n";
+      checkpointer.finished();
+    });
+  }
+} // namespace pdamp

@@ -1,0 +1,330 @@
+#include "apps/setup/damped_structure.h"
+
+#include "apps/session/checkpointing.h"
+#include "apps/setup/fill.h"
+#include "apps/session/run_context.h"
+#include "apps/setup/structure_builder.h"
+#include "dem/contact_law_registry.h"
+#include "fem/cavity_envelope.h"
+#include "fem/drive_calibration.h"
+
+#include "core/constants.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+namespace pdamp
+{
+  namespace
+  {
+    /**
+     * @brief The first mode's decay time and its frequency with the fill riding along (its
+     * mass at the cavity) and without it, from the lumped model of the case's beam (the first
+     * mode of every beam model to within 1 %, docs/compare), which the point's stopping rule
+     * needs only roughly.
+     */
+    coupling::TransientScales free_response(const CaseParameters& p, const double carried_mass)
+    {
+      fem::StructureInputs c = structure_inputs(p);
+      c.structure.model      = fem::StructureModel::lumped;
+      c.added_mass           = p.particles.rigid ? fill_mass(p) : 0.0;
+      const fem::ModalData empty = fem::describe_modes(c).modes;
+      c.added_mass += carried_mass;
+      const fem::ModalData loaded = fem::describe_modes(c).modes;
+      const double zeta = std::min(empty.damping_ratio[0], loaded.damping_ratio[0]);
+      coupling::TransientScales s;
+      s.f_low      = loaded.frequencies_hz()[0];
+      s.f_high     = empty.frequencies_hz()[0];
+      s.decay_time = 1.0 / (zeta * two_pi * s.f_low);
+      return s;
+    }
+  } // namespace
+
+  DampedStructure::DampedStructure(const CaseParameters& p, const std::vector<double>& frequencies)
+    : p_(p)
+  {
+    const bool     simulated = p.particles.count > 0 && !p.particles.rigid;
+    dem::Particles particles = simulated ? initial_fill(p) : dem::Particles{};
+    try
+    {
+      // The drive levels are calibrated on the empty-cavity beam (docs/design.md section 1).
+      force_  = fem::level_tip_force(p.drive.level, p.drive.force, fem::calibrated_tip_force(p.beam, p.cavity));
+      inputs_ = structure_inputs(p);
+      if (p.particles.rigid)
+        inputs_.added_mass = fill_mass(p);
+      fill_ = fill_load(p);
+      if (simulated) // the fill as it will run (a start file's spheres may differ from the nominal)
+        fill_.mass = particles.total_mass();
+      // structure/modes = auto: each frequency's own K (a point's K does not depend on the run's
+      // other frequencies), one structure per K. The points of a continued sweep share one state,
+      // so one structure with the largest K of them all.
+      shared_modes_ = coupling::is_continuation(p.sweep.mode) && frequencies.size() > 1;
+      if (shared_modes_)
+      {
+        fem::StructureInputs c = inputs_;
+        shared_                = resolve_modes(c, frequencies, fill_).modes;
+      }
+      for (const double f : frequencies)
+        (void)select(f);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw UsageError(e.what());
+    }
+    step_ = step_without_contacts(p);
+    try
+    {
+      transient_ = free_response(p, simulated ? fill_mass(p) : 0.0);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw UsageError(e.what());
+    }
+    if (!simulated)
+    {
+      p_.time.dt = step_.dt;
+      return;
+    }
+
+    // The fill, placed in the cavity at the structure's rest position (the same for every K).
+    const dem::ImpactSpeeds impacts = fastest_impacts(p, particles, cavity_motions(frequencies));
+    const CavityMotion      rest    = structure_->attachment_motion();
+    for (auto& x : particles.position_world)
+      x = rest.rotation_world * x + rest.position_world;
+    dem::StepperSetup setup;
+    setup.material    = p.material;
+    setup.inside_size = inside_size(p);
+    setup.dt          = p.time.dt;
+    setup.options.skin_fraction = p.particles.skin;
+    setup.motion      = rest;
+    dem_              = dem::make_stepper(std::move(particles), setup);
+
+    // The fastest impact (dem/impact_bound.h, from the cavity motions above). One structure step
+    // per DEM step with particles unless time/substeps says otherwise; the structure's stable
+    // step bounds the automatic step and refuses a fixed one here, before the fill settles.
+    const unsigned int n_sub  = p.time.substeps == 0 ? 1u : p.time.substeps;
+    double             stable = std::numeric_limits<double>::infinity(); // the most modes' step binds
+    for (const Built& b : structures_)
+      stable = std::min(stable, b.structure->stable_step());
+    // 0.9: the automatic step keeps a margin below the central difference's limit 2 / omega_max,
+    // where its highest mode would neither grow nor decay.
+    step_      = choose_step(p, *dem_, impacts, cavity_speed_, 0.9 * stable / n_sub);
+    p_.time.dt = step_.dt;
+    if (step_.dt * n_sub > stable)
+    {
+      std::ostringstream why;
+      why << (n_sub == 1 ? "time/dt = " : "time/substeps = ") << (n_sub == 1 ? step_.dt : double(n_sub))
+          << ": the structure step " << step_.dt * n_sub << " s exceeds the structure's stable step " << stable << " s";
+      throw UsageError(why.str());
+    }
+    if (step_.automatic)
+    {
+      setup.dt = step_.dt;
+      dem_     = dem::make_stepper(dem_->particles(), setup);
+    }
+  }
+
+  fem::Structure& DampedStructure::select(const double frequency)
+  {
+    auto at = std::find_if(modes_.begin(), modes_.end(), [&](const auto& m) { return m.first == frequency; });
+    if (at == modes_.end())
+    {
+      fem::StructureInputs c = inputs_;
+      fem::ModeChoice      m = resolve_modes(c, {frequency}, fill_);
+      if (shared_modes_ && std::isfinite(m.truncation_error)) // chosen by auto (a fixed K: NaN)
+        m = {shared_, fem::case_truncation_error(inputs_, shared_, frequency, fill_)};
+      modes_.emplace_back(frequency, m);
+      at = std::prev(modes_.end());
+    }
+    fem::StructureInputs c = inputs_;
+    c.structure.modes      = at->second.modes;
+    c.structure.modes_auto = false;
+    auto built = std::find_if(structures_.begin(), structures_.end(), [&](const Built& b) { return b.modes == c.structure.modes; });
+    if (built == structures_.end())
+    {
+      structures_.push_back({c.structure.modes, make_case_structure(p_, c)});
+      built = std::prev(structures_.end());
+    }
+    structure_ = built->structure.get();
+    return *structure_;
+  }
+
+  std::vector<dem::CavityShaking> DampedStructure::cavity_motions(const std::vector<double>& frequencies)
+  {
+    // The walls' fastest motion at each frequency over the structures the fill can make, from the
+    // empty cavity to all of it riding along (fem/cavity_envelope.h): no particle damping, an
+    // upper bound. The farthest wall point is a corner, half the inside diagonal from the centre.
+    const double                    lever = 0.5 * inside_size(p_).norm();
+    // A rigid fill's rotary inertia per mass, that of the factory's tip body (fem/tip_body.h).
+    const double j = (p_.cavity.length * p_.cavity.length + p_.cavity.height * p_.cavity.height) / 12.0;
+    std::vector<dem::CavityShaking> motions;
+    try
+    {
+      for (const double f : frequencies)
+      {
+        const fem::CavityEnvelope e =
+          fem::cavity_motion_envelope(select(f).attachment_receptance(f), f, force_, fill_.mass, lever, j);
+        motions.push_back({e.speed, e.amplitude, two_pi * f});
+        cavity_speed_ = std::max(cavity_speed_, e.speed);
+      }
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw UsageError(e.what());
+    }
+    return motions;
+  }
+
+  fem::ModeChoice DampedStructure::mode_choice() const
+  {
+    fem::ModeChoice most{0, 0.0};
+    for (const auto& [f, m] : modes_)
+    {
+      most.modes = std::max(most.modes, m.modes);
+      // A fixed K has no prediction (NaN), and so has the run.
+      most.truncation_error = std::isnan(m.truncation_error) ? m.truncation_error
+                                                             : std::max(most.truncation_error, m.truncation_error);
+    }
+    return most;
+  }
+
+  void DampedStructure::add_resolution(JsonObject& summary) const
+  {
+    add_step_choice(summary, step_);
+    const bool            modal = fem::traits(p_.structure.model).modal;
+    const double          none  = std::numeric_limits<double>::quiet_NaN(); // null in JSON
+    const fem::ModeChoice most  = mode_choice();
+    std::vector<double>   by_frequency;
+    for (const auto& [f, m] : modes_)
+      by_frequency.push_back(static_cast<double>(m.modes));
+    summary.add("modes", modal ? static_cast<double>(most.modes) : none)
+      .add("predicted_truncation_error", modal ? most.truncation_error : none)
+      .add("modes_by_frequency", modal ? by_frequency : std::vector<double>{});
+  }
+
+  coupling::PointResult DampedStructure::finish(coupling::PointRun& point)
+  {
+    point.run();
+    coupling::PointResult r = point.result();
+    if (dem_ != nullptr)
+      r.fast_closings = dem_->n_fast_closings() - fast_before_;
+    r.settle_time_s           = settling_.time_s;
+    r.settle_kinetic_energy_j = settling_.kinetic_energy_j;
+    return r;
+  }
+
+  void DampedStructure::checkpoint(StateArchive& a)
+  {
+    a(settling_, used_, fast_before_);
+    bool settled = settled_ != nullptr;
+    a.expect_equal(dem_ != nullptr, "fill (simulated or not)");
+    a(settled);
+    if (a.loading() && settled && settled_ == nullptr)
+      settled_ = dem_->clone(); // its state follows
+    if (settled)
+      settled_->checkpoint(a);
+    if (dem_ != nullptr)
+      dem_->checkpoint(a);
+    // Which structure holds the state (its K), then the state.
+    unsigned int k = std::find_if(structures_.begin(), structures_.end(), [&](const Built& b) {
+                       return b.structure.get() == structure_;
+                     })->modes;
+    a(k);
+    if (a.loading())
+    {
+      const auto built = std::find_if(structures_.begin(), structures_.end(), [&](const Built& b) { return b.modes == k; });
+      if (built == structures_.end())
+        throw std::invalid_argument("--restart: the checkpoint's structure keeps " + std::to_string(k) +
+                                    " modes, which this run's frequencies do not use");
+      structure_ = built->structure.get();
+    }
+    structure_->checkpoint(a);
+  }
+
+  coupling::PointResult DampedStructure::run(const double frequency, const coupling::PointStart start,
+                                             const std::function<void(double)>&                      progress,
+                                             const std::function<void(double, const fem::Structure&)>& on_step,
+                                             const PointCheckpoint& checkpoint)
+  {
+    coupling::PointSetup setup;
+    setup.drive               = fem::HarmonicDrive{force_, frequency};
+    setup.dt                  = p_.time.dt;
+    setup.substeps            = p_.time.substeps;
+    setup.start               = start != coupling::PointStart::continued ? start
+                                : (used_ ? coupling::PointStart::continued : p_.time.start);
+    setup.steady.batch_cycles = p_.steady.batch_cycles;
+    setup.steady.tolerance    = p_.steady.tolerance;
+    setup.steady.min_time     = p_.time.min;
+    setup.steady.max_time     = p_.time.max;
+    setup.steady.min_window   = coupling::averaging_window(transient_, frequency);
+    setup.steady.decay_time   = transient_.decay_time;
+    setup.on_progress         = progress;
+    setup.on_step             = on_step;
+    if (checkpoint.at_cycle_end)
+      setup.at_cycle_end = [this, &checkpoint](const std::function<void(StateArchive&)>& save_point) {
+        checkpoint.at_cycle_end([this, &save_point](StateArchive& a) {
+          this->checkpoint(a);
+          save_point(a);
+        });
+      };
+    try
+    {
+      fem::Structure& structure = select(frequency);
+      if (checkpoint.restore != nullptr)
+      {
+        // The state, settled bed included, is the checkpoint's: the point is built on the
+        // fresh structure and fill as a first run builds it, then everything is overwritten.
+        used_ = true;
+        coupling::PointRun point(structure, dem_.get(), setup);
+        this->checkpoint(*checkpoint.restore);
+        if (structure_ != &structure)
+          throw std::invalid_argument("--restart: the checkpoint's structure is not the one of drive/frequency = " +
+                                      std::to_string(frequency) + " Hz");
+        point.checkpoint(*checkpoint.restore);
+        checkpoint.restore->expect_end();
+        return finish(point);
+      }
+      if (dem_ != nullptr && settled_ == nullptr)
+      {
+        // Once per case, with the structure at rest (its weight and the fill's are left out
+        // while settling, docs/design.md section 1).
+        coupling::FillSettling rules;
+        rules.min_time         = p_.time.settle;
+        rules.max_time         = p_.time.settle_max;
+        rules.kinetic_fraction = p_.time.settle_kinetic;
+        settling_              = coupling::settle_fill(*structure_, *dem_, rules);
+        if (!settling_.at_rest)
+          std::cerr << "pdamp: warning: the fill is not at rest after time/settle_max = " << p_.time.settle_max
+                    << " s: kinetic energy " << settling_.kinetic_energy_j << " J, above "
+                    << settling_.kinetic_limit_j << " J (time/settle_kinetic x m g d)\n";
+        settled_ = dem_->clone();
+      }
+      else if (setup.start != coupling::PointStart::continued && used_ && settled_ != nullptr)
+        dem_ = settled_->clone(); // the structure needs no rebuild: a fresh start resets its whole state
+
+      used_        = true;
+      fast_before_ = dem_ != nullptr ? dem_->n_fast_closings() : 0;
+      coupling::PointRun point(*structure_, dem_.get(), setup);
+      return finish(point);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw UsageError(e.what());
+    }
+    catch (const Interrupted&)
+    {
+      throw; // a signal, not a failure: the checkpoint is written
+    }
+    catch (const RunFailure&)
+    {
+      throw; // a checkpoint that cannot be written
+    }
+    catch (const std::runtime_error& e)
+    {
+      throw RunFailure(e.what());
+    }
+  }
+} // namespace pdamp

@@ -1,0 +1,133 @@
+#pragma once
+/**
+ * @file damped_structure.h
+ * @brief A case's structure with its damper, ready to run frequency points: the structure model
+ * of `structure/model` carrying the cavity, and the DEM fill in it (none for an empty cavity; a
+ * rigid mass instead for `particles/rigid`). Used by `pdamp run` and `pdamp sweep`.
+ */
+#include "apps/setup/case_parameters.h"
+#include "apps/setup/step_choice.h"
+#include "coupling/fill_settling.h"
+#include "coupling/frequency_point.h"
+#include "coupling/transient_window.h"
+#include "dem/impact_bound.h"
+#include "dem/particles.h"
+#include "dem/stepper.h"
+#include "fem/structure.h"
+#include "fem/modal_truncation.h"
+#include "fem/structure_factory.h"
+
+#include <functional>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace pdamp
+{
+  /** @brief Checkpoints inside a point (`--checkpoint-every`, `--restart`). */
+  struct PointCheckpoint
+  {
+    /// Restart: an archive positioned at this point's part (the caller's own part read first);
+    /// the settling is not redone, the state is that of the checkpoint. nullptr: a fresh run.
+    StateArchive* restore = nullptr;
+    /// At each drive-cycle end: called with a function that appends this structure's and the
+    /// point's state to an archive (the caller writes its own part first). May be empty.
+    std::function<void(const std::function<void(StateArchive&)>& save)> at_cycle_end;
+  };
+
+  /**
+   * @brief Structure + fill of one case. The fill settles once (the first point asks for it)
+   * and the settled bed is kept: every fresh point starts from a copy of it (same seed, same
+   * bed), a continued point from the state the previous point left.
+   */
+  class DampedStructure
+  {
+  public:
+    /**
+     * @param[in] p           the case
+     * @param[in] frequencies the drive frequencies it will run at [Hz]: the fastest impact the
+     *                        fill can see is bounded from the structure's response there (step_choice.h)
+     * @throws UsageError for inconsistent input (a step the structure cannot take or that cannot
+     *         resolve the fill's contacts, a bad fill), before any work
+     */
+    DampedStructure(const CaseParameters& p, const std::vector<double>& frequencies);
+
+    /**
+     * @brief Run one frequency point.
+     * @param[in] frequency drive frequency [Hz]
+     * @param[in] start     steady, rest or thrown: structure restarted and the settled fill
+     *                      copied (coupling/point_start.h); continued: continue from the state
+     *                      reached (sweeps up/down; the first point of a case starts as time/start)
+     * @param[in] progress  fraction of time/max done (may be empty)
+     * @throws RunFailure when the run goes unstable
+     */
+    coupling::PointResult run(double frequency, coupling::PointStart start, const std::function<void(double)>& progress = {},
+                              const std::function<void(double, const fem::Structure&)>& on_step = {},
+                              const PointCheckpoint& checkpoint = {});
+
+    /** @brief How the fill's settling ended (all zero without a simulated fill, or before the
+     * first point). */
+    const coupling::SettleReport& settling() const { return settling_; }
+
+    /** @brief The drive's tip-equivalent force amplitude for drive/level [N]. */
+    double tip_force() const { return force_; }
+    /** @brief The DEM step (time/dt or the automatic one) and how it resolves the contacts. */
+    const StepChoice& step_choice() const { return step_; }
+    /** @brief The slowest free response its points can carry (coupling/transient_window.h). */
+    const coupling::TransientScales& transient_scales() const { return transient_; }
+    /** @brief The most modes K any point keeps (structure/modes, or chosen by auto, each
+     * frequency its own) and, for auto, the largest truncation error predicted (NaN for a fixed K). */
+    fem::ModeChoice mode_choice() const;
+    /** @brief The JSON keys of the run's resolution: the step's (add_step_choice), `modes`,
+     * `predicted_truncation_error` (as mode_choice(); both null for a model without modes to
+     * choose) and `modes_by_frequency` (each frequency's K in the order given; empty then). */
+    void add_resolution(JsonObject& summary) const;
+    /**
+     * @brief Save or restore the state between points (the settled bed, the fill, the structure,
+     * the settling's report): a sweep's continuation branch resumes from it.
+     */
+    void checkpoint(StateArchive& a);
+
+    /** @brief True when particles are simulated. */
+    bool has_particles() const { return dem_ != nullptr; }
+    /** @brief The structure of the last point run, or of the last frequency given before any
+     * (for its time series and its rest pose, which every K shares). */
+    const fem::Structure& structure() const { return *structure_; }
+    /** @brief The fill's stepper (its particles() copies the arrays: ask only when needed),
+     * nullptr without a simulated fill. */
+    const dem::DemStepper* fill() const { return dem_.get(); }
+
+  private:
+    /// Run a built point to its end and report, with the fill's and settling's figures.
+    coupling::PointResult finish(coupling::PointRun& point);
+    /// The cavity's fastest motion at each frequency, for the impact bound (sets cavity_speed_).
+    std::vector<dem::CavityShaking> cavity_motions(const std::vector<double>& frequencies);
+    /// The structure of frequency f, built on first use, made the current one.
+    fem::Structure& select(double frequency);
+
+    /// A structure of the case with its K (structure/modes as resolved).
+    struct Built
+    {
+      unsigned int                    modes;
+      std::unique_ptr<fem::Structure> structure;
+    };
+
+    CaseParameters                   p_;
+    double                           force_ = 0.0;
+    double                           cavity_speed_ = 0.0; ///< fastest wall point over the run [m/s]
+    StepChoice                       step_;
+    coupling::TransientScales        transient_;
+    fem::StructureInputs             inputs_; ///< the case's structure, K unresolved
+    fem::FillLoad                    fill_;   ///< the simulated fill's load, for the mode rule
+    bool                             shared_modes_ = false; ///< a continued sweep: one K for all points
+    unsigned int                     shared_       = 0;     ///< that K
+    std::vector<std::pair<double, fem::ModeChoice>> modes_; ///< each frequency's K, in the order met
+    std::vector<Built>               structures_;           ///< one per K used
+    fem::Structure*                  structure_ = nullptr;  ///< the current one, in structures_
+    std::unique_ptr<dem::DemStepper> dem_;
+    std::unique_ptr<dem::DemStepper> settled_; ///< the settled bed every fresh point copies
+    coupling::SettleReport           settling_;
+    bool                             used_ = false; ///< a point has run on structure_ / dem_
+    std::uint64_t                    fast_before_ = 0; ///< the fill's fast closings when the point began
+  };
+} // namespace pdamp

@@ -1,0 +1,122 @@
+#include "apps/setup/step_choice.h"
+
+#include "apps/setup/parameter_file.h"
+#include "core/scene_defaults.h"
+#include "dem/impact_bound.h"
+#include "dem/step_accuracy.h"
+#include "core/constants.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+namespace pdamp
+{
+  dem::ImpactSpeeds fastest_impacts(const CaseParameters& p, const dem::Particles& fill,
+                                    const std::vector<dem::CavityShaking>& motions)
+  {
+    if (fill.size() == 0)
+      throw UsageError("particles/count = 0: no sphere to bound the impacts of");
+    std::vector<double> diameters;
+    for (const double r : fill.radius)
+      diameters.push_back(2.0 * r);
+    const dem::WallRestitution e(p.material, diameters);
+    const double               gap = fall_gap(p, fill);
+    dem::ImpactSpeeds          worst;
+    for (const dem::CavityShaking& m : motions)
+    {
+      const dem::ImpactSpeeds s = dem::largest_impact_speeds(m, gap, gravity, e);
+      worst.wall                = std::max(worst.wall, s.wall);
+      worst.pair                = std::max(worst.pair, s.pair);
+    }
+    return worst;
+  }
+
+  StepChoice choose_step(const CaseParameters& p, const dem::DemStepper& probe, const dem::ImpactSpeeds& impacts,
+                         const double cavity_speed, const double largest_step)
+  {
+    StepChoice c;
+    c.has_contacts = true;
+    c.automatic    = p.time.dt_auto;
+    c.cavity_speed = cavity_speed;
+    c.impacts      = impacts;
+    c.impact_speed = impacts.fastest();
+    if (!std::isfinite(c.impact_speed))
+    {
+      std::ostringstream msg;
+      msg << "material/contact_law = " << p.material.contact_law
+          << ": the fastest impact of this scene cannot be bounded (its wall restitution returns a sphere pumped by "
+             "walls moving at "
+          << cavity_speed << " m/s faster than 30 m/s, where no restitution is measured)";
+      throw UsageError(msg.str());
+    }
+    // One time for both kinds at the faster speed, the shorter of pair and wall: the error
+    // envelope counts a pair impact's steps so (dem/impact.cc, collision_time at the relative speed).
+    c.collision_time = probe.collision_time(c.impact_speed);
+    c.auto_dt        = c.collision_time / dem::steps_for_accuracy(p.material, p.time.accuracy);
+    c.dt             = c.automatic ? std::min(c.auto_dt, largest_step) : p.time.dt;
+    c.steps_per_contact = c.collision_time / c.dt;
+    c.predicted_error   = dem::predicted_impact_error(p.material, c.steps_per_contact);
+    if (c.steps_per_contact < dem::min_steps_per_contact)
+    {
+      std::ostringstream msg;
+      msg << "time/dt = " << c.dt << ": resolves the fastest contact this scene can produce (" << c.impact_speed
+          << " m/s; elastic Hertz contact " << c.collision_time << " s) in " << c.steps_per_contact
+          << " steps, fewer than " << dem::min_steps_per_contact << " (time/dt = auto picks " << c.auto_dt
+          << " s)";
+      throw UsageError(msg.str());
+    }
+    return c;
+  }
+
+  StepChoice step_without_contacts(const CaseParameters& p)
+  {
+    StepChoice c;
+    c.automatic = p.time.dt_auto;
+    c.dt        = p.time.dt_auto ? scene_defaults::time_step : p.time.dt;
+    return c;
+  }
+
+  double fall_gap(const CaseParameters& p, const dem::Particles& fill)
+  {
+    double d = p.cavity.height;
+    for (const double r : fill.radius)
+      d = std::min(d, 2.0 * r);
+    return std::max(0.0, p.cavity.height - d);
+  }
+
+  void warn_if_coarse(const StepChoice& c, const CaseParameters& p)
+  {
+    if (!c.has_contacts || c.predicted_error <= p.time.accuracy)
+      return;
+    std::cerr << "pdamp: warning: time/dt = " << c.dt << " s resolves the fastest contact this scene can produce ("
+              << c.impact_speed << " m/s) in " << c.steps_per_contact
+              << " steps: predicted error of the energy lost per impact up to " << 100.0 * c.predicted_error
+              << " %, above time/accuracy = " << 100.0 * p.time.accuracy << " % (time/dt = auto picks "
+              << c.auto_dt << " s)\n";
+  }
+
+  void warn_if_under_resolved(const std::uint64_t n_fast_closings, const double dt, const bool quiet)
+  {
+    if (n_fast_closings == 0 || quiet)
+      return;
+    std::cerr << "pdamp: warning: " << n_fast_closings << " contacts closed faster than time/dt = " << dt
+              << " s resolves (fewer than " << dem::warn_steps_per_contact
+              << " steps by their elastic Hertz time): reduce time/dt, or time/dt = auto\n";
+  }
+
+  void add_step_choice(JsonObject& summary, const StepChoice& c)
+  {
+    const double none = std::numeric_limits<double>::quiet_NaN(); // null in JSON
+    summary.add("dt_s", c.dt)
+      .add("dt_auto", c.automatic)
+      .add("predicted_dt_error", c.has_contacts ? c.predicted_error : none)
+      .add("steps_per_contact", c.has_contacts ? c.steps_per_contact : none)
+      .add("largest_impact_speed_m_s", c.has_contacts ? c.impact_speed : none)
+      .add("largest_wall_impact_speed_m_s", c.has_contacts ? c.impacts.wall : none)
+      .add("largest_pair_impact_speed_m_s", c.has_contacts ? c.impacts.pair : none)
+      .add("cavity_speed_m_s", c.has_contacts ? c.cavity_speed : none);
+  }
+} // namespace pdamp

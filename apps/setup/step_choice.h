@@ -1,0 +1,77 @@
+#pragma once
+/**
+ * @file step_choice.h
+ * @brief The DEM step of a command's scene, fixed or `time/dt = auto`, checked against the
+ * fastest contact the scene can produce before any work starts (dem/step_accuracy.h): refused
+ * (exit 2) below 3 steps per contact, warned of above time/accuracy, recorded in the JSON.
+ */
+#include "apps/setup/case_parameters.h"
+#include "apps/output/json.h"
+#include "dem/impact_bound.h"
+#include "dem/particles.h"
+#include "dem/stepper.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace pdamp
+{
+  /** @brief The step a run takes and how well it resolves the scene's contacts. */
+  struct StepChoice
+  {
+    double dt               = 0.0;   ///< DEM step [s]
+    bool   automatic        = false; ///< chosen by time/dt = auto
+    bool   has_contacts     = false; ///< false without a simulated fill: nothing below is set
+    double cavity_speed     = 0.0;   ///< largest velocity amplitude of a wall point the bound assumes [m/s]
+    dem::ImpactSpeeds impacts;       ///< the fastest wall and pair contacts (dem::largest_impact_speeds) [m/s]
+    double impact_speed     = 0.0;   ///< the faster of the two [m/s]
+    double collision_time   = 0.0;   ///< the law's elastic Hertz time at it, smallest sphere, shorter of pair and wall [s]
+    double steps_per_contact = 0.0;  ///< collision_time / dt [-]
+    double predicted_error  = 0.0;   ///< of the energy lost per impact (dem::predicted_impact_error) [-]
+    double auto_dt          = 0.0;   ///< the step time/dt = auto takes for time/accuracy (before the structure's bound) [s]
+  };
+
+  /**
+   * @brief The fastest contacts a fill can close over the cavity motions of a run (one per drive
+   * frequency): dem::largest_impact_speeds for each, the larger wall and pair speeds kept, from
+   * the law's wall restitution of the fill's own smallest and largest sphere and the free gap
+   * over its smallest.
+   * @param[in] p       the case (material, cavity height)
+   * @param[in] fill    the fill as it will run (start files may differ from particles/diameter)
+   * @param[in] motions the cavity's motion at each of the run's frequencies
+   * @throws UsageError for a fill without spheres
+   */
+  dem::ImpactSpeeds fastest_impacts(const CaseParameters& p, const dem::Particles& fill,
+                                    const std::vector<dem::CavityShaking>& motions);
+
+  /**
+   * @brief Choose (time/dt = auto) or check (fixed) the DEM step of a scene with a fill.
+   * @param[in] p            the case (material, time/dt, time/accuracy, cavity, particles)
+   * @param[in] probe        a stepper holding the fill (its own step does not matter)
+   * @param[in] impacts      the fastest contacts the scene can close (fastest_impacts) [m/s]
+   * @param[in] cavity_speed largest velocity amplitude of a wall point they assume, for the record [m/s]
+   * @param[in] largest_step the most the step may be (the structure's stable step; inf for none) [s]
+   * @throws UsageError for a fixed step that resolves the fastest contact in fewer than 3 steps,
+   *         or impacts that cannot be bounded (a restitution near 1)
+   */
+  StepChoice choose_step(const CaseParameters& p, const dem::DemStepper& probe, const dem::ImpactSpeeds& impacts,
+                         double cavity_speed, double largest_step);
+
+  /** @brief A scene without a simulated fill: time/dt, or the scene default for auto. */
+  StepChoice step_without_contacts(const CaseParameters& p);
+
+  /** @brief The free height a sphere of the fill can fall through: cavity height - its smallest
+   * diameter [m]. */
+  double fall_gap(const CaseParameters& p, const dem::Particles& fill);
+
+  /** @brief One warning line on stderr when the predicted error exceeds time/accuracy. */
+  void warn_if_coarse(const StepChoice& c, const CaseParameters& p);
+
+  /** @brief One warning line on stderr when contacts closed faster than the step resolves. */
+  void warn_if_under_resolved(std::uint64_t n_fast_closings, double dt, bool quiet);
+
+  /** @brief The JSON keys dt_s, dt_auto, predicted_dt_error, steps_per_contact,
+   * largest_impact_speed_m_s, largest_wall_impact_speed_m_s, largest_pair_impact_speed_m_s,
+   * cavity_speed_m_s. */
+  void add_step_choice(JsonObject& summary, const StepChoice& c);
+} // namespace pdamp
