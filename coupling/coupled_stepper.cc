@@ -44,6 +44,16 @@ namespace pdamp::coupling
     }
   } // namespace
 
+  void require_stable_structure_step(const double dt, const unsigned int substeps, const double stable_step)
+  {
+    if (!(dt * substeps > stable_step))
+      return;
+    std::ostringstream why;
+    why << "the structure step " << dt * substeps << " s exceeds the structure's stable step " << stable_step << " s";
+    reject_parameter(substeps == 1 ? "time/dt" : "time/substeps", substeps == 1 ? dt : double(substeps),
+                     why.str().c_str());
+  }
+
   CoupledStepper::CoupledStepper(fem::Structure& structure, dem::DemStepper* particles, const double dt,
                                  const unsigned int substeps, const double accuracy_step)
     : structure_(structure)
@@ -71,13 +81,7 @@ namespace pdamp::coupling
         n_sub_ = static_cast<unsigned int>(
           std::fmin(1e6, std::fmax(1.0, std::floor(std::fmin(0.15 * stable, accuracy_step) / dt))));
     }
-    if (dt * n_sub_ > stable)
-    {
-      std::ostringstream why;
-      why << "the structure step " << dt * n_sub_ << " s exceeds the structure's stable step " << stable << " s";
-      reject_parameter(n_sub_ == 1 ? "time/dt" : "time/substeps", n_sub_ == 1 ? dt : double(n_sub_),
-                       why.str().c_str());
-    }
+    require_stable_structure_step(dt, n_sub_, stable);
     structure_start_ = structure.energies();
     if (dem_ != nullptr)
       dem_start_ = dem_->ledger();

@@ -41,6 +41,13 @@ namespace pdamp::coupling
     double residual() const { return drive_work - structure_stored - particles_stored - dissipated(); }
   };
 
+  /**
+   * @brief Refuse a structure step dt x substeps beyond the structure's stable step (the one
+   * check, made by CoupledStepper and, before a fill settles, by the case's assembly).
+   * @throws std::invalid_argument naming time/dt (one step per structure step) or time/substeps
+   */
+  void require_stable_structure_step(double dt, unsigned int substeps, double stable_step);
+
   /** @brief Steps a structure and, when there are particles, the DEM inside its cavity. */
   class CoupledStepper
   {

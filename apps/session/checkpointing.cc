@@ -55,7 +55,7 @@ namespace pdamp
     command
       .add_option("--checkpoint-every", options.every_s,
                   "Write the whole state every this many seconds of wall clock, at the next safe point "
-                  "(README \"Checkpoint and restart\")")
+                  "(docs/reference/checkpoint.md)")
       ->type_name("SECONDS")
       ->check(CLI::PositiveNumber);
     command

@@ -84,10 +84,7 @@ namespace pdamp
       throw UsageError(e.what());
     }
     if (!simulated)
-    {
-      p_.time.dt = step_.dt;
       return;
-    }
 
     // The fill, placed in the cavity at the structure's rest position (the same for every K).
     const dem::ImpactSpeeds impacts = fastest_impacts(p, particles, cavity_motions(frequencies));
@@ -111,14 +108,16 @@ namespace pdamp
       stable = std::min(stable, b.structure->stable_step());
     // 0.9: the automatic step keeps a margin below the central difference's limit 2 / omega_max,
     // where its highest mode would neither grow nor decay.
-    step_      = choose_step(p, *dem_, impacts, cavity_speed_, 0.9 * stable / n_sub);
-    p_.time.dt = step_.dt;
-    if (step_.dt * n_sub > stable)
+    // The chosen step is a value of its own (step_), recorded in the results; the user's
+    // parameters stay as they were given.
+    step_ = choose_step(p, *dem_, impacts, cavity_speed_, 0.9 * stable / n_sub);
+    try
     {
-      std::ostringstream why;
-      why << (n_sub == 1 ? "time/dt = " : "time/substeps = ") << (n_sub == 1 ? step_.dt : double(n_sub))
-          << ": the structure step " << step_.dt * n_sub << " s exceeds the structure's stable step " << stable << " s";
-      throw UsageError(why.str());
+      coupling::require_stable_structure_step(step_.dt, n_sub, stable);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw UsageError(e.what());
     }
     if (step_.automatic)
     {
@@ -251,7 +250,7 @@ namespace pdamp
   {
     coupling::PointSetup setup;
     setup.drive               = fem::HarmonicDrive{force_, frequency};
-    setup.dt                  = p_.time.dt;
+    setup.dt                  = step_.dt;
     setup.substeps            = p_.time.substeps;
     setup.start               = start != coupling::PointStart::continued ? start
                                 : (used_ ? coupling::PointStart::continued : p_.time.start);
