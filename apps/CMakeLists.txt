@@ -14,6 +14,7 @@ add_custom_target(pdamp_build_info
 add_library(pdamp_app STATIC
   setup/case_parameters.cc
   session/checkpointing.cc
+  session/job_runner.cc
   setup/structure_builder.cc
   commands/command_bench.cc
   commands/command_impact.cc
