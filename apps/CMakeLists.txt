@@ -12,7 +12,6 @@ add_custom_target(pdamp_build_info
   COMMENT "Recording git commit in build_info.cc")
 
 add_library(pdamp_app STATIC
-  setup/case_parameters.cc
   session/checkpointing.cc
   session/job_runner.cc
   setup/structure_builder.cc
@@ -24,8 +23,7 @@ add_library(pdamp_app STATIC
   commands/command_shake.cc
   commands/command_studies.cc
   commands/command_sweep.cc
-  setup/damped_structure.cc
-  setup/fill.cc
+  output/case_resolution.cc
   output/json.cc
   session/lammps_peer.cc
   session/mpi_session.cc
@@ -36,7 +34,6 @@ add_library(pdamp_app STATIC
   session/progress.cc
   output/results_file.cc
   output/run_series.cc
-  setup/step_choice.cc
   output/sweep_results.cc
   session/run_context.cc
   output/uff.cc

@@ -30,11 +30,13 @@ one impact_sphere_hm_oblique impact --set impact/target=sphere --set material/co
 one impact_wall_pair_oblique impact --set material/wall_stiffness=pair --set impact/angle_deg=45
 one shake_fill64_olson shake apps/cases/olson2003/fill64.prm --set shake/duration=0.03 --set shake/window=0.03
 one shake_peers64_hm shake apps/cases/peers/shake_fill64.prm --set shake/duration=0.03 --set shake/window=0.03
+one shake_fill64_dt_auto shake apps/cases/olson2003/fill64.prm --set time/dt=auto --set shake/duration=0.01 --set shake/window=0.01
 one shake_peers512_dense_olson shake apps/cases/peers/shake_fill512.prm --set material/contact_law=olson --set time/settle=0.03 \
     --set shake/amplitude=1e-9 --set shake/duration=0.01 --set shake/window=0.01
 one shake_peers512_dense_hm shake apps/cases/peers/shake_fill512.prm --set time/settle=0.03 \
     --set shake/amplitude=1e-9 --set shake/duration=0.01 --set shake/window=0.01
 one run_lumped run $c64 $short --set structure/model=lumped
+one run_lumped_dt_auto run $c64 $short --set structure/model=lumped --set time/dt=auto
 one run_lumped_1sphere run apps/cases/olson2003/one_sphere_400mV.prm $short --set structure/model=lumped
 one run_eb run $c64 $short --set structure/model=eb
 one run_eb_modal run $c64 $short --set structure/model=eb-modal --set structure/modes=4

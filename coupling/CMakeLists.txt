@@ -1,10 +1,16 @@
 # coupling: the cavity on the structure, coupled stepping, drive, steady state, sweeps.
 add_library(pdamp_coupling
+  case_fill.cc
+  case_parameters.cc
+  case_structure.cc
   coupled_stepper.cc
+  damped_structure.cc
   fill_settling.cc
   frequency_point.cc
-  point_fields.cc
   parameters.cc
+  point_fields.cc
+  shaken_cavity.cc
+  step_choice.cc
   sweep_plan.cc
   sweep_refinement.cc
   sweep_rounds.cc

@@ -57,4 +57,26 @@ namespace pdamp::dem
     setup.material.validate(); // rejects a name the registry does not hold
     return find_contact_law(setup.material.contact_law)->create(std::move(particles), setup);
   }
+
+  double smallest_sphere_collision_time(const Particles& fill, const StepperSetup& setup, const double speed)
+  {
+    if (fill.size() == 0)
+      throw std::invalid_argument("smallest_sphere_collision_time: a fill without spheres");
+    std::uint32_t s = 0;
+    for (std::uint32_t i = 1; i < fill.size(); ++i)
+      if (fill.radius[i] < fill.radius[s])
+        s = i;
+    // The sphere as it is (its own mass: a start file's densities may differ from the material's).
+    Particles one;
+    one.position_world = {fill.position_world[s]};
+    one.velocity_world = {fill.velocity_world[s]};
+    one.omega_world    = {fill.omega_world[s]};
+    one.force_world    = {Eigen::Vector3d::Zero()};
+    one.torque_world   = {Eigen::Vector3d::Zero()};
+    one.radius         = {fill.radius[s]};
+    one.inv_mass       = {fill.inv_mass[s]};
+    one.inv_inertia    = {fill.inv_inertia[s]};
+    one.id             = {0};
+    return make_stepper(std::move(one), setup)->collision_time(speed);
+  }
 } // namespace pdamp::dem

@@ -47,4 +47,13 @@ namespace pdamp::dem
    * material entry validate() rejects.
    */
   std::unique_ptr<DemStepper> make_stepper(Particles particles, const StepperSetup& setup);
+
+  /**
+   * @brief DemStepper::collision_time of the stepper make_stepper(fill, setup) would build,
+   * without building it: the law's shortest elastic Hertz time of the fill's smallest sphere
+   * (the first of the smallest) at `speed`, from a stepper of that sphere alone [s]. What a
+   * step is chosen from before the fill's own stepper is built with that step.
+   * @throws std::invalid_argument for an empty fill, or as make_stepper()
+   */
+  double smallest_sphere_collision_time(const Particles& fill, const StepperSetup& setup, double speed);
 } // namespace pdamp::dem

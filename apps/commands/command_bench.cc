@@ -7,7 +7,8 @@
 // scene and start file in the same invocation; plus `coupled`: the lumped beam with the 64 and
 // 512 fills at the 400mV resonance (37.5 Hz), against the same DEM steps replayed alone.
 #include "apps/commands/commands.h"
-#include "apps/setup/damped_structure.h"
+#include "apps/setup/structure_builder.h"
+#include "coupling/damped_structure.h"
 #include "apps/session/lammps_peer.h"
 #include "apps/setup/parameter_file.h"
 #include "apps/session/run_context.h"
@@ -201,7 +202,7 @@ namespace pdamp
     JsonObject bench_coupled(const unsigned int n, const BenchOptions& b, const double dt, const bool print)
     {
       const auto      file = coupled_case(b, n, b.coupled_duration, dt);
-      DampedStructure damped(file->values(), {37.5});
+      coupling::DampedStructure damped(file->values(), {37.5}, case_structure_factory(file->values()));
       std::vector<CavityMotion>        motions;
       std::unique_ptr<dem::DemStepper> first;
       const auto                       record = [&](double, const fem::Structure&) {

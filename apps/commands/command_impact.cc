@@ -21,7 +21,7 @@ namespace pdamp
   namespace
   {
     /// The impact at step dt, an impact that does not end as a RunFailure (exit 1).
-    dem::ImpactResult impact_at(const CaseParameters& p, const double dt)
+    dem::ImpactResult impact_at(const coupling::CaseParameters& p, const double dt)
     {
       try
       {
@@ -71,7 +71,7 @@ namespace pdamp
 
     void run_step_list(RunContext& run, const std::string& dt_list)
     {
-      const CaseParameters& p = run.parameters();
+      const coupling::CaseParameters& p = run.parameters();
       ImpactSeries          s;
       std::vector<double> steps;
       try
@@ -123,7 +123,7 @@ namespace pdamp
         .add("predicted_error", predicted)
         .add("hertz_collision_time_s", s.collision_time)
         // What a run of this impact's speed would refuse (below 3 steps per contact) and what
-        // time/dt = auto would take for time/accuracy (apps/setup/step_choice.h).
+        // time/dt = auto would take for time/accuracy (coupling/step_choice.h).
         .add("refused_above_dt_s", s.collision_time / dem::min_steps_per_contact)
         .add("auto_dt_s", s.collision_time / dem::steps_for_accuracy(p.material, p.time.accuracy));
       run.print_summary(summary);
@@ -169,7 +169,7 @@ namespace pdamp
         run_step_list(run, *dt_list);
         return;
       }
-      const CaseParameters& p  = run.parameters();
+      const coupling::CaseParameters& p  = run.parameters();
       double                dt = p.time.dt;
       if (p.time.dt_auto)
       {

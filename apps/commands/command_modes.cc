@@ -139,7 +139,7 @@ namespace pdamp
       results.set_attribute("mesh", "source", s.mesh.source);
     }
     /** @brief The case's structure as it is stepped, its explicit step limit measured. */
-    fem::StableStepMeasurement measure_case_stable_step(const CaseParameters& p, const fem::StructureInputs& c)
+    fem::StableStepMeasurement measure_case_stable_step(const coupling::CaseParameters& p, const fem::StructureInputs& c)
     {
       const std::unique_ptr<fem::Structure> s  = make_case_structure(p, c);
       auto* const                           cd = dynamic_cast<fem::CentralDifferenceStructure*>(s.get());
@@ -178,8 +178,8 @@ namespace pdamp
       {
         // structure/modes = auto: the K that serves every frequency of sweep/frequencies, the
         // band the modes are for (each point of a fresh sweep may keep fewer), with the case's fill.
-        fem::StructureInputs c = structure_inputs(run.parameters());
-        chosen = resolve_modes(c, run.parameters().sweep.frequency_list(), fill_load(run.parameters()));
+        fem::StructureInputs c = coupling::structure_inputs(run.parameters());
+        chosen = coupling::resolve_modes(c, run.parameters().sweep.frequency_list(), coupling::fill_load(run.parameters()));
         report = describe_case_modes(run.parameters(), c, shapes);
         if (*measure)
           probe = measure_case_stable_step(run.parameters(), c);

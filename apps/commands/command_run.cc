@@ -1,9 +1,11 @@
 // `pdamp run`: the structure with the damper at its tip, driven at drive/frequency until steady
 // state (coupling/frequency_point.h). Without particles (particles/count = 0, or
 // particles/rigid) it is the structure alone.
+#include "apps/output/case_resolution.h"
 #include "apps/session/checkpointing.h"
 #include "apps/commands/commands.h"
-#include "apps/setup/damped_structure.h"
+#include "apps/setup/structure_builder.h"
+#include "coupling/damped_structure.h"
 #include "apps/output/point_summary.h"
 #include "apps/session/progress.h"
 #include "apps/session/run_context.h"
@@ -41,12 +43,12 @@ namespace pdamp
     add_checkpoint_options(*command, *checkpoint_options);
     command->callback([options, command_line, uff, export_options, checkpoint_options] {
       RunContext            run(*options, "run", command_line);
-      const CaseParameters& p = run.parameters();
+      const coupling::CaseParameters& p = run.parameters();
       // The case is checked in full (structure, fill, step, restart file) before the results
       // file exists.
-      DampedStructure coupled(p, {p.drive.frequency});
+      coupling::DampedStructure coupled(p, {p.drive.frequency}, case_structure_factory(p));
       if (!run.quiet())
-        warn_if_coarse(coupled.step_choice(), p);
+        coupling::warn_if_coarse(coupled.step_choice(), p);
       Checkpointer checkpointer(*checkpoint_options, run);
       ResultsFile* results = run.results();
       Progress              progress("run " + std::string(option_keyword(p.structure.model)) + " at " + JsonObject::number(p.drive.frequency) +
@@ -71,7 +73,7 @@ namespace pdamp
         if (series)
           series->checkpoint(a);
       };
-      PointCheckpoint checkpoint;
+      coupling::PointCheckpoint checkpoint;
       checkpoint.restore      = checkpointer.restore(save_series);
       checkpoint.at_cycle_end = checkpointer.at_safe_point(save_series, [&] {
         if (series) // a signal: the series so far are kept, as after a failure
@@ -92,12 +94,12 @@ namespace pdamp
         throw;
       }
       progress.finish();
-      warn_if_under_resolved(r.fast_closings, coupled.step_choice().dt, run.quiet());
+      coupling::warn_if_under_resolved(r.fast_closings, coupled.step_choice().dt, run.quiet());
       if (series)
         write_series();
 
       JsonObject summary = point_summary(r);
-      coupled.add_resolution(summary);
+      add_resolution(summary, coupled);
       summary.add("model", option_keyword(p.structure.model)).add("tip_force_n", coupled.tip_force());
       // What the impact bound held against (settling included): null without a simulated fill.
       const double none = std::numeric_limits<double>::quiet_NaN();

@@ -1,14 +1,13 @@
 // `pdamp shake`: the fill settles in the cavity at rest, then the cavity follows z(t)
 // (dem/shake.h). Time series and particle snapshots go to the results file.
+#include "apps/output/case_resolution.h"
 #include "apps/session/checkpointing.h"
 #include "apps/commands/commands.h"
-#include "apps/setup/fill.h"
 #include "apps/output/particle_snapshots.h"
 #include "apps/session/progress.h"
 #include "apps/session/run_context.h"
-#include "apps/setup/step_choice.h"
+#include "coupling/shaken_cavity.h"
 #include "core/constants.h"
-#include "dem/contact_law_registry.h"
 #include "dem/shake.h"
 
 #include <CLI/CLI.hpp>
@@ -80,27 +79,14 @@ namespace pdamp
     add_checkpoint_options(*command, *checkpoint_options);
     command->callback([options, command_line, checkpoint_options] {
       RunContext            run(*options, "shake", command_line);
-      const CaseParameters& p = run.parameters();
+      const coupling::CaseParameters& p = run.parameters();
 
       // Inputs first (the fill, its start file, the step), then the results file.
-      dem::ShakeSetup setup;
-      setup.shake                = p.shake;
-      setup.stepper.material     = p.material;
-      setup.stepper.inside_size  = inside_size(p);
-      setup.stepper.options.skin_fraction = p.particles.skin;
-      setup.settle_s             = p.time.settle;
-      dem::Particles particles = initial_fill(p);
-      // The walls move as z(t), one speed and amplitude for either form (sin, 1 - cos).
-      const double            omega = two_pi * p.shake.frequency;
-      const dem::CavityShaking motion{omega * p.shake.amplitude, p.shake.amplitude, omega};
-      const StepChoice         step = particles.size() == 0
-                                        ? step_without_contacts(p)
-                                        : choose_step(p, *dem::make_stepper(particles, setup.stepper),
-                                                      fastest_impacts(p, particles, {motion}), motion.speed,
-                                                      std::numeric_limits<double>::infinity());
-      setup.stepper.dt           = step.dt;
+      coupling::ShakenCavity    cavity    = coupling::assemble_shaken_cavity(p);
+      dem::ShakeSetup&          setup     = cavity.setup;
+      const coupling::StepChoice& step    = cavity.step;
       if (!run.quiet())
-        warn_if_coarse(step, p);
+        coupling::warn_if_coarse(step, p);
       Checkpointer checkpointer(*checkpoint_options, run);
       ResultsFile* results       = run.results();
       setup.sample_interval_s    = results != nullptr ? p.shake.sample_interval : 0.0;
@@ -133,7 +119,7 @@ namespace pdamp
       dem::ShakeResult r;
       try
       {
-        r = dem::run_shake(setup, std::move(particles));
+        r = dem::run_shake(setup, std::move(cavity.fill));
       }
       catch (const Interrupted&)
       {
@@ -154,7 +140,7 @@ namespace pdamp
         throw RunFailure(std::string("shake: ") + e.what());
       }
       progress.finish();
-      warn_if_under_resolved(r.n_fast_closings, step.dt, run.quiet());
+      coupling::warn_if_under_resolved(r.n_fast_closings, step.dt, run.quiet());
 
       JsonObject by_mechanism;
       by_mechanism.add("normal", r.power_by_mechanism_w.normal_w)

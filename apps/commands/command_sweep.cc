@@ -11,6 +11,7 @@
 // that rank keeps. Each rank builds its structure + fill once; rank 0 holds every point, rewrites
 // the results file whenever it has new ones (an interrupted sweep keeps every point finished),
 // plans each round and sends the plan to the others.
+#include "apps/output/case_resolution.h"
 #include "apps/commands/commands.h"
 #include "apps/output/sweep_results.h"
 #include "apps/output/uff_export.h"
@@ -19,7 +20,8 @@
 #include "apps/session/mpi_session.h"
 #include "apps/session/progress.h"
 #include "apps/session/run_context.h"
-#include "apps/setup/damped_structure.h"
+#include "apps/setup/structure_builder.h"
+#include "coupling/damped_structure.h"
 
 #include <CLI/CLI.hpp>
 
@@ -49,7 +51,7 @@ namespace pdamp
         // One structure + fill per rank for the whole sweep (for the solid, its modes are ~2 s),
         // built before any point so that a bad case fails at once, on every rank alike. A fresh
         // point resets its whole state, so the points a rank takes do not see each other.
-        , structure_(p_, p_.sweep.frequency_list())
+        , structure_(p_, p_.sweep.frequency_list(), case_structure_factory(p_))
         , starts_(effective_starts())
         , results_(coupling::plan_sweep(p_.sweep.frequency_list(), p_.sweep.mode,
                                         continuation_ ? std::vector<coupling::PointStart>{p_.time.start} : starts_))
@@ -77,7 +79,7 @@ namespace pdamp
         runner_.warn_if_ranks_idle(coupling::points_by_branch(results_.plan()).size(),
                                    continuation_ ? "branches" : "points");
         if (runner_.rank() == 0 && !run_.quiet())
-          warn_if_coarse(structure_.step_choice(), p_);
+          coupling::warn_if_coarse(structure_.step_choice(), p_);
         progress_.emplace("sweep " + std::string(option_keyword(p_.structure.model)) +
                             (runner_.n_ranks() > 1 ? " (" + std::to_string(runner_.n_ranks()) + " ranks)" : ""),
                           run_.quiet() || run_.json() || runner_.rank() != 0);
@@ -118,12 +120,12 @@ namespace pdamp
         runner_.rethrow_error();
         // As `run` does: the points' fast closings are in the file per point; the warning once.
         if (runner_.rank() == 0)
-          warn_if_under_resolved(results_.under_resolved_contacts(), structure_.step_choice().dt, run_.quiet());
+          coupling::warn_if_under_resolved(results_.under_resolved_contacts(), structure_.step_choice().dt, run_.quiet());
         runner_.throw_if_stopped("points");
         runner_.remove_checkpoint_if_complete(results_.n_done() == results_.plan().size());
 
         JsonObject summary = results_.summary();
-        structure_.add_resolution(summary);
+        add_resolution(summary, structure_);
         summary.add("model", option_keyword(p_.structure.model))
           .add("mode", option_keyword(p_.sweep.mode))
           .add("tip_force_n", tip_force)
@@ -258,7 +260,7 @@ namespace pdamp
           // predecessor ran just before (a grid branch), else it is restored.
           if (!s.fresh_start && !resuming_inside && s.predecessor != last_run)
             restore_state_after(static_cast<std::size_t>(s.predecessor));
-          PointCheckpoint checkpoint;
+          coupling::PointCheckpoint checkpoint;
           if (resuming_inside)
             checkpoint.restore = &*resume;
           if (checkpointing)
@@ -301,9 +303,9 @@ namespace pdamp
 
       JobRunner                          runner_;
       RunContext&                        run_;
-      const CaseParameters&              p_;
+      const coupling::CaseParameters&              p_;
       const bool                         continuation_;
-      DampedStructure                    structure_;
+      coupling::DampedStructure                    structure_;
       std::vector<coupling::PointStart>  starts_;
       SweepResults                       results_;
       Checkpointer                       checkpointer_;

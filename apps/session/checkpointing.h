@@ -15,6 +15,7 @@
  * - SIGINT and SIGTERM are caught where a command checkpoints: at its next safe point it writes
  *   what it has (results file, checkpoint) and exits 130 / 143 (128 + the signal's number).
  */
+#include "core/errors.h"
 #include "apps/session/run_context.h"
 #include "core/state_archive.h"
 
@@ -31,18 +32,6 @@ namespace CLI
 
 namespace pdamp
 {
-  /** @brief A command stopped by SIGINT or SIGTERM after writing its checkpoint; exit 128 + signal. */
-  class Interrupted : public std::runtime_error
-  {
-  public:
-    Interrupted(const std::string& what, int number)
-      : std::runtime_error(what)
-      , signal_number(number)
-    {
-    }
-    int signal_number; ///< SIGINT or SIGTERM
-  };
-
   /** @brief The options as CLI11 fills them. */
   struct CheckpointOptions
   {

@@ -5,7 +5,8 @@
  * `--quiet`, `--seed`, and, once parsed, the effective parameters, the results file and the
  * stdout discipline (with `--json`, one JSON object and nothing else on stdout).
  */
-#include "apps/setup/case_parameters.h"
+#include "core/errors.h"
+#include "coupling/case_parameters.h"
 #include "apps/output/json.h"
 #include "apps/setup/parameter_file.h"
 #include "apps/output/results_file.h"
@@ -23,13 +24,6 @@ namespace CLI
 
 namespace pdamp
 {
-  /** @brief A run that went unstable or diverged: message on stderr, exit code 1, results kept. */
-  class RunFailure : public std::runtime_error
-  {
-  public:
-    using std::runtime_error::runtime_error;
-  };
-
   /** @brief The common options as CLI11 fills them. */
   struct CommonOptions
   {
@@ -70,7 +64,7 @@ namespace pdamp
      */
     static void close_abandoned_results();
 
-    const CaseParameters& parameters() const { return file_.values(); }
+    const coupling::CaseParameters& parameters() const { return file_.values(); }
     const ParameterFile&  parameter_file() const { return file_; }
     bool                  json() const { return options_.json; }
     bool                  quiet() const { return options_.quiet; }

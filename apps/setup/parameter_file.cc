@@ -183,7 +183,7 @@ namespace pdamp
       prm.leave_subsection();
     }
 
-    void declare_run(ParameterHandler& prm, CaseParameters& c)
+    void declare_run(ParameterHandler& prm, coupling::CaseParameters& c)
     {
       prm.enter_subsection("drive");
       prm.add_parameter("frequency", c.drive.frequency, "Drive frequency [Hz]", Patterns::Double(0.0, 1e6));
@@ -305,7 +305,7 @@ namespace pdamp
 
   struct ParameterFile::Impl
   {
-    CaseParameters   values;
+    coupling::CaseParameters   values;
     ParameterHandler prm;
   };
 
@@ -313,7 +313,7 @@ namespace pdamp
     : impl_(std::make_unique<Impl>())
   {
     ParameterHandler& prm = impl_->prm;
-    CaseParameters&   c   = impl_->values;
+    coupling::CaseParameters&   c   = impl_->values;
     declare_beam(prm, c.beam);
     declare_cavity(prm, c.cavity);
     declare_particles(prm, c.particles);
@@ -418,7 +418,7 @@ namespace pdamp
     }
   }
 
-  const CaseParameters& ParameterFile::values() const { return impl_->values; }
+  const coupling::CaseParameters& ParameterFile::values() const { return impl_->values; }
 
   void ParameterFile::print_prm(std::ostream& out) const
   {

@@ -5,7 +5,8 @@
  * section 6), parsing of `CASE.prm`, `--set section/key=value` overrides and output as `.prm`
  * or JSON. deal.II stays behind a pointer so that only parameter_file.cc compiles its headers.
  */
-#include "apps/setup/case_parameters.h"
+#include "core/errors.h"
+#include "coupling/case_parameters.h"
 
 #include <memory>
 #include <ostream>
@@ -15,15 +16,8 @@
 
 namespace pdamp
 {
-  /** @brief Bad input from the user: the program prints `pdamp: error: <what>` and exits 2. */
-  class UsageError : public std::runtime_error
-  {
-  public:
-    using std::runtime_error::runtime_error;
-  };
-
   /**
-   * @brief Declared parameters bound to a CaseParameters.
+   * @brief Declared parameters bound to a coupling::CaseParameters.
    *
    * Precedence: built-in defaults, then the case file, then `--set` overrides in the order
    * given. Every failure (unreadable file, unknown entry, value outside its pattern, malformed
@@ -47,7 +41,7 @@ namespace pdamp
     void validate() const;
 
     /** @brief The parsed values. */
-    const CaseParameters& values() const;
+    const coupling::CaseParameters& values() const;
 
     /** @brief Every entry with its value, default, pattern and help, as a re-readable `.prm`. */
     void print_prm(std::ostream& out) const;

@@ -1,4 +1,4 @@
-// The DEM step as a user sets it (apps/setup/step_choice.h): a step that cannot resolve the scene's
+// The DEM step as a user sets it (coupling/step_choice.h): a step that cannot resolve the scene's
 // fastest contact, or that the structure cannot take, is refused before any work (exit 2, one
 // line, no results file); `time/dt = auto` picks a step that meets time/accuracy and says so.
 #include "run_pdamp.h"

@@ -158,7 +158,7 @@ namespace
         throw Finding("accepted atom " + std::to_string(a.id) + " of diameter " + num(a.diameter) + " and density " +
                       num(a.density));
     }
-    // The peers' cavity centre, both orientations (apps/setup/fill.cc uses swap_xy = false).
+    // The peers' cavity centre, both orientations (coupling/case_fill.cc uses swap_xy = false).
     const Eigen::Vector3d centre(4.725e-3, 3.34e-3, 4.725e-3);
     for (const bool swap : {false, true})
     {

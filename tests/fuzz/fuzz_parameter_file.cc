@@ -1,10 +1,10 @@
 // Fuzz targets of the program's input that need deal.II (docs/tests.md, the `fuzz` label): case
 // files (ParameterFile::parse_file), `--set section/key=value` overrides (ParameterFile::set), and
-// start files through the program's fill (pdamp::initial_fill, apps/setup/fill.cc). Harness and
+// start files through the program's fill (pdamp::coupling::initial_fill, coupling/case_fill.cc). Harness and
 // options: fuzz_harness.h.
 #include "fuzz_harness.h"
 
-#include "apps/setup/fill.h"
+#include "coupling/case_fill.h"
 #include "apps/setup/parameter_file.h"
 #include "dem/initial_fill.h"
 
@@ -131,7 +131,7 @@ namespace
     try
     {
       pf.validate();
-      p = pdamp::initial_fill(pf.values());
+      p = pdamp::coupling::initial_fill(pf.values());
     }
     catch (const pdamp::UsageError& e)
     {
@@ -140,14 +140,14 @@ namespace
     if (static_cast<long>(p.size()) != count)
       throw Finding("initial_fill gave " + std::to_string(p.size()) + " spheres for particles/count = " +
                     std::to_string(count));
-    const Eigen::Vector3d half = 0.5 * pdamp::inside_size(pf.values());
+    const Eigen::Vector3d half = 0.5 * pdamp::coupling::inside_size(pf.values());
     for (std::uint32_t i = 0; i < p.size(); ++i)
     {
       const double r = p.radius[i];
       // The mass is not checked (it over- or underflows for absurd sizes), see fuzz_inputs.cc.
       if (!p.position_world[i].allFinite() || !std::isfinite(r) || !(r > 0.0))
         throw Finding("sphere " + std::to_string(i) + ": position or radius not finite and positive");
-      // The documented round-off allowance of apps/setup/fill.cc: touching a wall to 1e-6 of r.
+      // The documented round-off allowance of coupling/case_fill.cc: touching a wall to 1e-6 of r.
       if ((p.position_world[i].cwiseAbs() - half).maxCoeff() > -r * (1.0 - 1e-6))
         throw Finding("sphere " + std::to_string(i) + " accepted outside the cavity");
     }

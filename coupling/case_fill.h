@@ -5,12 +5,12 @@
  * origin, as the peers' decks place their walls at 0..L) or a random non-overlapping placement
  * from particles/seed; checked against the cavity.
  */
-#include "apps/setup/case_parameters.h"
+#include "coupling/case_parameters.h"
 #include "dem/particles.h"
 
 #include <Eigen/Core>
 
-namespace pdamp
+namespace pdamp::coupling
 {
   /**
    * @brief The fill in the cavity frame (cavity at rest at the origin).
@@ -26,4 +26,4 @@ namespace pdamp
 
   /** @brief Total mass of the fill as the parameters describe it [kg]. */
   double fill_mass(const CaseParameters& p);
-} // namespace pdamp
+} // namespace pdamp::coupling

@@ -1,7 +1,8 @@
-#include "apps/setup/step_choice.h"
+#include "coupling/step_choice.h"
 
-#include "apps/setup/parameter_file.h"
+#include "core/errors.h"
 #include "core/scene_defaults.h"
+#include "dem/contact_law_registry.h"
 #include "dem/impact_bound.h"
 #include "dem/step_accuracy.h"
 #include "core/constants.h"
@@ -12,7 +13,7 @@
 #include <limits>
 #include <sstream>
 
-namespace pdamp
+namespace pdamp::coupling
 {
   dem::ImpactSpeeds fastest_impacts(const CaseParameters& p, const dem::Particles& fill,
                                     const std::vector<dem::CavityShaking>& motions)
@@ -34,8 +35,8 @@ namespace pdamp
     return worst;
   }
 
-  StepChoice choose_step(const CaseParameters& p, const dem::DemStepper& probe, const dem::ImpactSpeeds& impacts,
-                         const double cavity_speed, const double largest_step)
+  StepChoice choose_step(const CaseParameters& p, const dem::Particles& fill, const dem::StepperSetup& setup,
+                         const dem::ImpactSpeeds& impacts, const double cavity_speed, const double largest_step)
   {
     StepChoice c;
     c.has_contacts = true;
@@ -54,7 +55,7 @@ namespace pdamp
     }
     // One time for both kinds at the faster speed, the shorter of pair and wall: the error
     // envelope counts a pair impact's steps so (dem/impact.cc, collision_time at the relative speed).
-    c.collision_time = probe.collision_time(c.impact_speed);
+    c.collision_time = dem::smallest_sphere_collision_time(fill, setup, c.impact_speed);
     c.auto_dt        = c.collision_time / dem::steps_for_accuracy(p.material, p.time.accuracy);
     c.dt             = c.automatic ? std::min(c.auto_dt, largest_step) : p.time.dt;
     c.steps_per_contact = c.collision_time / c.dt;
@@ -106,17 +107,4 @@ namespace pdamp
               << " s resolves (fewer than " << dem::warn_steps_per_contact
               << " steps by their elastic Hertz time): reduce time/dt, or time/dt = auto\n";
   }
-
-  void add_step_choice(JsonObject& summary, const StepChoice& c)
-  {
-    const double none = std::numeric_limits<double>::quiet_NaN(); // null in JSON
-    summary.add("dt_s", c.dt)
-      .add("dt_auto", c.automatic)
-      .add("predicted_dt_error", c.has_contacts ? c.predicted_error : none)
-      .add("steps_per_contact", c.has_contacts ? c.steps_per_contact : none)
-      .add("largest_impact_speed_m_s", c.has_contacts ? c.impact_speed : none)
-      .add("largest_wall_impact_speed_m_s", c.has_contacts ? c.impacts.wall : none)
-      .add("largest_pair_impact_speed_m_s", c.has_contacts ? c.impacts.pair : none)
-      .add("cavity_speed_m_s", c.has_contacts ? c.cavity_speed : none);
-  }
-} // namespace pdamp
+} // namespace pdamp::coupling

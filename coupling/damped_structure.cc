@@ -1,14 +1,11 @@
-#include "apps/setup/damped_structure.h"
+#include "coupling/damped_structure.h"
 
-#include "apps/session/checkpointing.h"
-#include "apps/setup/fill.h"
-#include "apps/session/run_context.h"
-#include "apps/setup/structure_builder.h"
+#include "core/constants.h"
+#include "core/errors.h"
+#include "coupling/case_fill.h"
 #include "dem/contact_law_registry.h"
 #include "fem/cavity_envelope.h"
 #include "fem/drive_calibration.h"
-
-#include "core/constants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +13,7 @@
 #include <limits>
 #include <sstream>
 
-namespace pdamp
+namespace pdamp::coupling
 {
   namespace
   {
@@ -43,8 +40,10 @@ namespace pdamp
     }
   } // namespace
 
-  DampedStructure::DampedStructure(const CaseParameters& p, const std::vector<double>& frequencies)
+  DampedStructure::DampedStructure(const CaseParameters& p, const std::vector<double>& frequencies,
+                                   CaseStructureFactory make_structure)
     : p_(p)
+    , make_structure_(std::move(make_structure))
   {
     const bool     simulated = p.particles.count > 0 && !p.particles.rigid;
     dem::Particles particles = simulated ? initial_fill(p) : dem::Particles{};
@@ -97,7 +96,6 @@ namespace pdamp
     setup.dt          = p.time.dt;
     setup.options.skin_fraction = p.particles.skin;
     setup.motion      = rest;
-    dem_              = dem::make_stepper(std::move(particles), setup);
 
     // The fastest impact (dem/impact_bound.h, from the cavity motions above). One structure step
     // per DEM step with particles unless time/substeps says otherwise; the structure's stable
@@ -110,20 +108,18 @@ namespace pdamp
     // where its highest mode would neither grow nor decay.
     // The chosen step is a value of its own (step_), recorded in the results; the user's
     // parameters stay as they were given.
-    step_ = choose_step(p, *dem_, impacts, cavity_speed_, 0.9 * stable / n_sub);
+    step_ = choose_step(p, particles, setup, impacts, cavity_speed_, 0.9 * stable / n_sub);
     try
     {
-      coupling::require_stable_structure_step(step_.dt, n_sub, stable);
+      require_stable_structure_step(step_.dt, n_sub, stable);
     }
     catch (const std::invalid_argument& e)
     {
       throw UsageError(e.what());
     }
-    if (step_.automatic)
-    {
-      setup.dt = step_.dt;
-      dem_     = dem::make_stepper(dem_->particles(), setup);
-    }
+    // The fill's stepper, once, with the step it runs at.
+    setup.dt = step_.dt;
+    dem_     = dem::make_stepper(std::move(particles), setup);
   }
 
   fem::Structure& DampedStructure::select(const double frequency)
@@ -144,7 +140,7 @@ namespace pdamp
     auto built = std::find_if(structures_.begin(), structures_.end(), [&](const Built& b) { return b.modes == c.structure.modes; });
     if (built == structures_.end())
     {
-      structures_.push_back({c.structure.modes, make_case_structure(p_, c)});
+      structures_.push_back({c.structure.modes, make_structure_(c)});
       built = std::prev(structures_.end());
     }
     structure_ = built->structure.get();
@@ -190,18 +186,12 @@ namespace pdamp
     return most;
   }
 
-  void DampedStructure::add_resolution(JsonObject& summary) const
+  std::vector<unsigned int> DampedStructure::modes_by_frequency() const
   {
-    add_step_choice(summary, step_);
-    const bool            modal = fem::traits(p_.structure.model).modal;
-    const double          none  = std::numeric_limits<double>::quiet_NaN(); // null in JSON
-    const fem::ModeChoice most  = mode_choice();
-    std::vector<double>   by_frequency;
+    std::vector<unsigned int> k;
     for (const auto& [f, m] : modes_)
-      by_frequency.push_back(static_cast<double>(m.modes));
-    summary.add("modes", modal ? static_cast<double>(most.modes) : none)
-      .add("predicted_truncation_error", modal ? most.truncation_error : none)
-      .add("modes_by_frequency", modal ? by_frequency : std::vector<double>{});
+      k.push_back(m.modes);
+    return k;
   }
 
   coupling::PointResult DampedStructure::finish(coupling::PointRun& point)
@@ -326,4 +316,4 @@ namespace pdamp
       throw RunFailure(e.what());
     }
   }
-} // namespace pdamp
+} // namespace pdamp::coupling

@@ -1,10 +1,10 @@
-#include "apps/setup/case_parameters.h"
+#include "coupling/case_parameters.h"
 
 #include "core/invalid_parameter.h"
 
 #include <algorithm>
 
-namespace pdamp
+namespace pdamp::coupling
 {
   void CaseParameters::validate() const
   {
@@ -31,4 +31,4 @@ namespace pdamp
     if (!(cavity.setback < beam.length))
       reject_parameter("cavity/setback", cavity.setback, "must lie on the beam, below beam/length");
   }
-} // namespace pdamp
+} // namespace pdamp::coupling

@@ -3,10 +3,10 @@
  * @file step_choice.h
  * @brief The DEM step of a command's scene, fixed or `time/dt = auto`, checked against the
  * fastest contact the scene can produce before any work starts (dem/step_accuracy.h): refused
- * (exit 2) below 3 steps per contact, warned of above time/accuracy, recorded in the JSON.
+ * (exit 2) below 3 steps per contact, warned of above time/accuracy, recorded in the results
+ * (apps/output/point_summary.h).
  */
-#include "apps/setup/case_parameters.h"
-#include "apps/output/json.h"
+#include "coupling/case_parameters.h"
 #include "dem/impact_bound.h"
 #include "dem/particles.h"
 #include "dem/stepper.h"
@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace pdamp
+namespace pdamp::coupling
 {
   /** @brief The step a run takes and how well it resolves the scene's contacts. */
   struct StepChoice
@@ -47,15 +47,16 @@ namespace pdamp
   /**
    * @brief Choose (time/dt = auto) or check (fixed) the DEM step of a scene with a fill.
    * @param[in] p            the case (material, time/dt, time/accuracy, cavity, particles)
-   * @param[in] probe        a stepper holding the fill (its own step does not matter)
+   * @param[in] fill         the fill as it will run
+   * @param[in] setup        its stepper's setup as it will run, but for the step (not read)
    * @param[in] impacts      the fastest contacts the scene can close (fastest_impacts) [m/s]
    * @param[in] cavity_speed largest velocity amplitude of a wall point they assume, for the record [m/s]
    * @param[in] largest_step the most the step may be (the structure's stable step; inf for none) [s]
    * @throws UsageError for a fixed step that resolves the fastest contact in fewer than 3 steps,
    *         or impacts that cannot be bounded (a restitution near 1)
    */
-  StepChoice choose_step(const CaseParameters& p, const dem::DemStepper& probe, const dem::ImpactSpeeds& impacts,
-                         double cavity_speed, double largest_step);
+  StepChoice choose_step(const CaseParameters& p, const dem::Particles& fill, const dem::StepperSetup& setup,
+                         const dem::ImpactSpeeds& impacts, double cavity_speed, double largest_step);
 
   /** @brief A scene without a simulated fill: time/dt, or the scene default for auto. */
   StepChoice step_without_contacts(const CaseParameters& p);
@@ -69,9 +70,4 @@ namespace pdamp
 
   /** @brief One warning line on stderr when contacts closed faster than the step resolves. */
   void warn_if_under_resolved(std::uint64_t n_fast_closings, double dt, bool quiet);
-
-  /** @brief The JSON keys dt_s, dt_auto, predicted_dt_error, steps_per_contact,
-   * largest_impact_speed_m_s, largest_wall_impact_speed_m_s, largest_pair_impact_speed_m_s,
-   * cavity_speed_m_s. */
-  void add_step_choice(JsonObject& summary, const StepChoice& c);
-} // namespace pdamp
+} // namespace pdamp::coupling

@@ -4,17 +4,24 @@
  * @brief A case's structure with its damper, ready to run frequency points: the structure model
  * of `structure/model` carrying the cavity, and the DEM fill in it (none for an empty cavity; a
  * rigid mass instead for `particles/rigid`). Used by `pdamp run` and `pdamp sweep`.
+ *
+ * The case is put together here and only here, in this order: the drive's force from the
+ * empty-cavity calibration, the structure of each frequency's K, the fill placed at the
+ * cavity's rest pose, the fastest impact it can see, the step (chosen or checked once, against
+ * the structure's stable step), then the fill's stepper, built once with that step.
  */
-#include "apps/setup/case_parameters.h"
-#include "apps/setup/step_choice.h"
+#include "coupling/case_parameters.h"
+#include "coupling/case_structure.h"
 #include "coupling/fill_settling.h"
 #include "coupling/frequency_point.h"
+#include "coupling/step_choice.h"
 #include "coupling/transient_window.h"
+#include "core/state_archive.h"
 #include "dem/impact_bound.h"
 #include "dem/particles.h"
 #include "dem/stepper.h"
-#include "fem/structure.h"
 #include "fem/modal_truncation.h"
+#include "fem/structure.h"
 #include "fem/structure_factory.h"
 
 #include <functional>
@@ -22,7 +29,7 @@
 #include <utility>
 #include <vector>
 
-namespace pdamp
+namespace pdamp::coupling
 {
   /** @brief Checkpoints inside a point (`--checkpoint-every`, `--restart`). */
   struct PointCheckpoint
@@ -47,10 +54,12 @@ namespace pdamp
      * @param[in] p           the case
      * @param[in] frequencies the drive frequencies it will run at [Hz]: the fastest impact the
      *                        fill can see is bounded from the structure's response there (step_choice.h)
+     * @param[in] make_structure the structure model's factory (the program's: apps/setup/structure_builder.h)
      * @throws UsageError for inconsistent input (a step the structure cannot take or that cannot
      *         resolve the fill's contacts, a bad fill), before any work
      */
-    DampedStructure(const CaseParameters& p, const std::vector<double>& frequencies);
+    DampedStructure(const CaseParameters& p, const std::vector<double>& frequencies,
+                    CaseStructureFactory make_structure);
 
     /**
      * @brief Run one frequency point.
@@ -78,10 +87,10 @@ namespace pdamp
     /** @brief The most modes K any point keeps (structure/modes, or chosen by auto, each
      * frequency its own) and, for auto, the largest truncation error predicted (NaN for a fixed K). */
     fem::ModeChoice mode_choice() const;
-    /** @brief The JSON keys of the run's resolution: the step's (add_step_choice), `modes`,
-     * `predicted_truncation_error` (as mode_choice(); both null for a model without modes to
-     * choose) and `modes_by_frequency` (each frequency's K in the order given; empty then). */
-    void add_resolution(JsonObject& summary) const;
+    /** @brief Each frequency's K, in the order the frequencies were given. */
+    std::vector<unsigned int> modes_by_frequency() const;
+    /** @brief The case's structure model. */
+    fem::StructureModel model() const { return p_.structure.model; }
     /**
      * @brief Save or restore the state between points (the settled bed, the fill, the structure,
      * the settling's report): a sweep's continuation branch resumes from it.
@@ -113,6 +122,7 @@ namespace pdamp
     };
 
     CaseParameters                   p_;
+    CaseStructureFactory             make_structure_;
     double                           force_ = 0.0;
     double                           cavity_speed_ = 0.0; ///< fastest wall point over the run [m/s]
     StepChoice                       step_;
@@ -130,4 +140,4 @@ namespace pdamp
     bool                             used_ = false; ///< a point has run on structure_ / dem_
     std::uint64_t                    fast_before_ = 0; ///< the fill's fast closings when the point began
   };
-} // namespace pdamp
+} // namespace pdamp::coupling

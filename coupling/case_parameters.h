@@ -8,7 +8,7 @@
 #include "dem/parameters.h"
 #include "fem/parameters.h"
 
-namespace pdamp
+namespace pdamp::coupling
 {
   /** @brief The full parameter set of one run; defaults are the paper's scene (docs/design.md
    * section 1). */
@@ -30,4 +30,4 @@ namespace pdamp
     /** @brief Each section's validate(), then the checks across sections; throws std::invalid_argument. */
     void validate() const;
   };
-} // namespace pdamp
+} // namespace pdamp::coupling

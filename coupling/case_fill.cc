@@ -1,14 +1,14 @@
-#include "apps/setup/fill.h"
+#include "coupling/case_fill.h"
 
 #include "core/constants.h"
-#include "apps/setup/parameter_file.h"
+#include "core/errors.h"
 #include "dem/initial_fill.h"
 
 #include <cmath>
 #include <fstream>
 #include <string>
 
-namespace pdamp
+namespace pdamp::coupling
 {
   dem::Particles initial_fill(const CaseParameters& p)
   {
@@ -58,4 +58,4 @@ namespace pdamp
     const double d = p.particles.diameter;
     return p.particles.count * p.material.density * pi / 6.0 * d * d * d;
   }
-} // namespace pdamp
+} // namespace pdamp::coupling

@@ -1,0 +1,36 @@
+#include "apps/output/case_resolution.h"
+
+#include "fem/structure_model.h"
+
+#include <limits>
+#include <vector>
+
+namespace pdamp
+{
+  void add_step_choice(JsonObject& summary, const coupling::StepChoice& c)
+  {
+    const double none = std::numeric_limits<double>::quiet_NaN(); // null in JSON
+    summary.add("dt_s", c.dt)
+      .add("dt_auto", c.automatic)
+      .add("predicted_dt_error", c.has_contacts ? c.predicted_error : none)
+      .add("steps_per_contact", c.has_contacts ? c.steps_per_contact : none)
+      .add("largest_impact_speed_m_s", c.has_contacts ? c.impact_speed : none)
+      .add("largest_wall_impact_speed_m_s", c.has_contacts ? c.impacts.wall : none)
+      .add("largest_pair_impact_speed_m_s", c.has_contacts ? c.impacts.pair : none)
+      .add("cavity_speed_m_s", c.has_contacts ? c.cavity_speed : none);
+  }
+
+  void add_resolution(JsonObject& summary, const coupling::DampedStructure& structure)
+  {
+    add_step_choice(summary, structure.step_choice());
+    const bool            modal = fem::traits(structure.model()).modal;
+    const double          none  = std::numeric_limits<double>::quiet_NaN(); // null in JSON
+    const fem::ModeChoice most  = structure.mode_choice();
+    std::vector<double>   by_frequency;
+    for (const unsigned int k : structure.modes_by_frequency())
+      by_frequency.push_back(static_cast<double>(k));
+    summary.add("modes", modal ? static_cast<double>(most.modes) : none)
+      .add("predicted_truncation_error", modal ? most.truncation_error : none)
+      .add("modes_by_frequency", modal ? by_frequency : std::vector<double>{});
+  }
+} // namespace pdamp

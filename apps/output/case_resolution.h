@@ -1,0 +1,22 @@
+#pragma once
+/**
+ * @file case_resolution.h
+ * @brief The JSON keys of how finely a run resolves its case: the DEM step and how it resolves
+ * the contacts, and the modes K each frequency keeps (docs/reference/commands.md).
+ */
+#include "apps/output/json.h"
+#include "coupling/damped_structure.h"
+#include "coupling/step_choice.h"
+
+namespace pdamp
+{
+  /** @brief The JSON keys dt_s, dt_auto, predicted_dt_error, steps_per_contact,
+   * largest_impact_speed_m_s, largest_wall_impact_speed_m_s, largest_pair_impact_speed_m_s,
+   * cavity_speed_m_s (null without a simulated fill). */
+  void add_step_choice(JsonObject& summary, const coupling::StepChoice& c);
+
+  /** @brief The step's keys (add_step_choice), `modes` and `predicted_truncation_error` (as
+   * DampedStructure::mode_choice(); both null for a model without modes to choose) and
+   * `modes_by_frequency` (each frequency's K in the order given; empty then). */
+  void add_resolution(JsonObject& summary, const coupling::DampedStructure& structure);
+} // namespace pdamp
