@@ -25,6 +25,7 @@ add_library(pdamp_app STATIC
   commands/command_sweep.cc
   output/case_resolution.cc
   output/json.cc
+  output/modes_output.cc
   session/lammps_peer.cc
   session/mpi_session.cc
   setup/parameter_file.cc
@@ -33,7 +34,9 @@ add_library(pdamp_app STATIC
   output/point_summary.cc
   session/progress.cc
   output/results_file.cc
+  output/run_output.cc
   output/run_series.cc
+  output/shake_output.cc
   output/sweep_results.cc
   session/run_context.cc
   output/uff.cc

@@ -5,7 +5,7 @@
 
 namespace pdamp::coupling
 {
-  // Each row: dataset, JSON key, unit, help, kind, get, set. A member of PointResult that is not
+  // Each row: dataset, JSON key, unit, help, kind, get, set, and the table column if any. A member of PointResult that is not
   // in this list is lost between ranks and missing from every file
   // (tests/coupling/point_fields_test.cc packs a point whose every member differs from its default).
 #define PD_REAL(member) [](const PointResult& r) { return static_cast<double>(r.member); }, \
@@ -15,12 +15,13 @@ namespace pdamp::coupling
   const std::vector<PointField>& point_fields()
   {
     static const std::vector<PointField> fields = {
-      {"frequency", "frequency_hz", "Hz", "drive frequency", FieldKind::real, PD_REAL(frequency_hz)},
+      {"frequency", "frequency_hz", "Hz", "drive frequency", FieldKind::real, PD_REAL(frequency_hz),
+       {"frequency [Hz]", "%.4f"}},
       {"tip_amplitude", "tip_amplitude_m", "m",
        "first-harmonic tip amplitude, one fit over the averaged cycles (fem/steady_state.h)", FieldKind::real,
-       PD_REAL(tip_amplitude_m)},
+       PD_REAL(tip_amplitude_m), {"tip amplitude [m]", "%.6e"}},
       {"tip_amplitude_stderr", "tip_amplitude_stderr_m", "m", "its standard error", FieldKind::real,
-       PD_REAL(tip_amplitude_stderr_m)},
+       PD_REAL(tip_amplitude_stderr_m), {"std. error [m]", "%.3e"}},
       {"tip_amplitude_cycle_mean", "tip_amplitude_cycle_mean_m", "m",
        "mean of the averaged cycles' own first-harmonic amplitudes", FieldKind::real,
        PD_REAL(tip_amplitude_cycle_mean_m)},
@@ -28,20 +29,21 @@ namespace pdamp::coupling
       {"batch_cycles", "batch_cycles", "1", "drive cycles per batch", FieldKind::count,
        PD_WHOLE(batch_cycles, unsigned int)},
       {"tip_phase", "tip_phase_rad", "rad", "phase of the fit against the drive's sin", FieldKind::real,
-       PD_REAL(tip_phase_rad)},
+       PD_REAL(tip_phase_rad), {"phase [rad]", "%.4f"}},
       {"tip_amplitude_accel", "tip_amplitude_accel_m", "m",
        "tip acceleration RMS x sqrt 2 / omega^2 over the averaged cycles (the paper's test processing)",
-       FieldKind::real, PD_REAL(tip_amplitude_accel_m)},
+       FieldKind::real, PD_REAL(tip_amplitude_accel_m), {"accel. amplitude [m]", "%.6e"}},
       {"converged", "converged", "1", "the steady-state rule stopped the point before time/max", FieldKind::flag,
        [](const PointResult& r) { return r.converged ? 1.0 : 0.0; },
-       [](PointResult& r, const double v) { r.converged = v > 0.5; }},
+       [](PointResult& r, const double v) { r.converged = v > 0.5; }, {"steady"}},
       {"simulated_time", "simulated_time_s", "s", "drive time, settling excluded", FieldKind::real,
-       PD_REAL(simulated_time_s)},
+       PD_REAL(simulated_time_s), {"drive time [s]", "%.3f"}},
       {"averaged_time", "averaged_time_s", "s", "drive time the estimate rests on", FieldKind::real,
        PD_REAL(averaged_time_s)},
       {"steps", "steps", "1", "DEM steps (structure steps without particles) of the drive", FieldKind::count,
        PD_WHOLE(steps, std::uint64_t)},
-      {"wall_time", "wall_time_s", "s", "wall time of the point", FieldKind::real, PD_REAL(wall_time_s)},
+      {"wall_time", "wall_time_s", "s", "wall time of the point", FieldKind::real, PD_REAL(wall_time_s),
+       {"wall [s]", "%.2f"}},
       {"substeps", "substeps", "1", "DEM steps per structure step", FieldKind::count, PD_WHOLE(substeps, unsigned int)},
       {"under_resolved_contacts", "under_resolved_contacts", "1",
        "contacts that closed in fewer than 5 steps during the drive (dem/step_accuracy.h)", FieldKind::count,
@@ -51,7 +53,8 @@ namespace pdamp::coupling
        [](PointResult& r, const double v) { r.start = static_cast<PointStart>(static_cast<int>(v)); }},
       {"regime", "regime", "1", "what the fill did over the averaged cycles (codes: regime_codes)", FieldKind::regime,
        [](const PointResult& r) { return static_cast<double>(r.regime); },
-       [](PointResult& r, const double v) { r.regime = static_cast<PointRegime>(static_cast<int>(v)); }},
+       [](PointResult& r, const double v) { r.regime = static_cast<PointRegime>(static_cast<int>(v)); },
+       {"regime", nullptr, 10}},
       {"settle_time", "settle_time_s", "s", "settling of the bed the point's fill came from (0: no fill)",
        FieldKind::real, PD_REAL(settle_time_s)},
       {"settle_kinetic_energy", "settle_kinetic_energy_j", "J", "the bed's kinetic energy at the end of settling",

@@ -3,7 +3,7 @@
  * @file point_fields.h
  * @brief What a frequency point reports, listed once: each field of PointResult with its
  * dataset name, JSON key, unit and help, and how to read and write it. Packing between MPI ranks,
- * the HDF5 datasets of `run` and `sweep` (with units) and their JSON keys are all built from
+ * the HDF5 datasets of `run` and `sweep` (with units), their JSON keys and the sweep's table are all built from
  * this list (apps/output/point_summary.h, apps/output/sweep_results.h), so a field added
  * here reaches every output and one left out reaches none (as core/state_archive.h lists each
  * class's members once for both directions of a checkpoint).
@@ -24,6 +24,14 @@ namespace pdamp::coupling
     regime ///< a PointRegime code; likewise
   };
 
+  /** @brief A field's column in the sweep's table on stdout (apps/output/sweep_results.h). */
+  struct TableColumn
+  {
+    const char* heading = nullptr; ///< nullptr: not in the table
+    const char* format  = nullptr; ///< printf format of a real or count; flags print yes / no, codes their keyword
+    int         width   = 0;       ///< at least the heading's; numbers right-aligned, words left-aligned
+  };
+
   /** @brief One field of a point's result. */
   struct PointField
   {
@@ -37,6 +45,7 @@ namespace pdamp::coupling
     double (*get)(const PointResult&);
     /// nullptr: derived from the packed fields (an energy balance), so not packed itself
     void (*set)(PointResult&, double);
+    TableColumn table = {}; ///< the few a reader scans a sweep by; none for the rest
   };
 
   /** @brief Every field, in packing and output order. */

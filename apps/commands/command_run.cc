@@ -1,16 +1,16 @@
 // `pdamp run`: the structure with the damper at its tip, driven at drive/frequency until steady
 // state (coupling/frequency_point.h). Without particles (particles/count = 0, or
 // particles/rigid) it is the structure alone.
-#include "apps/output/case_resolution.h"
-#include "apps/session/checkpointing.h"
 #include "apps/commands/commands.h"
-#include "apps/setup/structure_builder.h"
-#include "coupling/damped_structure.h"
 #include "apps/output/point_summary.h"
-#include "apps/session/progress.h"
-#include "apps/session/run_context.h"
+#include "apps/output/run_output.h"
 #include "apps/output/run_series.h"
 #include "apps/output/uff_export.h"
+#include "apps/session/checkpointing.h"
+#include "apps/session/progress.h"
+#include "apps/session/run_context.h"
+#include "apps/setup/structure_builder.h"
+#include "coupling/damped_structure.h"
 
 #include <CLI/CLI.hpp>
 
@@ -42,7 +42,7 @@ namespace pdamp
     auto checkpoint_options = std::make_shared<CheckpointOptions>();
     add_checkpoint_options(*command, *checkpoint_options);
     command->callback([options, command_line, uff, export_options, checkpoint_options] {
-      RunContext            run(*options, "run", command_line);
+      RunContext                      run(*options, "run", command_line);
       const coupling::CaseParameters& p = run.parameters();
       // The case is checked in full (structure, fill, step, restart file) before the results
       // file exists.
@@ -98,22 +98,9 @@ namespace pdamp
       if (series)
         write_series();
 
-      JsonObject summary = point_summary(r);
-      add_resolution(summary, coupled);
-      summary.add("model", option_keyword(p.structure.model)).add("tip_force_n", coupled.tip_force());
-      // What the impact bound held against (settling included): null without a simulated fill.
-      const double none = std::numeric_limits<double>::quiet_NaN();
-      const dem::ClosingSpeeds closing = coupled.fill() != nullptr ? coupled.fill()->largest_closing_speeds()
-                                                                   : dem::ClosingSpeeds{none, none};
-      summary.add("largest_wall_closing_speed_m_s", closing.wall).add("largest_pair_closing_speed_m_s", closing.pair);
-      run.print_summary(summary);
+      run.print_summary(run_summary(r, coupled));
       if (!run.json() && !run.quiet())
-        std::cout << option_keyword(p.structure.model) << (coupled.has_particles() ? " + damper" : "") << " at " << r.frequency_hz
-                  << " Hz, tip force " << coupled.tip_force() << " N: tip amplitude " << r.tip_amplitude_m
-                  << " +- " << r.tip_amplitude_stderr_m << " m, phase " << r.tip_phase_rad << " rad, " << (r.converged ? "steady" : "NOT steady")
-                  << " after " << r.simulated_time_s << " s (" << r.steps << " steps, " << r.wall_time_s
-                  << " s wall), energy residual " << r.total.residual() << " J of " << r.total.drive_work
-                  << " J put in\n";
+        print_run(r, coupled);
       if (results != nullptr)
         write_point(*results, "summary", r);
       if (!r.converged && !run.quiet())

@@ -3,9 +3,13 @@
 #include "apps/output/point_summary.h"
 #include "coupling/point_fields.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
+#include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace pdamp
 {
@@ -259,20 +263,63 @@ namespace pdamp
 
   void SweepResults::print_table(std::ostream& out) const
   {
-    out << "  frequency [Hz]  dir  start   round  tip amplitude [m]  std. error [m]  phase [rad]  accel. amplitude [m]"
-           "  regime      steady  drive time [s]  wall [s]\n";
+    // The point fields' own columns (coupling/point_fields.h), with the plan's after the first
+    // (the frequency leads each row): its direction, start and round.
+    struct Column
+    {
+      std::string                                   heading;
+      int                                           width;
+      bool                                          left;
+      std::function<std::string(std::size_t, const coupling::PointResult&)> cell;
+    };
+    const auto text = [](const char* format, const double v) {
+      char buffer[64];
+      std::snprintf(buffer, sizeof buffer, format, v);
+      return std::string(buffer);
+    };
+    std::vector<Column> columns;
+    for (const coupling::PointField& f : coupling::point_fields())
+    {
+      if (f.table.heading == nullptr)
+        continue;
+      const int  width = std::max(f.table.width, static_cast<int>(std::strlen(f.table.heading)));
+      const bool words = f.kind == coupling::FieldKind::start || f.kind == coupling::FieldKind::regime;
+      columns.push_back({f.table.heading, width, words, [&f, text](std::size_t, const coupling::PointResult& r) {
+                           switch (f.kind)
+                           {
+                             case coupling::FieldKind::flag: return std::string(f.get(r) > 0.5 ? "yes" : "no");
+                             case coupling::FieldKind::start: return std::string(option_keyword(r.start));
+                             case coupling::FieldKind::regime: return std::string(option_keyword(r.regime));
+                             default: return text(f.table.format, f.get(r));
+                           }
+                         }});
+      if (columns.size() == 1)
+      {
+        columns.push_back({"dir", 3, false, [&](std::size_t k, const coupling::PointResult&) {
+                             return std::string(plan_[k].direction == 0 ? "-" : (plan_[k].direction > 0 ? "up" : "dn"));
+                           }});
+        columns.push_back({"start", 6, true, [&](std::size_t k, const coupling::PointResult&) {
+                             return std::string(plan_[k].fresh_start ? option_keyword(plan_[k].start) : "cont.");
+                           }});
+        columns.push_back({"round", 5, false, [&](std::size_t k, const coupling::PointResult&) {
+                             return std::to_string(plan_[k].round);
+                           }});
+      }
+    }
+    const auto put = [&](const Column& c, const std::string& s) {
+      const std::string pad(static_cast<std::size_t>(std::max(0, c.width - static_cast<int>(s.size()))), ' ');
+      out << "  " << (c.left ? s + pad : pad + s);
+    };
+    for (const Column& c : columns)
+      put(c, c.heading);
+    out << "\n";
     for (std::size_t k = 0; k < plan_.size(); ++k)
     {
       if (!done_[k])
         continue;
-      const auto& r = *done_[k];
-      char        line[256];
-      std::snprintf(line, sizeof line, "  %14.4f  %3s  %-6s  %5u  %17.6e  %14.3e  %11.4f  %20.6e  %-10s  %6s  %14.3f  %8.2f\n",
-                    r.frequency_hz, plan_[k].direction == 0 ? "-" : (plan_[k].direction > 0 ? "up" : "dn"),
-                    plan_[k].fresh_start ? option_keyword(plan_[k].start) : "cont.", plan_[k].round, r.tip_amplitude_m,
-                    r.tip_amplitude_stderr_m, r.tip_phase_rad, r.tip_amplitude_accel_m, option_keyword(r.regime),
-                    r.converged ? "yes" : "no", r.simulated_time_s, r.wall_time_s);
-      out << line;
+      for (const Column& c : columns)
+        put(c, c.cell(k, *done_[k]));
+      out << "\n";
     }
     const Peaks p = peaks(plan_, done_);
     for (std::size_t q = 0; q < p.label.size(); ++q)
