@@ -306,21 +306,20 @@ namespace pdamp
                            }});
       }
     }
-    const auto put = [&](const Column& c, const std::string& s) {
-      const std::string pad(static_cast<std::size_t>(std::max(0, c.width - static_cast<int>(s.size()))), ' ');
-      out << "  " << (c.left ? s + pad : pad + s);
-    };
-    for (const Column& c : columns)
-      put(c, c.heading);
-    out << "\n";
-    for (std::size_t k = 0; k < plan_.size(); ++k)
-    {
-      if (!done_[k])
-        continue;
+    const auto print_line = [&](const std::function<std::string(const Column&)>& cell) {
+      std::string line;
       for (const Column& c : columns)
-        put(c, c.cell(k, *done_[k]));
-      out << "\n";
-    }
+      {
+        const std::string s = cell(c);
+        const std::string pad(static_cast<std::size_t>(std::max(0, c.width - static_cast<int>(s.size()))), ' ');
+        line += "  " + (c.left ? s + pad : pad + s);
+      }
+      out << line.erase(line.find_last_not_of(' ') + 1) << "\n";
+    };
+    print_line([](const Column& c) { return c.heading; });
+    for (std::size_t k = 0; k < plan_.size(); ++k)
+      if (done_[k])
+        print_line([&](const Column& c) { return c.cell(k, *done_[k]); });
     const Peaks p = peaks(plan_, done_);
     for (std::size_t q = 0; q < p.label.size(); ++q)
     {
