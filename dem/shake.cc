@@ -5,8 +5,11 @@
 #include "dem/settle.h"
 
 #include <chrono>
-#include <ctime>
 #include <cmath>
+#include <complex>
+#include <ctime>
+#include <iterator>
+#include <vector>
 
 namespace pdamp::dem
 {
@@ -35,6 +38,7 @@ namespace pdamp::dem
     StepperSetup ss = setup.stepper;
     ss.motion       = pdamp::CavityMotion{};
     const std::uint32_t n_particles = particles.size();
+    const double        fill_mass   = particles.total_mass();
     auto stepper = make_stepper(std::move(particles), ss);
     const double dt = ss.dt;
     const auto n_settle = static_cast<std::uint64_t>(std::llround(setup.settle_s / dt));
@@ -58,11 +62,58 @@ namespace pdamp::dem
 
     EnergyLedger at_window = stepper->ledger();
     double       f2_sum    = 0.0;
+    // The whole drive cycles inside the window (ShakeCycle). Step k covers (t_k - dt, t_k] of
+    // shaking time and belongs to the cycle holding its middle; its force is the one at t_k.
+    const double f      = setup.shake.frequency;
+    const double omega  = 2.0 * pi * f;
+    const double t_open = (static_cast<double>(window_k) - static_cast<double>(n_settle)) * dt;
+    const double t_end  = static_cast<double>(n_shake) * dt;
+    const auto   first_cycle = static_cast<std::int64_t>(std::ceil(t_open * f - 1e-9));
+    const auto   end_cycle   = static_cast<std::int64_t>(std::floor(t_end * f + 1e-9)); // one past the last
+    const double weight      = -fill_mass * ss.options.gravity_world.z(); // the walls' static force on the fill, up [N]
+    std::vector<double>  cycles; // per cycle: F1 (re, im), a1 (re, im), the three dissipations, walls' work
+    std::complex<double> force_sum, accel_sum;
+    EnergyLedger         at_cycle; // the ledger where the cycle being summed began
+    const auto cycle_of = [&](const std::uint64_t k) {
+      const double t_mid = (static_cast<double>(k) - static_cast<double>(n_settle) - 0.5) * dt;
+      return static_cast<std::int64_t>(std::floor(t_mid * f));
+    };
+    const auto close_cycle = [&] {
+      const EnergyLedger now   = stepper->ledger();
+      const double       to    = 2.0 * f; // 2 / T
+      const double       row[] = {to * force_sum.real(), to * force_sum.imag(), to * accel_sum.real(), to * accel_sum.imag(),
+                                  now.dissipated_normal - at_cycle.dissipated_normal,
+                                  now.dissipated_friction_pp - at_cycle.dissipated_friction_pp,
+                                  now.dissipated_friction_pw - at_cycle.dissipated_friction_pw,
+                                  now.work_walls - at_cycle.work_walls};
+      cycles.insert(cycles.end(), std::begin(row), std::end(row));
+      at_cycle  = now;
+      force_sum = accel_sum = 0.0;
+    };
+    // After step k: its share of its cycle's harmonics, the cycle closed after its last step;
+    // the first cycle's ledger taken after the step before it.
+    const auto add_to_cycle = [&](const std::uint64_t k) {
+      const std::int64_t c = cycle_of(k), next = cycle_of(k + 1);
+      if (next == first_cycle && c != first_cycle)
+        at_cycle = stepper->ledger();
+      if (c < first_cycle || c >= end_cycle)
+        return;
+      const double               t   = (static_cast<double>(k) - static_cast<double>(n_settle)) * dt;
+      const std::complex<double> e   = std::polar(dt, -omega * t);
+      const double               aw2 = setup.shake.amplitude * omega * omega;
+      const double               a_z = setup.shake.form == ShakeForm::sin ? -aw2 * std::sin(omega * t) : aw2 * std::cos(omega * t);
+      force_sum += (-stepper->wrench().force_world.z() - weight) * e;
+      accel_sum += a_z * e;
+      if (next != c)
+        close_cycle();
+    };
     // What follows every step k (1-based, settling included): the window's opening ledger, the
     // wall-force sum inside the window, samples and progress.
     auto after_step = [&](const std::uint64_t k) {
       if (k > window_k)
         f2_sum += stepper->wrench().force_world.z() * stepper->wrench().force_world.z();
+      if (k >= window_k)
+        add_to_cycle(k);
       if (k == window_k)
         at_window = stepper->ledger();
       if (sample_every && setup.on_sample && k % sample_every == 0)
@@ -78,7 +129,10 @@ namespace pdamp::dem
     // Everything the loop below carries from step to step, for checkpoint and restart.
     const auto checkpoint = [&](StateArchive& a) {
       stepper->checkpoint(a);
-      a(k_first, at_window, f2_sum, contacts_sum, n_counted);
+      double fr = force_sum.real(), fi = force_sum.imag(), ar = accel_sum.real(), ai = accel_sum.imag();
+      a(k_first, at_window, f2_sum, contacts_sum, n_counted, cycles, fr, fi, ar, ai, at_cycle);
+      force_sum = {fr, fi};
+      accel_sum = {ar, ai};
     };
     if (setup.restore != nullptr)
     {
@@ -145,6 +199,9 @@ namespace pdamp::dem
     r.n_fast_closings = stepper->n_fast_closings();
     r.largest_closing = stepper->largest_closing_speeds();
     r.mean_contacts = n_counted > 0 ? contacts_sum / static_cast<double>(n_counted) : 0.0;
+    for (std::size_t c = 0; c + 8 <= cycles.size(); c += 8)
+      r.cycles.push_back({{cycles[c], cycles[c + 1]}, {cycles[c + 2], cycles[c + 3]}, cycles[c + 4], cycles[c + 5],
+                          cycles[c + 6], cycles[c + 7]});
     return r;
   }
 } // namespace pdamp::dem

@@ -12,8 +12,10 @@
 
 #include <Eigen/Core>
 
+#include <complex>
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 namespace pdamp::dem
 {
@@ -61,6 +63,24 @@ namespace pdamp::dem
     double friction_pw_w; ///< particle-wall friction
   };
 
+  /**
+   * @brief One whole drive cycle inside the window: first harmonics with x(t) = Re(X e^{i w t}),
+   * X = (2/T) sum_k x(t_k) e^{-i w t_k} dt over the cycle's steps, and what it dissipated. The
+   * force is the one the walls exert on the fill, vertical, with the fill's static weight
+   * removed: for a fill moving with the cavity it is the fill's mass times the cavity's
+   * acceleration, so force over acceleration is the fill's apparent mass
+   * (coupling/fill_characterization.h).
+   */
+  struct ShakeCycle
+  {
+    std::complex<double> wall_force_n;       ///< first harmonic of the walls' dynamic force on the fill, z [N]
+    std::complex<double> cavity_accel_m_s2;  ///< first harmonic of the cavity's acceleration, z [m/s^2]
+    double               dissipated_normal_j;
+    double               dissipated_friction_pp_j;
+    double               dissipated_friction_pw_j;
+    double               work_walls_j;       ///< work of the walls on the fill over the cycle [J]
+  };
+
   /** @brief Outcome of a shaken run; powers are averages over the last `window` of shaking. */
   struct ShakeResult
   {
@@ -78,6 +98,7 @@ namespace pdamp::dem
     std::uint64_t  n_fast_closings;      ///< contacts closed too fast for the step, settling included (DemStepper::n_fast_closings) [-]
     double         mean_contacts;        ///< touching pairs + wall contacts, mean over the shaking steps (every 100th step counted) [-]
     ClosingSpeeds  largest_closing;      ///< the fastest approach speeds contacts closed at, settling included (DemStepper::largest_closing_speeds) [m/s]
+    std::vector<ShakeCycle> cycles;      ///< every whole drive cycle inside the window, in order
   };
 
   /**
