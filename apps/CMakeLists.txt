@@ -16,6 +16,7 @@ add_library(pdamp_app STATIC
   session/job_runner.cc
   setup/structure_builder.cc
   commands/command_bench.cc
+  commands/command_characterize.cc
   commands/command_impact.cc
   commands/command_modes.cc
   commands/command_params.cc
@@ -24,6 +25,7 @@ add_library(pdamp_app STATIC
   commands/command_studies.cc
   commands/command_sweep.cc
   output/case_resolution.cc
+  output/characterization_results.cc
   output/json.cc
   output/modes_output.cc
   session/lammps_peer.cc

@@ -5,6 +5,7 @@ add_library(pdamp_coupling
   case_structure.cc
   coupled_stepper.cc
   damped_structure.cc
+  fill_characterization.cc
   fill_settling.cc
   frequency_point.cc
   parameters.cc

@@ -20,6 +20,7 @@ namespace pdamp::coupling
     sweep.validate();
     impact.validate();
     shake.validate();
+    characterize.validate();
 
     // A sphere must fit the cavity; whether `count` of them fit is the fill's question (dem/).
     const double smallest = std::min({cavity.length, cavity.width, cavity.height});

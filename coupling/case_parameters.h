@@ -26,6 +26,7 @@ namespace pdamp::coupling
     coupling::SweepParameters    sweep;
     dem::ImpactParameters        impact;
     dem::ShakeParameters         shake;
+    CharacterizeParameters       characterize;
 
     /** @brief Each section's validate(), then the checks across sections; throws std::invalid_argument. */
     void validate() const;

@@ -2,6 +2,7 @@
 
 #include "core/constants.h"
 #include "dem/ledger_guard.h"
+#include "dem/thrown_start.h"
 
 #include <Eigen/Core>
 
@@ -50,24 +51,6 @@ namespace pdamp::coupling
 
   namespace
   {
-    /**
-     * @brief The thrown start's velocity: up along the cavity's z, enough to lift the fill's top
-     * to half the free height above it, v = sqrt(g h_free): a start well inside the bouncing
-     * regime, far from the ride-along steady state, so that a point with two branches can show
-     * the other.
-     */
-    Eigen::Vector3d throw_velocity(const dem::DemStepper& fill)
-    {
-      const dem::ParticleView  v      = fill.view();
-      const dem::BoxCavity&    cavity = fill.cavity();
-      const Eigen::Matrix3d&   R      = cavity.motion().rotation_world;
-      double                   top    = -cavity.half_size().z();
-      for (std::uint32_t i = 0; i < v.size(); ++i)
-        top = std::max(top, (R.transpose() * (v.position_world[i] - cavity.motion().position_world)).z() + v.radius[i]);
-      const double free_height = std::max(0.0, cavity.half_size().z() - top);
-      return R.col(2) * std::sqrt(gravity * free_height);
-    }
-
     /// Applies the point's start to the structure and fill, before the stepper is built on them.
     PointStart started(fem::Structure& structure, dem::DemStepper* particles, const PointSetup& setup)
     {
@@ -84,7 +67,7 @@ namespace pdamp::coupling
         if (particles != nullptr)
           particles->carry_with_cavity(structure.attachment_motion());
         if (particles != nullptr && setup.start == PointStart::thrown)
-          particles->throw_fill(throw_velocity(*particles));
+          particles->throw_fill(dem::thrown_start_velocity(*particles)); // dem/thrown_start.h
       }
       return setup.start;
     }

@@ -83,4 +83,27 @@ namespace pdamp::coupling
     (void)frequency_list();
     (void)start_list();
   }
+
+  std::vector<double> CharacterizeParameters::gamma_list() const
+  {
+    return parse_number_list(gamma, "characterize/gamma");
+  }
+
+  std::vector<double> CharacterizeParameters::frequency_list() const
+  {
+    return parse_number_list(frequencies, "characterize/frequencies");
+  }
+
+  void CharacterizeParameters::validate() const
+  {
+    (void)gamma_list();
+    (void)frequency_list();
+    // Eight batches of at least one cycle each: the standard error needs them.
+    if (cycles < 8)
+      reject_parameter("characterize/cycles", cycles, "must be at least 8 (eight batches of whole cycles)");
+    if (ring_in < 1)
+      reject_parameter("characterize/ring_in", ring_in, "must be at least 1 (the sine's start rings the fill)");
+    if (seeds < 1)
+      reject_parameter("characterize/seeds", seeds, "must be at least 1");
+  }
 } // namespace pdamp::coupling

@@ -83,4 +83,22 @@ namespace pdamp::coupling
     std::vector<PointStart> start_list() const;
     void validate() const;
   };
+
+  /** @brief `pdamp characterize`: the grid of shaken-cavity cells (coupling/fill_characterization.h). */
+  struct CharacterizeParameters
+  {
+    /// the cavity's acceleration amplitude A w^2 / g of each cell: values and `start:stop:step` ranges [-]
+    std::string  gamma       = "0.25:4:0.25, 5:20:1";
+    std::string  frequencies = "38";  ///< drive frequencies of the cells [Hz]
+    unsigned int ring_in     = 10;    ///< whole cycles shaken and discarded before the measured ones [-]
+    unsigned int cycles      = 32;    ///< whole cycles measured (batch means over 8 batches) [-]
+    unsigned int seeds       = 1;     ///< fills per cell: particles/seed, +1, ... (an ensemble) [-]
+    bool         thrown      = true;  ///< each cell also from a thrown start (dem/thrown_start.h)
+
+    /** @brief The Gamma list, as written; throws std::invalid_argument. */
+    std::vector<double> gamma_list() const;
+    /** @brief The frequency list [Hz], as written; throws std::invalid_argument. */
+    std::vector<double> frequency_list() const;
+    void validate() const;
+  };
 } // namespace pdamp::coupling

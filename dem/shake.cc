@@ -3,6 +3,7 @@
 #include "dem/contact_kinematics.h"
 #include "dem/contact_law_registry.h"
 #include "dem/settle.h"
+#include "dem/thrown_start.h"
 
 #include <chrono>
 #include <cmath>
@@ -148,6 +149,8 @@ namespace pdamp::dem
       settling.duration   = setup.settle_s;
       settling.after_step = [&]() { after_step(stepper->n_steps()); };
       settle(*stepper, settling);
+      if (setup.thrown)
+        stepper->throw_fill(thrown_start_velocity(*stepper));
     }
 
     // Timing covers the shaking phase only, as LAMMPS' loop time of its shaking run.

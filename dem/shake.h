@@ -45,6 +45,7 @@ namespace pdamp::dem
     StepperSetup    stepper;   ///< material, cavity inside size, dt, options (motion is set here)
     double          settle_s = 0.02; ///< settling time at rest before shaking [s]
     double          sample_interval_s = 0.0; ///< time between samples; 0: no samples [s]
+    bool            thrown = false; ///< after settling, the fill thrown up (dem/thrown_start.h) as the shaking starts
     std::function<void(const ShakeSample&)> on_sample;  ///< receives the samples (may be empty)
     std::function<void(double)>             on_progress; ///< fraction done in [0, 1], about every 1 % (may be empty)
     /// Every 10000 shaking steps (where the ledger is checked): called with a function that

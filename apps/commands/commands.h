@@ -34,6 +34,9 @@ namespace pdamp
   /** @brief `pdamp shake`: the fill in the cavity on a prescribed vertical motion. */
   void register_shake_command(CLI::App& app, const std::string& command_line);
 
+  /** @brief `pdamp characterize`: the fill's apparent mass and loss factor over a grid of shaken-cavity cells. */
+  void register_characterize_command(CLI::App& app, const std::string& command_line);
+
   /** @brief `pdamp bench`: the shaken-cavity benchmark, with LAMMPS on the same scene. */
   void register_bench_command(CLI::App& app, const std::string& command_line);
 } // namespace pdamp

@@ -268,6 +268,28 @@ namespace pdamp
                         "width, jumps) and other starts where outcomes differ; 0: the grid only [-]",
                         Patterns::Integer(0, 20));
       prm.leave_subsection();
+
+      prm.enter_subsection("characterize");
+      prm.add_parameter("gamma", c.characterize.gamma,
+                        "The cells' cavity acceleration amplitudes A w^2 / g [-]: comma-separated values or "
+                        "`start:stop:step` ranges",
+                        Patterns::Anything());
+      prm.add_parameter("frequencies", c.characterize.frequencies,
+                        "The cells' drive frequencies [Hz]: comma-separated values or `start:stop:step` ranges",
+                        Patterns::Anything());
+      prm.add_parameter("ring_in", c.characterize.ring_in,
+                        "Whole cycles shaken and discarded after the fill settles, before the measured ones [-]",
+                        Patterns::Integer(1, 100000));
+      prm.add_parameter("cycles", c.characterize.cycles,
+                        "Whole cycles measured per cell, in 8 batches for the standard errors [-]",
+                        Patterns::Integer(8, 1000000));
+      prm.add_parameter("seeds", c.characterize.seeds,
+                        "Fills per cell (particles/seed, +1, ...): the cell is their ensemble [-]",
+                        Patterns::Integer(1, 1000));
+      prm.add_parameter("thrown", c.characterize.thrown,
+                        "Each cell also from a thrown start (the fill thrown up to half its free height after "
+                        "settling), reported beside the settled start");
+      prm.leave_subsection();
     }
 
     void declare_scenes(ParameterHandler& prm, dem::ImpactParameters& impact, dem::ShakeParameters& shake)
