@@ -40,6 +40,11 @@ namespace pdamp::coupling
 
   double CellEstimate::apparent_mass_phase_rad() const { return std::atan2(apparent_mass_im, apparent_mass_re); }
 
+  double CellEstimate::power_identity_gap() const
+  {
+    return (power_w - first_harmonic_power_w) / std::hypot(power_stderr_w, first_harmonic_power_stderr_w);
+  }
+
   CaseParameters cell_case(const CaseParameters& p, const CharacterizationCell& cell)
   {
     CaseParameters c  = p;

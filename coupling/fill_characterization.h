@@ -62,6 +62,9 @@ namespace pdamp::coupling
     double apparent_mass_magnitude() const;
     /** @brief arg M* [rad]: 0 for a fill moving with the cavity, negative when it dissipates. */
     double apparent_mass_phase_rad() const;
+    /** @brief The power identity's check: (power - first-harmonic power) in units of their
+     * combined standard error (NaN without errors) [-]. */
+    double power_identity_gap() const;
   };
 
   /** @brief The case of one cell: p with its `shake` section set to the cell's motion

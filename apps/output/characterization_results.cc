@@ -39,6 +39,8 @@ namespace pdamp
       {"first_harmonic_power", "W", "-1/2 w^3 A^2 m Im M*: what the walls put in over whole cycles",
        PD_CELL(first_harmonic_power_w)},
       {"first_harmonic_power_stderr", "W", "its standard error", PD_CELL(first_harmonic_power_stderr_w)},
+      {"power_identity_gap", "1", "(power - first_harmonic_power) in combined standard errors: the cell's check",
+       [](const CellEstimate& e) { return e.power_identity_gap(); }, nullptr},
       {"cycles", "1", "whole cycles measured per fill", PD_CELL_WHOLE(cycles, unsigned int)},
       {"under_resolved_contacts", "1", "contacts closed in fewer than 5 steps (dem/step_accuracy.h)",
        PD_CELL_WHOLE(under_resolved_contacts, std::uint64_t)},

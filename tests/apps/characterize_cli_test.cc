@@ -1,0 +1,118 @@
+// `pdamp characterize` as a user runs it: a fill that rides along is its own mass, a bouncing
+// fill's power identity, the results file, 2 MPI ranks against one, and grids refused before
+// any work.
+#include "tests/apps/run_pdamp.h"
+
+#include <deal.II/base/hdf5.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+using namespace pdamp::testing;
+
+namespace
+{
+  const std::string case64 = std::string(PDAMP_SOURCE_DIR) + "/apps/cases/olson2003/fill64.prm";
+  // Short cells: 2 cycles of ring-in and 8 measured (one per batch), 20 ms of settling.
+  const std::string short_cells = " --set time/settle=0.02 --set characterize/ring_in=2 --set characterize/cycles=8 "
+                                  "--set characterize/frequencies=38 --json --quiet";
+} // namespace
+
+// One 6.35 mm sphere at Gamma = 0.3 never lifts off: the walls' dynamic force is its mass times
+// the cavity's acceleration, M* / m = 1 and no loss. It needs 0.37 s to come to rest from its
+// random start (coupling/README.md, settling), so time/settle = 0.5 s here; the sine's start
+// rings its contact for a few cycles (tests/dem/shake_cycles_test.cc), so 6 cycles of ring-in.
+// 1e-3: what is left of that ringing, far above the batch errors.
+TEST(CharacterizeCommand, AFillThatRidesAlongIsItsOwnMass)
+{
+  const auto r = run_pdamp("characterize --set particles/count=1 --set particles/diameter=6.35e-3 "
+                           "--set characterize/gamma=0.3 --set characterize/thrown=false" +
+                           short_cells + " --set time/settle=0.5 --set characterize/ring_in=6");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(json_array(r.out, "apparent_mass_re").size(), 1u);
+  EXPECT_NEAR(json_array(r.out, "apparent_mass_re")[0], 1.0, 1e-3);
+  EXPECT_NEAR(json_array(r.out, "apparent_mass_im")[0], 0.0, 1e-3);
+  EXPECT_NEAR(json_array(r.out, "apparent_mass_magnitude")[0], 1.0, 1e-3);
+  EXPECT_LT(std::abs(json_array(r.out, "loss_factor")[0]), 1e-3);
+}
+
+// The 64 fill bouncing at Gamma = 2 and 4, from the settled and the thrown start: what the walls
+// put in by the first harmonic equals what the fill dissipates over the measured cycles, within
+// 3 combined standard errors, in every cell (the cell reports the gap in those units); the fill
+// lifts off (|M*| / m below 0.95) and dissipates.
+TEST(CharacterizeCommand, ThePowerIdentityHoldsInEveryBouncingCell)
+{
+  const std::string dir = scratch_dir("characterize_identity");
+  const auto        r   = run_pdamp("characterize " + case64 + " --set characterize/gamma=2,4" + short_cells + " -o " +
+                           dir + "/map.h5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto P = json_array(r.out, "power"), Ps = json_array(r.out, "power_stderr");
+  const auto H = json_array(r.out, "first_harmonic_power"), Hs = json_array(r.out, "first_harmonic_power_stderr");
+  const auto M = json_array(r.out, "apparent_mass_magnitude");
+  ASSERT_EQ(P.size(), 4u) << "2 levels x settled and thrown";
+  for (std::size_t c = 0; c < P.size(); ++c)
+  {
+    EXPECT_GT(P[c], 0.0);
+    EXPECT_LT(M[c], 0.95) << c;
+    EXPECT_NEAR(H[c], P[c], 3.0 * std::hypot(Ps[c], Hs[c])) << c;
+    EXPECT_NEAR(json_array(r.out, "power_identity_gap")[c], (P[c] - H[c]) / std::hypot(Ps[c], Hs[c]), 1e-6) << c;
+  }
+  // The results file: every field on the grid, with units.
+  dealii::HDF5::File file(dir + "/map.h5", dealii::HDF5::File::FileAccessMode::open);
+  auto               g = file.open_group("characterize");
+  EXPECT_EQ(g.open_dataset("gamma").read<std::vector<double>>(), (std::vector<double>{2.0, 2.0, 4.0, 4.0}));
+  EXPECT_EQ(g.open_dataset("power").get_attribute<std::string>("units"), "W");
+  EXPECT_EQ(g.open_dataset("apparent_mass_re_stderr").get_attribute<std::string>("units"), "1");
+  EXPECT_EQ(g.open_dataset("loss_factor").read<std::vector<double>>().size(), 4u);
+}
+
+// Each cell is computed whole by one rank from the same seeded fill: the same numbers.
+TEST(CharacterizeCommand, TwoRanksEqualSerial)
+{
+  const std::string args = "characterize --set particles/count=1 --set particles/diameter=6.35e-3 "
+                           "--set characterize/gamma=0.5,1.5,3" +
+                           short_cells;
+  const auto serial = run_pdamp(args);
+  const auto mpi    = run_pdamp_mpi(2, args);
+  ASSERT_EQ(serial.exit_code, 0) << serial.err;
+  ASSERT_EQ(mpi.exit_code, 0) << mpi.err;
+  for (const char* key : {"gamma", "apparent_mass_re", "apparent_mass_im", "power", "loss_factor_stderr"})
+    EXPECT_EQ(json_array_text(mpi.out, key), json_array_text(serial.out, key)) << key;
+  EXPECT_EQ(json_array(serial.out, "gamma").size(), 6u);
+}
+
+// Bad grids, each refused with exit 2 and the entry named, before any work (no results file).
+TEST(CharacterizeCommand, BadGridsAreRefusedBeforeWork)
+{
+  const std::string dir = scratch_dir("characterize_bad");
+  struct Bad
+  {
+    std::string set, named;
+  };
+  const std::vector<Bad> bad = {
+    {"--set characterize/gamma=0", "characterize/gamma"},
+    {"--set characterize/gamma=-1,2", "characterize/gamma"},
+    {"--set characterize/gamma=", "characterize/gamma"},
+    {"--set characterize/frequencies=0", "characterize/frequencies"},
+    {"--set characterize/cycles=4", "characterize/cycles"},
+    {"--set characterize/ring_in=0", "characterize/ring_in"},
+    {"--set particles/count=0", "particles/count"},
+    // The 512 fill's 0.79 mm spheres at 20 g and 10 Hz (A = 5 cm, 3 m/s walls): the fastest
+    // contact in fewer than 3 steps of 0.5 us.
+    {"--set particles/count=512 --set particles/diameter=0.79e-3 --set characterize/gamma=1,20 "
+     "--set characterize/frequencies=10",
+     "time/dt"},
+  };
+  for (const Bad& b : bad)
+  {
+    const std::string out = dir + "/never.h5";
+    const auto        r   = run_pdamp("characterize " + case64 + " " + b.set + " --quiet -o " + out);
+    EXPECT_EQ(r.exit_code, 2) << b.set << ": " << r.err;
+    EXPECT_NE(r.err.find(b.named), std::string::npos) << b.set << ": " << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+    EXPECT_FALSE(std::ifstream(out).good()) << b.set;
+  }
+}
