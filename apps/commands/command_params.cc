@@ -1,5 +1,6 @@
 // `pdamp params`: the effective parameter set, as a re-readable .prm (default) or JSON.
 #include "apps/commands/commands.h"
+#include "apps/output/characterization_results.h"
 #include "apps/session/run_context.h"
 #include "coupling/point_fields.h"
 
@@ -30,6 +31,15 @@ namespace pdamp
             << (f.json ? std::string("`") + f.json + "`" : std::string("-")) << " | " << f.unit << " | " << f.help
             << " |\n";
       }
+      out << "\n# What a characterised cell reports\n\n"
+             "From the field list of `pdamp characterize` (apps/output/characterization_results.h): `-o` writes each\n"
+             "as an array over the cells in `characterize/<name>` (one entry per level, frequency and start,\n"
+             "the ensemble of its fills), with its unit as the attribute `units`; `--json` gives the same arrays\n"
+             "under the same names. The convention: x(t) = Re(X exp(i w t)), M* = F1 / a1\n"
+             "(coupling/fill_characterization.h).\n\n"
+             "| name | unit | what |\n|---|---|---|\n";
+      for (const CellField& f : cell_fields())
+        out << "| `" << f.name << "` | " << f.unit << " | " << f.help << " |\n";
     }
   } // namespace
 
@@ -40,8 +50,9 @@ namespace pdamp
     add_common_options(*command, *options);
     auto fields = std::make_shared<bool>(false);
     command->add_flag("--fields", *fields,
-                      "instead: the fields every frequency point reports (run and sweep), as a Markdown table of "
-                      "dataset, JSON key, unit and meaning (docs/reference/point_fields.md is this output)");
+                      "instead: the fields every frequency point (run and sweep) and every characterised cell "
+                      "reports, as Markdown tables of dataset, JSON key, unit and meaning "
+                      "(docs/reference/point_fields.md is this output)");
     command->callback([options, command_line, fields] {
       if (*fields)
       {

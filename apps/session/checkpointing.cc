@@ -104,7 +104,7 @@ namespace pdamp
   {
     const int number = signal_seen;
     throw Interrupted("interrupted by " + signal_name(number) + ": checkpoint " + path_ + " written; " +
-                        (resume_if_present_ ? "the same command continues" : "continue with --restart " + path_),
+                        (resume_if_present_ && every_s_ > 0.0 ? "the same command continues" : "continue with --restart " + path_),
                       number);
   }
 

@@ -87,7 +87,9 @@ namespace pdamp
     if (rank_ != 0 || (study_.n_finished() == n_written_ && !plan_changed))
       return;
     study_.write_results_file();
-    if (checkpointing())
+    // A signal writes the study's checkpoint whatever the interval, as Checkpointer::poll()
+    // does a computation's: the message that ends the run names it.
+    if (checkpointing() || ending_ == Ending::interrupted)
       checkpointer_.write([&](StateArchive& a) {
         std::vector<double>              plan     = study_.packed_plan();
         std::vector<std::vector<double>> finished = study_.packed_finished();
@@ -215,7 +217,7 @@ namespace pdamp
                                         seconds_since(started_)},
                                        [&] { while_waiting(); });
     barrier_idly(); // so that freeing the queue's window (collective) finds everyone there
-    write();
+    write(ending_ == Ending::interrupted);
   }
 
   std::size_t JobRunner::jobs_done() const

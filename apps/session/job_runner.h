@@ -111,7 +111,8 @@ namespace pdamp
      * always when `plan_changed`. */
     void write(bool plan_changed = false);
 
-    /** @brief After the last round: the accounts of every rank gathered, the files written. */
+    /** @brief After the last round: the accounts of every rank gathered, the files written (after
+     * a signal the study's checkpoint too, with or without `--checkpoint-every`). */
     void finish();
 
     /** @brief Jobs finished over all ranks (after finish()). */

@@ -116,3 +116,35 @@ TEST(CharacterizeCommand, BadGridsAreRefusedBeforeWork)
     EXPECT_FALSE(std::ifstream(out).good()) << b.set;
   }
 }
+
+// SIGTERM part-way: exit 143 with the finished cells in the results file and in a checkpoint
+// (written on the signal, without --checkpoint-every); --restart runs the other cells, and the
+// map equals an uninterrupted one's to the last digit (every cell is computed whole from its
+// own seeded fill, so a cell stopped by the signal is run again from its start).
+TEST(CharacterizeCommand, AStoppedMapRestartsToTheUninterruptedOne)
+{
+  const std::string dir  = scratch_dir("characterize_stopped");
+  const std::string args = "characterize " + case64 + " --set characterize/gamma=2:4.5:0.5" + short_cells;
+  const auto        full = run_pdamp(args);
+  ASSERT_EQ(full.exit_code, 0) << full.err;
+
+  const auto stopped = run_shell("cd '" + dir + "' && rm -f m.h5 m.h5.checkpoint && (" + PDAMP_BINARY + " " + args +
+                                 " -o m.h5 > /dev/null 2> err & pid=$!; for i in $(seq 1200); do [ -f m.h5 ] && break; "
+                                 "sleep 0.05; done; kill -TERM $pid; wait $pid; echo $? > rc)");
+  ASSERT_EQ(stopped.exit_code, 0) << stopped.err;
+  const std::string rc = read_file(dir + "/rc"), err = read_file(dir + "/err");
+  if (rc == "0\n")
+    GTEST_SKIP() << "the map finished before the signal: nothing to restart";
+  EXPECT_EQ(rc, "143\n") << err;
+  EXPECT_NE(err.find("m.h5.checkpoint"), std::string::npos) << err;
+  dealii::HDF5::File kept(dir + "/m.h5", dealii::HDF5::File::FileAccessMode::open);
+  const auto         n_kept = kept.open_group("characterize").open_dataset("gamma").read<std::vector<double>>().size();
+  EXPECT_GE(n_kept, 1u);
+  EXPECT_LT(n_kept, 10u) << "the map was not stopped";
+
+  const auto resumed = run_pdamp(args + " --restart '" + dir + "/m.h5.checkpoint' -o '" + dir + "/m.h5'");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_GE(json_number(resumed.out, "resumed_jobs"), 1.0);
+  for (const char* key : {"gamma", "thrown", "apparent_mass_re", "apparent_mass_im", "power", "power_stderr"})
+    EXPECT_EQ(json_array_text(resumed.out, key), json_array_text(full.out, key)) << key;
+}
