@@ -12,6 +12,7 @@ add_library(pdamp_dem
   kick_tables.cc
   full_step_velocities.cc
   contact_law_registry.cc
+  hertz_tsuji_normal.cc
   initial_fill.cc
   impact.cc
   step_accuracy.cc

@@ -29,8 +29,22 @@ namespace pdamp::dem
   }
 
   /**
+   * @brief The damping prefactor whose impacts rebound at e exactly [-]. In units of the
+   * approach speed and the Hertz time, every impact of this law is x'' = -x^(3/2) - alpha
+   * x^(1/4) x', x(0) = 0, x'(0) = 1, ending where x returns to 0 (no tensile clamp), so its
+   * restitution -x'(end) depends on alpha alone, whatever the speed, size or stiffness: alpha
+   * is found by bisection on that integral (RK4; tests/dem/restitution_damping_test.cc).
+   * @param[in] e restitution in (0, 1]
+   */
+  double restitution_alpha(double e);
+
+  /** @brief The restitution of an impact of this law with damping prefactor alpha [-]. */
+  double restitution_of_alpha(double alpha);
+
+  /**
    * @brief F_N = k_n a alpha - eta_n v_n with k_n = 4/3 E*, a = sqrt(R* alpha), eta_n = alpha(e)
-   * sqrt(m* k_n a). No tensile clamp (LAMMPS without `limit_damping`, as the peers' decks).
+   * sqrt(m* k_n a), alpha(e) by material/damping: Tsuji's fit or restitution_alpha(). No
+   * tensile clamp (LAMMPS without `limit_damping`, as the peers' decks).
    */
   class HertzTsujiNormal
   {
@@ -44,7 +58,7 @@ namespace pdamp::dem
     HertzTsujiNormal(const MaterialParameters& m, ContactKind kind, double /*dt*/)
       : E_star_(m.youngs_modulus * effective_moduli(m, kind).E_scale),
         k_n_(4.0 / 3.0 * E_star_),
-        alpha_(tsuji_alpha(m.restitution))
+        alpha_(m.damping == NormalDamping::tsuji ? tsuji_alpha(m.restitution) : restitution_alpha(m.restitution))
     {}
 
     /** @brief Normal force and eta_n of this contact (history unused). */

@@ -42,6 +42,19 @@ namespace pdamp::dem
     return {{{OlsonIncrement::midpoint, "midpoint"}, {OlsonIncrement::exact, "exact"}}};
   }
 
+  /** @brief `material/damping`: how `hertz-mindlin`'s normal damping follows from
+   * material/restitution (dem/hertz_tsuji_normal.h). */
+  enum class NormalDamping
+  {
+    tsuji,      ///< Tsuji et al.'s fit alpha(e), as LAMMPS' `damping tsuji`: e = 0.8 gives 0.853 (the peers' decks)
+    restitution ///< alpha solved for the restitution itself: an impact rebounds at material/restitution
+  };
+  /** @brief Keywords of NormalDamping. */
+  constexpr std::array<NamedOption<NormalDamping>, 2> option_names(NormalDamping)
+  {
+    return {{{NormalDamping::tsuji, "tsuji"}, {NormalDamping::restitution, "restitution"}}};
+  }
+
   /** @brief `impact/target`. */
   enum class ImpactTarget
   {
@@ -94,7 +107,8 @@ namespace pdamp::dem
      *  `hertz-mindlin` (peers' law); validate() looks it up there. */
     std::string contact_law     = "olson";
     double      youngs_modulus  = 206.8e9;  ///< elastic modulus of `hertz-mindlin` [Pa] (the peers' value)
-    double      restitution     = 0.8;      ///< Tsuji restitution coefficient of `hertz-mindlin` [-]
+    double      restitution     = 0.8;      ///< restitution coefficient of `hertz-mindlin` [-]
+    NormalDamping damping       = NormalDamping::tsuji; ///< how `hertz-mindlin`'s damping follows from it
     WallStiffness  wall_stiffness  = WallStiffness::rigid;     ///< particle-wall moduli
     OlsonIncrement olson_increment = OlsonIncrement::midpoint; ///< load increment of `olson`
 

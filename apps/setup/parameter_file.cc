@@ -124,8 +124,12 @@ namespace pdamp
                         Patterns::Selection(dem::contact_law_keywords("|")));
       prm.add_parameter("youngs_modulus", p.youngs_modulus, "Young's modulus of hertz-mindlin [Pa]",
                         Patterns::Double(0.0, 1e13));
-      prm.add_parameter("restitution", p.restitution, "Restitution coefficient of hertz-mindlin (Tsuji) [-]",
+      prm.add_parameter("restitution", p.restitution, "Restitution coefficient of hertz-mindlin [-]",
                         Patterns::Double(0.0, 1.0));
+      prm.add_parameter("damping", p.damping,
+                        "How hertz-mindlin's damping follows from restitution: tsuji (Tsuji et al.'s fit, as LAMMPS' "
+                        "damping tsuji and the peers' decks; 0.8 rebounds at 0.853) or restitution (solved so that "
+                        "an impact rebounds at restitution, at every speed and size)");
       prm.add_parameter("wall_stiffness", p.wall_stiffness,
                         "Particle-wall contact stiffness: rigid (E* = E/(1-nu^2), R* = R; docs/design.md section 2) "
                         "or pair (the particle-particle E* and G*, as the peers' decks give their walls)");

@@ -15,6 +15,12 @@ target_compile_definitions(test_apps PRIVATE
   PDAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_apps pdamp)
 
+# The characterize map's plot script on a quick map (~1 s).
+add_test(NAME characterize_plot
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/characterize_plot.sh $<TARGET_FILE:pdamp> ${PROJECT_SOURCE_DIR}
+                 ${PDAMP_TEST_SCRATCH}/characterize_plot)
+set_tests_properties(characterize_plot PROPERTIES LABELS unit)
+
 # The speed-accuracy study's quick parts (a), (d) and (e) end to end through `pdamp study` (~160 s:
 # a study run on purpose, ctest -L long), from the build directory, not the repository root.
 add_test(NAME speed_accuracy_quick

@@ -4,7 +4,7 @@ pdamp_add_test(test_dem
           hertz_impact_test.cc
           olson_test.cc
           friction_test.cc
-          ledger_test.cc shake_cycles_test.cc
+          ledger_test.cc shake_cycles_test.cc restitution_damping_test.cc
           history_test.cc
           particle_view_test.cc
           carry_test.cc
