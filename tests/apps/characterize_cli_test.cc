@@ -148,3 +148,41 @@ TEST(CharacterizeCommand, AStoppedMapRestartsToTheUninterruptedOne)
   for (const char* key : {"gamma", "thrown", "apparent_mass_re", "apparent_mass_im", "power", "power_stderr"})
     EXPECT_EQ(json_array_text(resumed.out, key), json_array_text(full.out, key)) << key;
 }
+
+// One 1.59 mm sphere, frictionless, restitution exactly 0.8 (hertz-mindlin, material/damping =
+// restitution): in 1-D, and with contacts 1e-3 of a cycle long, the bouncing ball on a table of
+// instantaneous impacts, whose period-1 orbit (one floor impact per cycle, apex 0.85 mm below a
+// lid 5 mm up) has a closed form. Flight T, so the take-off speed is gT/2, the impulse m g T;
+// the impact phase phi of z = A sin(w t) satisfies cos(phi) = pi (1 - e) / (Gamma (1 + e)), so
+// F1 = 2 m g exp(-i phi) and M*/m = -(2 / Gamma) (sin(phi) + i cos(phi)). The orbit exists above
+// Gamma = pi (1 - e)/(1 + e) = 0.35; the settled sphere rests there (it needs Gamma > 1 to lift
+// off), the thrown one lands on the orbit at Gamma = 0.6 and 0.7 (at 0.45-0.5 it falls to rest,
+// at 0.8 it does not settle on it: docs/characterize/README.md). Within 3 standard errors plus
+// 2e-3 of |M*| (the contacts' finite duration).
+TEST(CharacterizeCommand, AThrownSphereOnItsPeriodOneOrbitIsTheBouncingBallsClosedForm)
+{
+  const auto r = run_pdamp("characterize --set particles/count=1 --set particles/diameter=1.59e-3 "
+                           "--set material/contact_law=hertz-mindlin --set material/friction=0 "
+                           "--set material/damping=restitution --set material/restitution=0.8 "
+                           "--set characterize/gamma=0.6,0.7 --set time/settle=0.3 --set characterize/ring_in=40 "
+                           "--set characterize/cycles=32 --json --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto gamma = json_array(r.out, "gamma"), thrown = json_array(r.out, "thrown");
+  const auto re = json_array(r.out, "apparent_mass_re"), im = json_array(r.out, "apparent_mass_im");
+  const auto sre = json_array(r.out, "apparent_mass_re_stderr"), sim = json_array(r.out, "apparent_mass_im_stderr");
+  ASSERT_EQ(gamma.size(), 4u);
+  const double e = 0.8, pi = std::acos(-1.0);
+  for (std::size_t c = 0; c < gamma.size(); ++c)
+  {
+    if (thrown[c] < 0.5)
+    {
+      EXPECT_NEAR(re[c], 1.0, 1e-3) << "the settled sphere rests at Gamma = " << gamma[c];
+      continue;
+    }
+    const double cos_phi = pi * (1.0 - e) / (gamma[c] * (1.0 + e));
+    const double want_re = -2.0 / gamma[c] * std::sqrt(1.0 - cos_phi * cos_phi), want_im = -2.0 / gamma[c] * cos_phi;
+    const double slack   = 2e-3 * std::hypot(want_re, want_im);
+    EXPECT_NEAR(re[c], want_re, 3.0 * sre[c] + slack) << "Gamma = " << gamma[c];
+    EXPECT_NEAR(im[c], want_im, 3.0 * sim[c] + slack) << "Gamma = " << gamma[c];
+  }
+}
