@@ -69,11 +69,11 @@ namespace pdamp::coupling
     // Batches of b whole cycles, the last 8 b of them (the earliest left over are the ring-in's).
     const std::size_t b     = cycles.size() / n_batches;
     const std::size_t first = cycles.size() - b * n_batches;
-    std::vector<double> re, im, eta, power, harmonic, normal, pp, pw;
+    std::vector<double> re, im, eta, power, harmonic, released, normal, pp, pw;
     for (unsigned int q = 0; q < n_batches; ++q)
     {
       std::complex<double> force, accel;
-      double               d_normal = 0.0, d_pp = 0.0, d_pw = 0.0;
+      double               d_normal = 0.0, d_pp = 0.0, d_pw = 0.0, d_mechanical = 0.0;
       for (std::size_t c = first + q * b; c < first + (q + 1) * b; ++c)
       {
         force += cycles[c].wall_force_n;
@@ -81,6 +81,7 @@ namespace pdamp::coupling
         d_normal += cycles[c].dissipated_normal_j;
         d_pp += cycles[c].dissipated_friction_pp_j;
         d_pw += cycles[c].dissipated_friction_pw_j;
+        d_mechanical += cycles[c].mechanical_change_j;
       }
       const double               n  = static_cast<double>(b);
       const std::complex<double> m  = force / accel / fill_mass_kg;
@@ -92,6 +93,7 @@ namespace pdamp::coupling
       pp.push_back(d_pp / (n * T));
       pw.push_back(d_pw / (n * T));
       power.push_back((d_normal + d_pp + d_pw) / (n * T));
+      released.push_back(-d_mechanical / (n * T));
       // Over whole cycles only the first harmonic works against the sinusoidal wall velocity.
       harmonic.push_back(0.5 * (force / n * std::conj(v1)).real());
     }
@@ -113,6 +115,7 @@ namespace pdamp::coupling
     put(eta, e.loss_factor, e.loss_factor_stderr);
     put(power, e.power_w, e.power_stderr_w);
     put(harmonic, e.first_harmonic_power_w, e.first_harmonic_power_stderr_w);
+    put(released, e.released_power_w, e.released_power_stderr_w);
     double unused = 0.0;
     put(normal, e.power_normal_w, unused);
     put(pp, e.power_friction_pp_w, unused);
@@ -198,6 +201,7 @@ namespace pdamp::coupling
     combine(&CellEstimate::loss_factor, &CellEstimate::loss_factor_stderr);
     combine(&CellEstimate::power_w, &CellEstimate::power_stderr_w);
     combine(&CellEstimate::first_harmonic_power_w, &CellEstimate::first_harmonic_power_stderr_w);
+    combine(&CellEstimate::released_power_w, &CellEstimate::released_power_stderr_w);
     combine(&CellEstimate::power_normal_w, nullptr);
     combine(&CellEstimate::power_friction_pp_w, nullptr);
     combine(&CellEstimate::power_friction_pw_w, nullptr);

@@ -53,6 +53,9 @@ namespace pdamp::coupling
     double        power_w = 0.0, power_stderr_w = 0.0;                   ///< dissipated, every mechanism [W]
     double        power_normal_w = 0.0, power_friction_pp_w = 0.0, power_friction_pw_w = 0.0; ///< its split [W]
     double        first_harmonic_power_w = 0.0, first_harmonic_power_stderr_w = 0.0; ///< -1/2 w^3 A^2 m Im M* [W]
+    /// What the fill's own energy gives up per unit time (a bed settling deeper: minus the change
+    /// of its kinetic, gravitational and elastic energy over the cycles, per second) [W]
+    double        released_power_w = 0.0, released_power_stderr_w = 0.0;
     unsigned int  cycles = 0;                  ///< measured, per fill
     std::uint64_t under_resolved_contacts = 0; ///< dem/step_accuracy.h, over the fills
     double        dt_s        = 0.0;
@@ -63,7 +66,8 @@ namespace pdamp::coupling
     /** @brief arg M* [rad]: 0 for a fill moving with the cavity, negative when it dissipates. */
     double apparent_mass_phase_rad() const;
     /** @brief The power identity's check: (power - first-harmonic power) in units of their
-     * combined standard error (NaN without errors) [-]. */
+     * combined standard error (NaN without errors) [-]. Zero in a steady state; a fill still
+     * settling dissipates also what it releases (released_power_w). */
     double power_identity_gap() const;
   };
 

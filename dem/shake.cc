@@ -72,7 +72,7 @@ namespace pdamp::dem
     const auto   first_cycle = static_cast<std::int64_t>(std::ceil(t_open * f - 1e-9));
     const auto   end_cycle   = static_cast<std::int64_t>(std::floor(t_end * f + 1e-9)); // one past the last
     const double weight      = -fill_mass * ss.options.gravity_world.z(); // the walls' static force on the fill, up [N]
-    std::vector<double>  cycles; // per cycle: F1 (re, im), a1 (re, im), the three dissipations, walls' work
+    std::vector<double>  cycles; // per cycle: F1 (re, im), a1 (re, im), the three dissipations, walls' work, mechanical change
     std::complex<double> force_sum, accel_sum;
     EnergyLedger         at_cycle; // the ledger where the cycle being summed began
     const auto cycle_of = [&](const std::uint64_t k) {
@@ -86,7 +86,7 @@ namespace pdamp::dem
                                   now.dissipated_normal - at_cycle.dissipated_normal,
                                   now.dissipated_friction_pp - at_cycle.dissipated_friction_pp,
                                   now.dissipated_friction_pw - at_cycle.dissipated_friction_pw,
-                                  now.work_walls - at_cycle.work_walls};
+                                  now.work_walls - at_cycle.work_walls, now.mechanical() - at_cycle.mechanical()};
       cycles.insert(cycles.end(), std::begin(row), std::end(row));
       at_cycle  = now;
       force_sum = accel_sum = 0.0;
@@ -202,9 +202,9 @@ namespace pdamp::dem
     r.n_fast_closings = stepper->n_fast_closings();
     r.largest_closing = stepper->largest_closing_speeds();
     r.mean_contacts = n_counted > 0 ? contacts_sum / static_cast<double>(n_counted) : 0.0;
-    for (std::size_t c = 0; c + 8 <= cycles.size(); c += 8)
+    for (std::size_t c = 0; c + 9 <= cycles.size(); c += 9)
       r.cycles.push_back({{cycles[c], cycles[c + 1]}, {cycles[c + 2], cycles[c + 3]}, cycles[c + 4], cycles[c + 5],
-                          cycles[c + 6], cycles[c + 7]});
+                          cycles[c + 6], cycles[c + 7], cycles[c + 8]});
     return r;
   }
 } // namespace pdamp::dem

@@ -80,6 +80,7 @@ namespace pdamp::dem
     double               dissipated_friction_pp_j;
     double               dissipated_friction_pw_j;
     double               work_walls_j;       ///< work of the walls on the fill over the cycle [J]
+    double               mechanical_change_j; ///< change of the fill's kinetic, gravitational and elastic energy over the cycle [J]
   };
 
   /** @brief Outcome of a shaken run; powers are averages over the last `window` of shaking. */

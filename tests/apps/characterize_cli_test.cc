@@ -59,6 +59,9 @@ TEST(CharacterizeCommand, ThePowerIdentityHoldsInEveryBouncingCell)
     EXPECT_LT(M[c], 0.95) << c;
     EXPECT_NEAR(H[c], P[c], 3.0 * std::hypot(Ps[c], Hs[c])) << c;
     EXPECT_NEAR(json_array(r.out, "power_identity_gap")[c], (P[c] - H[c]) / std::hypot(Ps[c], Hs[c]), 1e-6) << c;
+    // The ledger's balance over the same cycles: what is dissipated is what the walls put in
+    // plus what the fill's own energy gave up, to the integrator's residual (1e-3 of it).
+    EXPECT_NEAR(P[c], H[c] + json_array(r.out, "released_power")[c], 1e-3 * P[c]) << c;
   }
   // The results file: every field on the grid, with units.
   dealii::HDF5::File file(dir + "/map.h5", dealii::HDF5::File::FileAccessMode::open);
