@@ -69,11 +69,13 @@ namespace pdamp::coupling
     // Batches of b whole cycles, the last 8 b of them (the earliest left over are the ring-in's).
     const std::size_t b     = cycles.size() / n_batches;
     const std::size_t first = cycles.size() - b * n_batches;
-    std::vector<double> re, im, eta, power, harmonic, released, normal, pp, pw;
+    std::vector<double> re, im, eta, power, harmonic, released, normal, pp, pw, floor, lid, lid_impacts;
+    double              lift_sin = 0.0, lift_cos = 0.0; // the lift-off phases as unit vectors
     for (unsigned int q = 0; q < n_batches; ++q)
     {
       std::complex<double> force, accel;
       double               d_normal = 0.0, d_pp = 0.0, d_pw = 0.0, d_mechanical = 0.0;
+      double               d_floor = 0.0, d_lid = 0.0, d_lid_impacts = 0.0;
       for (std::size_t c = first + q * b; c < first + (q + 1) * b; ++c)
       {
         force += cycles[c].wall_force_n;
@@ -82,6 +84,14 @@ namespace pdamp::coupling
         d_pp += cycles[c].dissipated_friction_pp_j;
         d_pw += cycles[c].dissipated_friction_pw_j;
         d_mechanical += cycles[c].mechanical_change_j;
+        d_floor += cycles[c].floor_contact_fraction;
+        d_lid += cycles[c].lid_contact_fraction;
+        d_lid_impacts += cycles[c].lid_impacts;
+        if (!std::isnan(cycles[c].lift_off_phase_rad))
+        {
+          lift_sin += std::sin(cycles[c].lift_off_phase_rad);
+          lift_cos += std::cos(cycles[c].lift_off_phase_rad);
+        }
       }
       const double               n  = static_cast<double>(b);
       const std::complex<double> m  = force / accel / fill_mass_kg;
@@ -94,6 +104,9 @@ namespace pdamp::coupling
       pw.push_back(d_pw / (n * T));
       power.push_back((d_normal + d_pp + d_pw) / (n * T));
       released.push_back(-d_mechanical / (n * T));
+      floor.push_back(d_floor / n);
+      lid.push_back(d_lid / n);
+      lid_impacts.push_back(d_lid_impacts / n);
       // Over whole cycles only the first harmonic works against the sinusoidal wall velocity.
       harmonic.push_back(0.5 * (force / n * std::conj(v1)).real());
     }
@@ -105,7 +118,8 @@ namespace pdamp::coupling
     e.fill_mass_kg = fill_mass_kg;
     e.amplitude_m  = amplitude_m;
     e.cycles       = static_cast<unsigned int>(b * n_batches);
-    const auto put = [](const std::vector<double>& v, double& mean, double& error) {
+    double     unused = 0.0;
+    const auto put    = [](const std::vector<double>& v, double& mean, double& error) {
       const MeanAndError m = batch_means(v);
       mean                 = m.mean;
       error                = m.stderr_;
@@ -116,7 +130,11 @@ namespace pdamp::coupling
     put(power, e.power_w, e.power_stderr_w);
     put(harmonic, e.first_harmonic_power_w, e.first_harmonic_power_stderr_w);
     put(released, e.released_power_w, e.released_power_stderr_w);
-    double unused = 0.0;
+    put(floor, e.floor_contact_fraction, e.floor_contact_fraction_stderr);
+    put(lid, e.lid_contact_fraction, unused);
+    put(lid_impacts, e.lid_impacts_per_cycle, unused);
+    e.lift_off_phase_rad = lift_sin == 0.0 && lift_cos == 0.0 ? std::numeric_limits<double>::quiet_NaN()
+                                                              : std::atan2(lift_sin, lift_cos);
     put(normal, e.power_normal_w, unused);
     put(pp, e.power_friction_pp_w, unused);
     put(pw, e.power_friction_pw_w, unused);
@@ -202,6 +220,10 @@ namespace pdamp::coupling
     combine(&CellEstimate::power_w, &CellEstimate::power_stderr_w);
     combine(&CellEstimate::first_harmonic_power_w, &CellEstimate::first_harmonic_power_stderr_w);
     combine(&CellEstimate::released_power_w, &CellEstimate::released_power_stderr_w);
+    combine(&CellEstimate::floor_contact_fraction, &CellEstimate::floor_contact_fraction_stderr);
+    combine(&CellEstimate::lid_contact_fraction, nullptr);
+    combine(&CellEstimate::lid_impacts_per_cycle, nullptr);
+    combine(&CellEstimate::lift_off_phase_rad, nullptr); // the fills' phases are close where they are one regime
     combine(&CellEstimate::power_normal_w, nullptr);
     combine(&CellEstimate::power_friction_pp_w, nullptr);
     combine(&CellEstimate::power_friction_pw_w, nullptr);

@@ -56,6 +56,12 @@ namespace pdamp::coupling
     /// What the fill's own energy gives up per unit time (a bed settling deeper: minus the change
     /// of its kinetic, gravitational and elastic energy over the cycles, per second) [W]
     double        released_power_w = 0.0, released_power_stderr_w = 0.0;
+    /// The regime (dem::ShakeCycle): the fraction of the cycle with a sphere on the floor, on
+    /// the lid, the lid's arrivals per cycle, and the mean phase w t where the floor's contact
+    /// ends (circular mean over the cycles in which it ended; NaN if none did) [-, -, -, rad]
+    double        floor_contact_fraction = 0.0, floor_contact_fraction_stderr = 0.0;
+    double        lid_contact_fraction = 0.0, lid_impacts_per_cycle = 0.0;
+    double        lift_off_phase_rad = 0.0;
     unsigned int  cycles = 0;                  ///< measured, per fill
     std::uint64_t under_resolved_contacts = 0; ///< dem/step_accuracy.h, over the fills
     double        dt_s        = 0.0;

@@ -10,6 +10,7 @@
 #include <complex>
 #include <ctime>
 #include <iterator>
+#include <limits>
 #include <vector>
 
 namespace pdamp::dem
@@ -72,7 +73,14 @@ namespace pdamp::dem
     const auto   first_cycle = static_cast<std::int64_t>(std::ceil(t_open * f - 1e-9));
     const auto   end_cycle   = static_cast<std::int64_t>(std::floor(t_end * f + 1e-9)); // one past the last
     const double weight      = -fill_mass * ss.options.gravity_world.z(); // the walls' static force on the fill, up [N]
-    std::vector<double>  cycles; // per cycle: F1 (re, im), a1 (re, im), the three dissipations, walls' work, mechanical change
+    std::vector<double>  cycles; // per cycle: F1 (re, im), a1 (re, im), the three dissipations, walls' work, mechanical change, regime (4)
+    constexpr std::size_t per_cycle = 13;
+    // The regime of the cycle being summed: steps with a sphere on the floor, on the lid, the
+    // lid's arrivals, the first lift-off; and whether floor and lid were touched after the step before.
+    double n_steps_in = 0.0, n_floor = 0.0, n_lid = 0.0, lid_arrivals = 0.0;
+    double lift_off     = std::numeric_limits<double>::quiet_NaN();
+    bool   on_floor     = true, on_lid = false;
+    const double half_h = 0.5 * ss.inside_size.z();
     std::complex<double> force_sum, accel_sum;
     EnergyLedger         at_cycle; // the ledger where the cycle being summed began
     const auto cycle_of = [&](const std::uint64_t k) {
@@ -86,10 +94,13 @@ namespace pdamp::dem
                                   now.dissipated_normal - at_cycle.dissipated_normal,
                                   now.dissipated_friction_pp - at_cycle.dissipated_friction_pp,
                                   now.dissipated_friction_pw - at_cycle.dissipated_friction_pw,
-                                  now.work_walls - at_cycle.work_walls, now.mechanical() - at_cycle.mechanical()};
+                                  now.work_walls - at_cycle.work_walls, now.mechanical() - at_cycle.mechanical(),
+                                  n_floor / n_steps_in, n_lid / n_steps_in, lid_arrivals, lift_off};
       cycles.insert(cycles.end(), std::begin(row), std::end(row));
       at_cycle  = now;
       force_sum = accel_sum = 0.0;
+      n_steps_in = n_floor = n_lid = lid_arrivals = 0.0;
+      lift_off   = std::numeric_limits<double>::quiet_NaN();
     };
     // After step k: its share of its cycle's harmonics, the cycle closed after its last step;
     // the first cycle's ledger taken after the step before it.
@@ -97,6 +108,20 @@ namespace pdamp::dem
       const std::int64_t c = cycle_of(k), next = cycle_of(k + 1);
       if (next == first_cycle && c != first_cycle)
         at_cycle = stepper->ledger();
+      // Floor and lid: the spheres' heights in the cavity (it translates only), from the
+      // window's opening on, so that the first measured step knows the step before.
+      const ParticleView v     = stepper->view();
+      const double       z_cav = stepper->cavity().motion().position_world.z();
+      bool               floor_ = false, lid = false;
+      for (std::uint32_t i = 0; i < v.size(); ++i)
+      {
+        const double z = v.position_world[i].z() - z_cav;
+        floor_         = floor_ || z - v.radius[i] <= -half_h;
+        lid            = lid || z + v.radius[i] >= half_h;
+      }
+      const bool was_on_floor = on_floor, was_on_lid = on_lid;
+      on_floor                = floor_;
+      on_lid                  = lid;
       if (c < first_cycle || c >= end_cycle)
         return;
       const double               t   = (static_cast<double>(k) - static_cast<double>(n_settle)) * dt;
@@ -105,6 +130,12 @@ namespace pdamp::dem
       const double               a_z = setup.shake.form == ShakeForm::sin ? -aw2 * std::sin(omega * t) : aw2 * std::cos(omega * t);
       force_sum += (-stepper->wrench().force_world.z() - weight) * e;
       accel_sum += a_z * e;
+      n_steps_in += 1.0;
+      n_floor += floor_ ? 1.0 : 0.0;
+      n_lid += lid ? 1.0 : 0.0;
+      lid_arrivals += lid && !was_on_lid ? 1.0 : 0.0;
+      if (was_on_floor && !floor_ && std::isnan(lift_off))
+        lift_off = std::fmod(omega * t, 2.0 * pi);
       if (next != c)
         close_cycle();
     };
@@ -131,7 +162,8 @@ namespace pdamp::dem
     const auto checkpoint = [&](StateArchive& a) {
       stepper->checkpoint(a);
       double fr = force_sum.real(), fi = force_sum.imag(), ar = accel_sum.real(), ai = accel_sum.imag();
-      a(k_first, at_window, f2_sum, contacts_sum, n_counted, cycles, fr, fi, ar, ai, at_cycle);
+      a(k_first, at_window, f2_sum, contacts_sum, n_counted, cycles, fr, fi, ar, ai, at_cycle, n_steps_in, n_floor, n_lid,
+        lid_arrivals, lift_off, on_floor, on_lid);
       force_sum = {fr, fi};
       accel_sum = {ar, ai};
     };
@@ -202,9 +234,10 @@ namespace pdamp::dem
     r.n_fast_closings = stepper->n_fast_closings();
     r.largest_closing = stepper->largest_closing_speeds();
     r.mean_contacts = n_counted > 0 ? contacts_sum / static_cast<double>(n_counted) : 0.0;
-    for (std::size_t c = 0; c + 9 <= cycles.size(); c += 9)
+    for (std::size_t c = 0; c + per_cycle <= cycles.size(); c += per_cycle)
       r.cycles.push_back({{cycles[c], cycles[c + 1]}, {cycles[c + 2], cycles[c + 3]}, cycles[c + 4], cycles[c + 5],
-                          cycles[c + 6], cycles[c + 7], cycles[c + 8]});
+                          cycles[c + 6], cycles[c + 7], cycles[c + 8], cycles[c + 9], cycles[c + 10], cycles[c + 11],
+                          cycles[c + 12]});
     return r;
   }
 } // namespace pdamp::dem

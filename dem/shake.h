@@ -81,6 +81,12 @@ namespace pdamp::dem
     double               dissipated_friction_pw_j;
     double               work_walls_j;       ///< work of the walls on the fill over the cycle [J]
     double               mechanical_change_j; ///< change of the fill's kinetic, gravitational and elastic energy over the cycle [J]
+    /// The regime, from where the spheres are at each step's end: a sphere touches a wall when it
+    /// reaches it (overlap >= 0). The floor's contact ends where the last sphere leaves it.
+    double               floor_contact_fraction; ///< of the cycle's steps with a sphere on the floor [-]
+    double               lid_contact_fraction;   ///< with a sphere on the lid [-]
+    double               lid_impacts;            ///< times the lid went from no sphere to one or more [-]
+    double               lift_off_phase_rad;     ///< w t mod 2 pi where the floor's contact first ended in the cycle; NaN if it did not
   };
 
   /** @brief Outcome of a shaken run; powers are averages over the last `window` of shaking. */

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,16 @@ using namespace pdamp::testing;
 namespace
 {
   const std::string case64 = std::string(PDAMP_SOURCE_DIR) + "/apps/cases/olson2003/fill64.prm";
+  /// A JSON array that may hold null (NaN in the program: a lift-off that never happened).
+  std::vector<double> json_array_with_nulls(const std::string& json, const std::string& key)
+  {
+    std::vector<double> values;
+    std::stringstream   in(json_array_text(json, key));
+    for (std::string item; std::getline(in, item, ',');)
+      values.push_back(item.find("null") != std::string::npos ? std::nan("") : std::stod(item));
+    return values;
+  }
+
   // Short cells: 2 cycles of ring-in and 8 measured (one per batch), 20 ms of settling.
   const std::string short_cells = " --set time/settle=0.02 --set characterize/ring_in=2 --set characterize/cycles=8 "
                                   "--set characterize/frequencies=38 --json --quiet";
@@ -187,5 +198,10 @@ TEST(CharacterizeCommand, AThrownSphereOnItsPeriodOneOrbitIsTheBouncingBallsClos
     const double slack   = 2e-3 * std::hypot(want_re, want_im);
     EXPECT_NEAR(re[c], want_re, 3.0 * sre[c] + slack) << "Gamma = " << gamma[c];
     EXPECT_NEAR(im[c], want_im, 3.0 * sim[c] + slack) << "Gamma = " << gamma[c];
+    // The regime: it leaves the floor at the impact phase (the contact lasts 2e-3 rad of the
+    // cycle, hence 0.01), touches it 1e-3 of the cycle at most, and never reaches the lid.
+    EXPECT_NEAR(json_array_with_nulls(r.out, "lift_off_phase")[c], std::acos(cos_phi), 0.01) << "Gamma = " << gamma[c];
+    EXPECT_LT(json_array(r.out, "floor_contact_fraction")[c], 1e-3);
+    EXPECT_EQ(json_array(r.out, "lid_impacts_per_cycle")[c], 0.0);
   }
 }

@@ -29,7 +29,7 @@ namespace
       const std::complex<double> a1(0.0, A * w * w);
       const std::complex<double> f1 = m * mc * a1;
       const double               W  = 0.5 * T * (f1 * std::conj(a1 / std::complex<double>(0.0, w))).real();
-      cycles.push_back({f1, a1, 0.5 * W, 0.25 * W, 0.25 * W, W, 0.0});
+      cycles.push_back({f1, a1, 0.5 * W, 0.25 * W, 0.25 * W, W, 0.0, 0.5, 0.0, 0.0, 1.0});
     }
     return cycles;
   }
