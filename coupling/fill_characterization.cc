@@ -148,7 +148,8 @@ namespace pdamp::coupling
     ShakenCavity   cavity  = assemble_shaken_cavity(cell_case(p, cell));
     const double   mass    = cavity.fill.total_mass();
     const double   A       = cavity.setup.shake.amplitude;
-    cavity.setup.thrown    = cell.thrown;
+    cavity.setup.thrown        = cell.thrown;
+    cavity.setup.record_cycles = true;
     if (at_safe_point)
       cavity.setup.at_checkpoint = [&](const std::function<void(StateArchive&)>&) { at_safe_point(); };
     dem::ShakeResult r;

@@ -144,7 +144,7 @@ namespace pdamp::dem
     auto after_step = [&](const std::uint64_t k) {
       if (k > window_k)
         f2_sum += stepper->wrench().force_world.z() * stepper->wrench().force_world.z();
-      if (k >= window_k)
+      if (setup.record_cycles && k >= window_k)
         add_to_cycle(k);
       if (k == window_k)
         at_window = stepper->ledger();

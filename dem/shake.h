@@ -46,6 +46,9 @@ namespace pdamp::dem
     double          settle_s = 0.02; ///< settling time at rest before shaking [s]
     double          sample_interval_s = 0.0; ///< time between samples; 0: no samples [s]
     bool            thrown = false; ///< after settling, the fill thrown up (dem/thrown_start.h) as the shaking starts
+    /// Record every whole cycle of the window (ShakeResult::cycles). Off, a shake costs what it
+    /// did without: the record is a sine, a cosine and a pass over the spheres per step.
+    bool            record_cycles = false;
     std::function<void(const ShakeSample&)> on_sample;  ///< receives the samples (may be empty)
     std::function<void(double)>             on_progress; ///< fraction done in [0, 1], about every 1 % (may be empty)
     /// Every 10000 shaking steps (where the ledger is checked): called with a function that
@@ -106,7 +109,7 @@ namespace pdamp::dem
     std::uint64_t  n_fast_closings;      ///< contacts closed too fast for the step, settling included (DemStepper::n_fast_closings) [-]
     double         mean_contacts;        ///< touching pairs + wall contacts, mean over the shaking steps (every 100th step counted) [-]
     ClosingSpeeds  largest_closing;      ///< the fastest approach speeds contacts closed at, settling included (DemStepper::largest_closing_speeds) [m/s]
-    std::vector<ShakeCycle> cycles;      ///< every whole drive cycle inside the window, in order
+    std::vector<ShakeCycle> cycles;      ///< every whole drive cycle inside the window, in order (ShakeSetup::record_cycles)
   };
 
   /**

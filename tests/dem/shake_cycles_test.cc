@@ -20,6 +20,7 @@ TEST(ShakeCycles, ARestingSphereIsItsMassTimesTheCavitysAcceleration)
   // the window is the second 4 cycles. It holds exactly 4 cycles of 50000 steps, on which the
   // rectangle rule of a sine is exact to rounding: a1 = i A w^2 for z = A sin(w t).
   ShakeSetup s;
+  s.record_cycles   = true;
   s.settle_s        = 0.01;
   s.shake.frequency = 40.0;
   const double w    = 2.0 * pdamp::pi * s.shake.frequency;
@@ -52,6 +53,7 @@ TEST(ShakeCycles, TheWallsWorkPerCycleIsTheFirstHarmonicsPower)
   // The ledger integrates the walls' work on its own (per contact, dem/energy_ledger.h), so the
   // two agree to the quadrature's O(dt / contact time) per impact: 1e-3 of W.
   ShakeSetup s;
+  s.record_cycles   = true;
   s.settle_s        = 0.01;
   s.shake.frequency = 40.0;
   s.shake.duration  = 0.075;
