@@ -150,12 +150,7 @@ namespace pdamp
     auto checkpoint_options = std::make_shared<CheckpointOptions>();
     add_checkpoint_options(*command, *checkpoint_options);
     command->callback([options, command_line, checkpoint_options] {
-      if (launched_as_several_ranks())
-        require_mpi();
-      CommonOptions mine = *options;
-      if (mpi_rank() != 0) // one voice: rank 0 prints and writes
-        mine.quiet = true;
-      RunContext       run(mine, "characterize", command_line);
+      RunContext       run(study_options(*options), "characterize", command_line);
       Characterization study(run, *checkpoint_options);
       study.run_all();
       study.finish();

@@ -325,12 +325,7 @@ namespace pdamp
     auto checkpoint_options = std::make_shared<CheckpointOptions>();
     add_checkpoint_options(*command, *checkpoint_options);
     command->callback([options, command_line, uff, checkpoint_options] {
-      if (launched_as_several_ranks())
-        require_mpi();
-      CommonOptions mine = *options;
-      if (mpi_rank() != 0) // one voice: rank 0 prints and writes
-        mine.quiet = true;
-      RunContext run(mine, "sweep", command_line);
+      RunContext run(study_options(*options), "sweep", command_line);
       Sweep      sweep(run, *checkpoint_options);
       sweep.run_all();
       sweep.finish(*uff);

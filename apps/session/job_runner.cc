@@ -36,6 +36,16 @@ namespace pdamp
     constexpr std::size_t n_account_fields = std::size(account_keys);
   } // namespace
 
+  CommonOptions study_options(const CommonOptions& given)
+  {
+    if (launched_as_several_ranks())
+      require_mpi();
+    CommonOptions mine = given;
+    if (mpi_rank() != 0)
+      mine.quiet = true;
+    return mine;
+  }
+
   JobRunner::BusyClock::BusyClock(JobRunner& r)
     : runner(r)
     , started(Clock::now())

@@ -30,6 +30,12 @@
 
 namespace pdamp
 {
+  /**
+   * @brief A study command's options as this rank uses them: MPI started when the program was
+   * launched as several ranks, and one voice (rank 0 prints and writes, the others are quiet).
+   */
+  CommonOptions study_options(const CommonOptions& given);
+
   /** @brief What the runner needs of a study, on rank 0. */
   class JobStudy
   {
