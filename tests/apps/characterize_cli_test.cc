@@ -205,3 +205,28 @@ TEST(CharacterizeCommand, AThrownSphereOnItsPeriodOneOrbitIsTheBouncingBallsClos
     EXPECT_EQ(json_array(r.out, "lid_impacts_per_cycle")[c], 0.0);
   }
 }
+
+// A fill that never reaches the lid is only ever pushed up by the floor (side-wall friction
+// aside): the walls' force F >= 0 carries its weight on average, so |F1| <= (2/T) int F dt =
+// 2 m g and |M*| / m <= 2 / Gamma, with equality for one impact per cycle (the bouncing ball's
+// period-1 orbit). The 64 fill at 240 Hz, where A is 16x smaller than at 38 Hz and the lid is
+// out of reach: within 3 standard errors of the bound or below it, and near it (above 0.6 of it:
+// a bouncing bed lands in a short part of the cycle).
+TEST(CharacterizeCommand, AFillBelowTheLidHasAtMostTwoOverGammaOfItsMass)
+{
+  const auto r = run_pdamp("characterize " + case64 +
+                           " --set time/settle=0.02 --set characterize/ring_in=4 --set characterize/cycles=16 "
+                           "--set characterize/frequencies=240 --set characterize/gamma=4,8,16 --json --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto gamma = json_array(r.out, "gamma"), lid = json_array(r.out, "lid_impacts_per_cycle");
+  const auto re = json_array(r.out, "apparent_mass_re"), im = json_array(r.out, "apparent_mass_im");
+  const auto sre = json_array(r.out, "apparent_mass_re_stderr"), sim = json_array(r.out, "apparent_mass_im_stderr");
+  ASSERT_EQ(gamma.size(), 6u);
+  for (std::size_t c = 0; c < gamma.size(); ++c)
+  {
+    ASSERT_EQ(lid[c], 0.0) << "Gamma = " << gamma[c] << " reached the lid";
+    const double magnitude = std::hypot(re[c], im[c]), bound = 2.0 / gamma[c];
+    EXPECT_LE(magnitude, bound + 3.0 * std::hypot(sre[c], sim[c])) << "Gamma = " << gamma[c];
+    EXPECT_GT(magnitude, 0.6 * bound) << "Gamma = " << gamma[c];
+  }
+}
