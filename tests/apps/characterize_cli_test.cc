@@ -27,6 +27,19 @@ namespace
     return values;
   }
 
+  /// The apparent masses of a map's JSON, cell by cell, with their standard errors.
+  struct ApparentMasses
+  {
+    explicit ApparentMasses(const std::string& json)
+      : re(json_array(json, "apparent_mass_re"))
+      , im(json_array(json, "apparent_mass_im"))
+      , re_stderr(json_array(json, "apparent_mass_re_stderr"))
+      , im_stderr(json_array(json, "apparent_mass_im_stderr"))
+    {
+    }
+    std::vector<double> re, im, re_stderr, im_stderr;
+  };
+
   // Short cells: 2 cycles of ring-in and 8 measured (one per batch), 20 ms of settling.
   const std::string short_cells = " --set time/settle=0.02 --set characterize/ring_in=2 --set characterize/cycles=8 "
                                   "--set characterize/frequencies=38 --json --quiet";
@@ -181,9 +194,9 @@ TEST(CharacterizeCommand, AThrownSphereOnItsPeriodOneOrbitIsTheBouncingBallsClos
                            "--set characterize/gamma=0.6,0.7 --set time/settle=0.3 --set characterize/ring_in=40 "
                            "--set characterize/cycles=32 --json --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto gamma = json_array(r.out, "gamma"), thrown = json_array(r.out, "thrown");
-  const auto re = json_array(r.out, "apparent_mass_re"), im = json_array(r.out, "apparent_mass_im");
-  const auto sre = json_array(r.out, "apparent_mass_re_stderr"), sim = json_array(r.out, "apparent_mass_im_stderr");
+  const auto           gamma = json_array(r.out, "gamma"), thrown = json_array(r.out, "thrown");
+  const ApparentMasses m(r.out);
+  const auto &re = m.re, &im = m.im, &sre = m.re_stderr, &sim = m.im_stderr;
   ASSERT_EQ(gamma.size(), 4u);
   const double e = 0.8, pi = std::acos(-1.0);
   for (std::size_t c = 0; c < gamma.size(); ++c)
@@ -218,9 +231,9 @@ TEST(CharacterizeCommand, AFillBelowTheLidHasAtMostTwoOverGammaOfItsMass)
                            " --set time/settle=0.02 --set characterize/ring_in=4 --set characterize/cycles=16 "
                            "--set characterize/frequencies=240 --set characterize/gamma=4,8,16 --json --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto gamma = json_array(r.out, "gamma"), lid = json_array(r.out, "lid_impacts_per_cycle");
-  const auto re = json_array(r.out, "apparent_mass_re"), im = json_array(r.out, "apparent_mass_im");
-  const auto sre = json_array(r.out, "apparent_mass_re_stderr"), sim = json_array(r.out, "apparent_mass_im_stderr");
+  const auto           gamma = json_array(r.out, "gamma"), lid = json_array(r.out, "lid_impacts_per_cycle");
+  const ApparentMasses m(r.out);
+  const auto &re = m.re, &im = m.im, &sre = m.re_stderr, &sim = m.im_stderr;
   ASSERT_EQ(gamma.size(), 6u);
   for (std::size_t c = 0; c < gamma.size(); ++c)
   {
