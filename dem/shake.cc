@@ -125,11 +125,12 @@ namespace pdamp::dem
       if (c < first_cycle || c >= end_cycle)
         return;
       const double               t   = (static_cast<double>(k) - static_cast<double>(n_settle)) * dt;
-      const std::complex<double> e   = std::polar(dt, -omega * t);
-      const double               aw2 = setup.shake.amplitude * omega * omega;
-      const double               a_z = setup.shake.form == ShakeForm::sin ? -aw2 * std::sin(omega * t) : aw2 * std::cos(omega * t);
-      force_sum += (-stepper->wrench().force_world.z() - weight) * e;
-      accel_sum += a_z * e;
+      // One sine and cosine per step: exp(-i w t) gives the cavity's acceleration too.
+      const std::complex<double> unit = std::polar(1.0, -omega * t);
+      const double               aw2  = setup.shake.amplitude * omega * omega;
+      const double               a_z  = setup.shake.form == ShakeForm::sin ? aw2 * unit.imag() : aw2 * unit.real();
+      force_sum += (-stepper->wrench().force_world.z() - weight) * dt * unit;
+      accel_sum += a_z * dt * unit;
       n_steps_in += 1.0;
       n_floor += floor_ ? 1.0 : 0.0;
       n_lid += lid ? 1.0 : 0.0;
