@@ -40,6 +40,7 @@ add_library(pdamp_app STATIC
   output/run_output.cc
   output/run_series.cc
   output/shake_output.cc
+  output/predicted_sweep.cc
   output/sweep_results.cc
   session/run_context.cc
   output/uff.cc

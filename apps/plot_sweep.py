@@ -9,7 +9,10 @@ fresh sweep run from several starts as one curve per start (steady start solid, 
 thrown dashed with open markers), so that where a point has two branches both show. Each point
 carries its standard error as an error bar of +-2 standard errors (fem/steady_state.h); points
 that did not reach steady state are drawn with a grey ring; --paper-processing adds the
-accelerometer amplitude of each curve (the paper's test processing), dotted. Used by
+accelerometer amplitude of each curve (the paper's test processing), dotted. A prediction of
+`pdamp predict` (the same layout, attribute method = predict) is drawn as a line with its band
+shaded (the map's +-1 standard error), its decreasing branch dashed where it leaves the increasing
+one, so that predicted and coupled curves share one figure. Used by
 scripts/validate_olson2003.py and scripts/compare_models.py.
 """
 import argparse
@@ -79,6 +82,27 @@ def peak_with_error(frequency, amplitude, stderr):
     return frequency[k], amplitude[k], float(stderr[k]), bracket
 
 
+def is_prediction(data):
+    return data["attrs"].get("method") == "predict"
+
+
+def plot_prediction(ax, data, label):
+    """A predicted file's increasing branch as a line with its band, and its decreasing branch,
+    dashed, only where the two differ (where there is more than one stable response)."""
+    up = data["direction"] > 0
+    f, a = data["frequency"][up], data["tip_amplitude"][up]
+    line = ax.plot(f, 1e3 * a, linewidth=1.2, label=label + " (predicted)")[0]
+    ax.fill_between(f, 1e3 * data["tip_amplitude_low"][up], 1e3 * data["tip_amplitude_high"][up],
+                    color=line.get_color(), alpha=0.25, linewidth=0)
+    down = data["direction"] < 0
+    fd, ad = data["frequency"][down], data["tip_amplitude"][down]
+    same = len(fd) == len(f) and np.allclose(fd, f) and np.allclose(ad, a, rtol=1e-9, atol=0.0)
+    if len(fd) and not same:
+        ax.plot(fd, 1e3 * ad, color=line.get_color(), linewidth=1.2, linestyle="--",
+                label=label + " (predicted, decreasing)")
+    return float(np.max(np.concatenate([a, ad]))) if len(a) + len(ad) else 0.0
+
+
 def plot(entries, output, title=None, accel=False, paper_processing=False, zoom=None):
     """One figure of the entries' curves; with paper_processing, each curve's accelerometer
     amplitude (tip acceleration RMS x sqrt 2 / omega^2, the paper's test processing) beside it,
@@ -91,6 +115,9 @@ def plot(entries, output, title=None, accel=False, paper_processing=False, zoom=
     for ax in axes[0]:
         for i, (path, label) in enumerate(entries):
             data = read_sweep(path)
+            if is_prediction(data):
+                top = max(top, plot_prediction(ax, data, label))
+                continue
             accel_curves = curves(data, True)
             for c, (suffix, f, a, conv, d, se, st) in enumerate(curves(data, accel)):
                 marker = MARKERS[i % len(MARKERS)]

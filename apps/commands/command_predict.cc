@@ -4,7 +4,9 @@
 // the branches an increasing and a decreasing sweep follow (coupling/fill_prediction.h). No DEM
 // step is taken: a curve costs the structure's receptances and a scalar root search per frequency.
 #include "apps/commands/commands.h"
+#include "apps/output/predicted_sweep.h"
 #include "apps/output/results_file.h"
+#include "apps/output/uff_export.h"
 #include "apps/session/run_context.h"
 #include "apps/setup/structure_builder.h"
 #include "coupling/case_fill.h"
@@ -66,9 +68,13 @@ namespace pdamp
       }
     }
 
-    /// The structure's receptances at the cavity over the frequencies.
-    std::vector<coupling::CavityReceptance> receptances(const coupling::CaseParameters& p,
-                                                        const std::vector<double>& frequencies)
+    /// The structure's receptances at the cavity over the frequencies, and where the cavity is.
+    struct StructureAtCavity
+    {
+      std::vector<coupling::CavityReceptance> receptance;
+      Eigen::Vector3d                         cavity_rest; ///< the cavity's inside centre at rest [m]
+    };
+    StructureAtCavity receptances(const coupling::CaseParameters& p, const std::vector<double>& frequencies)
     {
       try
       {
@@ -76,9 +82,9 @@ namespace pdamp
         (void)coupling::resolve_modes(c, frequencies, coupling::fill_load(p));
         const std::unique_ptr<fem::Structure> s = make_case_structure(p, c);
         const double                          j = coupling::rigid_fill_inertia_per_mass(p);
-        std::vector<coupling::CavityReceptance> out;
+        StructureAtCavity                     out{{}, s->attachment_motion().position_world};
         for (const double f : frequencies)
-          out.push_back(coupling::CavityReceptance::of(s->attachment_receptance(f), f, j));
+          out.receptance.push_back(coupling::CavityReceptance::of(s->attachment_receptance(f), f, j));
         return out;
       }
       catch (const std::invalid_argument& e)
@@ -114,6 +120,24 @@ namespace pdamp
       }
       return c;
     }
+
+    /// A branch's columns where it has a stable response, as a sweep's curve.
+    PredictedCurve as_curve(const std::vector<double>& frequency, const BranchColumns& c, const int direction)
+    {
+      PredictedCurve out;
+      out.direction = direction;
+      for (std::size_t k = 0; k < frequency.size(); ++k)
+        if (!std::isnan(c.amplitude[k]))
+        {
+          out.frequency.push_back(frequency[k]);
+          out.amplitude.push_back(c.amplitude[k]);
+          out.low.push_back(c.low[k]);
+          out.high.push_back(c.high[k]);
+          out.gamma.push_back(c.gamma[k]);
+          out.phase.push_back(c.phase[k]);
+        }
+      return out;
+    }
   } // namespace
 
   void register_predict_command(CLI::App& app, const std::string& command_line)
@@ -129,7 +153,9 @@ namespace pdamp
     command->add_option("--frequency-reach", o->frequency_reach,
                         "how far outside its frequencies the map is used, a fraction (its nearest frequency's "
                         "values); beyond it the prediction is refused");
-    command->callback([options, o, command_line] {
+    auto uff = std::make_shared<std::string>();
+    add_uff_option(*command, *uff);
+    command->callback([options, o, uff, command_line] {
       RunContext                      run(*options, "predict", command_line);
       const coupling::CaseParameters& p = run.parameters();
       if (p.particles.count == 0 || p.particles.rigid)
@@ -147,13 +173,13 @@ namespace pdamp
       {
         throw UsageError(e.what());
       }
-      const std::vector<coupling::CavityReceptance> structure = receptances(p, frequency);
+      const StructureAtCavity structure = receptances(p, frequency);
 
       const auto                           started = std::chrono::steady_clock::now();
       std::vector<coupling::PredictedPoint> points;
       try
       {
-        points = coupling::predict_points(structure, force, map);
+        points = coupling::predict_points(structure.receptance, force, map);
       }
       catch (const std::out_of_range& e)
       {
@@ -180,8 +206,11 @@ namespace pdamp
           all_stable.push_back(r.solution.stable ? 1.0 : 0.0);
         }
       }
+      const std::string              model  = option_keyword(p.structure.model);
+      const std::vector<PredictedCurve> curves = {as_curve(frequency, up, 1), as_curve(frequency, down, -1)};
       if (ResultsFile* results = run.results())
       {
+        write_predicted_sweep(*results, curves, force, model);
         results->write("predict/frequency", frequency, "Hz");
         results->write("predict/responses_per_frequency", n_responses, "1");
         for (const auto& [name, c] : branches)
@@ -204,6 +233,11 @@ namespace pdamp
         results->set_attribute("predict", "fill_map", o->fill_map);
         results->set_attribute("predict", "start", o->start);
       }
+      std::vector<FrfCurve> frf;
+      for (const PredictedCurve& c : curves)
+        if (!c.frequency.empty())
+          frf.push_back({c.direction > 0 ? "up sweep" : "down sweep", c.frequency, c.amplitude, c.phase});
+      write_frf_uff(*uff, frf, "predict", force, structure.cavity_rest, model);
       JsonObject summary;
       summary.add("frequency", frequency);
       for (const auto& [name, c] : branches)

@@ -119,30 +119,20 @@ namespace pdamp
     write_text(path, out.str());
   }
 
-  void write_sweep_uff(const std::string& path, const SweepResults& results, const double tip_force,
-                       const Eigen::Vector3d& cavity_rest, const std::string& model)
+  void write_frf_uff(const std::string& path, const std::vector<FrfCurve>& curves, const std::string& source,
+                     const double tip_force, const Eigen::Vector3d& cavity_rest, const std::string& model)
   {
-    if (path.empty() || results.n_done() == 0)
+    if (path.empty() || curves.empty())
       return;
     std::ostringstream out;
     uff::write_units_si(out);
     uff::write_nodes(out, {cavity_node(cavity_rest)});
     const std::string date = date_line();
     int               id   = 0;
-    for (const int direction : {0, 1, -1})
+    for (const FrfCurve& c : curves)
     {
-      std::vector<std::size_t> points;
-      for (std::size_t k = 0; k < results.plan().size(); ++k)
-        if (results.plan()[k].direction == direction && results.result(k))
-          points.push_back(k);
-      if (points.empty())
-        continue;
-      std::stable_sort(points.begin(), points.end(), [&](const std::size_t a, const std::size_t b) {
-        return results.plan()[a].frequency < results.plan()[b].frequency;
-      });
       uff::Function f;
-      const std::string name = direction == 0 ? "fresh" : (direction > 0 ? "up" : "down");
-      f.id = {"pdamp sweep: tip receptance H = amplitude/F exp(i phase), " + name + " sweep",
+      f.id = {"pdamp " + source + ": tip receptance H = amplitude/F exp(i phase), " + c.name,
               "F = tip-equivalent drive amplitude " + JsonObject::number(tip_force) + " N", date, model_line(model),
               "response and reference: node 1001 (cavity inside centre) +Z"};
       f.function_type       = 4;
@@ -157,17 +147,45 @@ namespace pdamp
       f.ordinate            = uff::displacement_axis();
       f.denominator         = uff::force_axis();
       f.z_axis              = uff::no_axis();
-      for (const std::size_t k : points)
+      for (std::size_t k = 0; k < c.frequency.size(); ++k)
       {
-        const coupling::PointResult& r = *results.result(k);
-        const std::complex<double>   h = std::polar(r.tip_amplitude_m / tip_force, r.tip_phase_rad);
-        f.x.push_back(r.frequency_hz);
+        const std::complex<double> h = std::polar(c.amplitude[k] / tip_force, c.phase[k]);
+        f.x.push_back(c.frequency[k]);
         f.real.push_back(h.real());
         f.imag.push_back(h.imag());
       }
       uff::write_function(out, f);
     }
     write_text(path, out.str());
+  }
+
+  void write_sweep_uff(const std::string& path, const SweepResults& results, const double tip_force,
+                       const Eigen::Vector3d& cavity_rest, const std::string& model)
+  {
+    std::vector<FrfCurve> curves;
+    for (const int direction : {0, 1, -1})
+    {
+      std::vector<std::size_t> points;
+      for (std::size_t k = 0; k < results.plan().size(); ++k)
+        if (results.plan()[k].direction == direction && results.result(k))
+          points.push_back(k);
+      if (points.empty())
+        continue;
+      std::stable_sort(points.begin(), points.end(), [&](const std::size_t a, const std::size_t b) {
+        return results.plan()[a].frequency < results.plan()[b].frequency;
+      });
+      FrfCurve c;
+      c.name = std::string(direction == 0 ? "fresh" : (direction > 0 ? "up" : "down")) + " sweep";
+      for (const std::size_t k : points)
+      {
+        const coupling::PointResult& r = *results.result(k);
+        c.frequency.push_back(r.frequency_hz);
+        c.amplitude.push_back(r.tip_amplitude_m);
+        c.phase.push_back(r.tip_phase_rad);
+      }
+      curves.push_back(std::move(c));
+    }
+    write_frf_uff(path, curves, "sweep", tip_force, cavity_rest, model);
   }
 
   void write_run_uff(const std::string& path, const RunSeries& series, const Eigen::Vector3d& tip_rest,

@@ -15,7 +15,8 @@ target_compile_definitions(test_apps PRIVATE
   PDAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_apps pdamp)
 
-# The characterize map's plot script on a quick map (~1 s).
+# The characterize map's plot and slopes scripts on a quick map, and a prediction from it drawn
+# beside a sweep (~3 s).
 add_test(NAME characterize_plot
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/characterize_plot.sh $<TARGET_FILE:pdamp> ${PROJECT_SOURCE_DIR}
                  ${PDAMP_TEST_SCRATCH}/characterize_plot)

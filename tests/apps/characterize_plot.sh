@@ -1,7 +1,8 @@
 #!/bin/bash
 # The characterize map through its plot script (apps/plot_characterize.py, h5py + matplotlib):
 # a quick map of one sphere at three levels, the PNG written and one curve per start reported;
-# then the slopes script on a map of known power laws.
+# then the slopes script on a map of known power laws; then a prediction from the quick map drawn
+# beside a sweep by apps/plot_sweep.py.
 # Usage: characterize_plot.sh PDAMP SOURCE_DIR SCRATCH
 set -euo pipefail
 pdamp=$1 source=$2 scratch=$3
@@ -36,3 +37,24 @@ echo "$fits"
 echo "$fits" | grep -q 're_apparent_mass *-2.000 +- .* (5 of 6 cells' || { echo "Re M* slope not -2 on 5 cells"; exit 1; }
 echo "$fits" | grep -q 'minus_im_apparent_mass *-1.000 +- .* (6 of 6 cells' || { echo "-Im M* slope not -1"; exit 1; }
 echo "$fits" | grep -q 'power *+1.000 +- ' || { echo "power slope not +1"; exit 1; }
+
+# `pdamp predict` from the quick map, in the sweep file's layout, drawn with a structure-only
+# sweep on one figure: plot_sweep.py tells the prediction from the sweep and reads both curves.
+"$pdamp" predict --set particles/count=1 --set particles/diameter=6.35e-3 --set structure/model=lumped \
+  --set sweep/frequencies=37:38:0.25 --fill-map "$scratch/map.h5" --quiet -o "$scratch/predicted.h5" > /dev/null
+"$pdamp" sweep --set particles/count=0 --set structure/model=lumped --set sweep/frequencies=37:38:0.25 \
+  --set sweep/refine_rounds=0 --set time/min=0.5 --set time/max=0.5 --quiet -o "$scratch/sweep.h5" > /dev/null
+/usr/bin/python3 "$source/apps/plot_sweep.py" "$scratch/sweep.h5=undamped" "$scratch/predicted.h5=one sphere" \
+  -o "$scratch/predicted.png"
+head -c 8 "$scratch/predicted.png" | od -An -c | grep -q 'P   N   G' || { echo "prediction plot not a PNG"; exit 1; }
+/usr/bin/python3 - "$source/apps" "$scratch/predicted.h5" "$scratch/sweep.h5" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[1])
+import plot_sweep
+predicted, swept = plot_sweep.read_sweep(sys.argv[2]), plot_sweep.read_sweep(sys.argv[3])
+assert plot_sweep.is_prediction(predicted) and not plot_sweep.is_prediction(swept)
+names = [c[0] for c in plot_sweep.curves(predicted)]
+assert names == [" (increasing)", " (decreasing)"], names
+assert all(len(c[1]) == 5 for c in plot_sweep.curves(predicted)), "5 frequencies per branch"
+print("prediction read as a sweep:", names)
+PY

@@ -3,6 +3,7 @@
 // every HDF5 reference exists in the results file with the shape it claims.
 #include "core/constants.h"
 #include "run_pdamp.h"
+#include "uff_records.h"
 
 #include <deal.II/base/hdf5.h>
 
@@ -19,80 +20,6 @@ using pdamp::two_pi;
 
 namespace
 {
-  /// One dataset of a universal file: its number and the lines between its two `    -1`.
-  struct Dataset
-  {
-    int                      number = 0;
-    std::vector<std::string> lines; ///< records after the number line
-  };
-
-  /// Every line of the file must belong to a dataset: `    -1`, the number (I6), records, `    -1`.
-  std::vector<Dataset> read_uff(const std::string& path)
-  {
-    std::stringstream        in(read_file(path));
-    std::vector<Dataset>     sets;
-    std::vector<std::string> lines;
-    for (std::string line; std::getline(in, line);)
-      lines.push_back(line);
-    for (std::size_t i = 0; i < lines.size();)
-    {
-      EXPECT_EQ(lines[i], "    -1") << "line " << i + 1 << " should open a dataset";
-      if (lines[i] != "    -1" || i + 1 >= lines.size())
-        return sets;
-      Dataset d;
-      EXPECT_EQ(lines[i + 1].size(), 6u) << "dataset number line is I6: '" << lines[i + 1] << "'";
-      d.number = std::stoi(lines[i + 1]);
-      std::size_t j = i + 2;
-      for (; j < lines.size() && lines[j] != "    -1"; ++j)
-        d.lines.push_back(lines[j]);
-      EXPECT_LT(j, lines.size()) << "dataset " << d.number << " is not closed by -1";
-      sets.push_back(d);
-      i = j + 1;
-    }
-    return sets;
-  }
-
-  /// Fixed-width fields of a record: widths in order, values as text.
-  std::vector<std::string> fields(const std::string& line, const std::vector<int>& widths)
-  {
-    std::vector<std::string> out;
-    std::size_t              at = 0;
-    for (const int w : widths)
-    {
-      out.push_back(at < line.size() ? line.substr(at, static_cast<std::size_t>(w)) : "");
-      at += static_cast<std::size_t>(w);
-    }
-    return out;
-  }
-
-  double number(const std::string& field)
-  {
-    std::string s = field;
-    for (char& c : s)
-      if (c == 'D')
-        c = 'E';
-    return std::stod(s);
-  }
-
-  /// The numbers of a record of n fields of width w each.
-  std::vector<double> numbers(const std::string& line, const int w)
-  {
-    EXPECT_EQ(line.size() % static_cast<std::size_t>(w), 0u) << "'" << line << "' is not a whole number of E" << w;
-    std::vector<double> v;
-    for (std::size_t at = 0; at + static_cast<std::size_t>(w) <= line.size(); at += static_cast<std::size_t>(w))
-      v.push_back(number(line.substr(at, static_cast<std::size_t>(w))));
-    return v;
-  }
-
-  std::vector<Dataset> of_number(const std::vector<Dataset>& sets, const int number)
-  {
-    std::vector<Dataset> out;
-    for (const auto& d : sets)
-      if (d.number == number)
-        out.push_back(d);
-    return out;
-  }
-
   // E13.5 keeps 6 significant digits: a printed value is within half a unit of the 6th digit,
   // 5e-6 relative; E20.12 keeps 13 (5e-13, so 1e-12 allows for the division in |H| = A/F).
   constexpr double e13_rel  = 5e-6;

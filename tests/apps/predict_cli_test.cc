@@ -1,6 +1,8 @@
 // `pdamp predict` as a user runs it: a map of a fill that rides along at every level predicts
-// the rigid fill's frequency response, and maps it cannot use are refused with exit 2.
+// the rigid fill's frequency response, its curves are a sweep file and a UFF FRF, and maps it
+// cannot use are refused with exit 2.
 #include "tests/apps/run_pdamp.h"
+#include "tests/apps/uff_records.h"
 
 #include <deal.II/base/hdf5.h>
 
@@ -8,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <string>
 #include <vector>
 
@@ -89,6 +92,66 @@ TEST(PredictCommand, AFillThatRidesAlongAtEveryLevelIsTheRigidFill)
     EXPECT_NEAR(up[k] / want[k], factor, 1e-3) << k;
     EXPECT_EQ(up[k], down[k]) << k;
     EXPECT_EQ(json_array(predicted.out, "responses_per_frequency")[k], 1.0) << k;
+  }
+}
+
+// The predicted curves in the sweep file's layout (apps/output/predicted_sweep.h), for what
+// reads sweeps: an increasing and a decreasing curve at every frequency (one stable response
+// each), the JSON's amplitudes, the accelerometer amplitude equal to it (a sinusoid), half the
+// band as the standard error, each curve's peak its largest point; and as `--uff`, one FRF per
+// curve with H = amplitude / F exp(i phase). 1e-12: E20.12 keeps 13 digits (5e-13) and |H| is a
+// division; 5e-6: E13.5 keeps 6 of the frequency.
+TEST(PredictCommand, ItsCurvesAreASweepFileAndAUffFrf)
+{
+  const std::string dir = scratch_dir("predict_files");
+  write_map(dir + "/rigid.h5", fill64_mass(), {0.25, 1.0, 100.0}, {1.0, 1.0, 1.0}, {0.0, 0.0, 0.0});
+  const auto r = run_pdamp("predict " + case64 + lumped + " --fill-map " + dir + "/rigid.h5 --json --quiet -o " + dir +
+                           "/p.h5 --uff " + dir + "/p.uff");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto frequency = json_array(r.out, "frequency"), up = json_array(r.out, "up_tip_amplitude");
+  const double force    = json_number(r.out, "tip_force");
+  const std::size_t n   = frequency.size();
+  ASSERT_EQ(n, 7u);
+
+  dealii::HDF5::File  f(dir + "/p.h5", dealii::HDF5::File::FileAccessMode::open);
+  dealii::HDF5::Group g = f.open_group("sweep");
+  EXPECT_EQ(g.get_attribute<std::string>("method"), "predict");
+  EXPECT_EQ(g.get_attribute<std::string>("model"), "lumped");
+  const auto read = [&](const std::string& name) { return g.open_dataset(name).read<std::vector<double>>(); };
+  const auto freq = read("frequency"), amp = read("tip_amplitude"), accel = read("tip_amplitude_accel"),
+             se = read("tip_amplitude_stderr"), low = read("tip_amplitude_low"), high = read("tip_amplitude_high"),
+             phase = read("tip_phase");
+  const auto direction = g.open_dataset("direction").read<std::vector<int>>();
+  EXPECT_EQ(g.open_dataset("tip_amplitude").get_attribute<std::string>("units"), "m");
+  ASSERT_EQ(freq.size(), 2 * n);
+  ASSERT_EQ(direction.size(), 2 * n);
+  for (std::size_t k = 0; k < 2 * n; ++k)
+  {
+    EXPECT_EQ(direction[k], k < n ? 1 : -1) << k;
+    EXPECT_EQ(freq[k], frequency[k % n]) << k;
+    EXPECT_EQ(amp[k], up[k % n]) << k;
+    EXPECT_EQ(accel[k], amp[k]) << k;
+    EXPECT_DOUBLE_EQ(se[k], 0.5 * (high[k] - low[k])) << k;
+    EXPECT_LE(low[k], amp[k]) << k;
+    EXPECT_GE(high[k], amp[k]) << k;
+  }
+  const auto peak = g.open_group("peaks").open_dataset("tip_amplitude").read<std::vector<double>>();
+  ASSERT_EQ(peak.size(), 2u);
+  EXPECT_EQ(peak[0], *std::max_element(up.begin(), up.end()));
+
+  const auto frf = of_number(read_uff(dir + "/p.uff"), 58);
+  ASSERT_EQ(frf.size(), 2u);
+  EXPECT_NE(frf[0].lines[0].find("predict"), std::string::npos) << frf[0].lines[0];
+  EXPECT_NE(frf[0].lines[0].find("up sweep"), std::string::npos) << frf[0].lines[0];
+  EXPECT_NE(frf[1].lines[0].find("down sweep"), std::string::npos) << frf[1].lines[0];
+  ASSERT_EQ(frf[0].lines.size(), 5u + 6u + n) << "ID lines, records 6-11, one line per frequency";
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const auto v = fields(frf[0].lines[11 + k], {13, 20, 20});
+    EXPECT_NEAR(number(v[0]), frequency[k], 5e-6 * frequency[k]);
+    const std::complex<double> h(number(v[1]), number(v[2]));
+    EXPECT_NEAR(std::abs(h), up[k] / force, 1e-12 * up[k] / force) << k;
+    EXPECT_NEAR(std::arg(h), phase[k], 1e-11) << k;
   }
 }
 
