@@ -51,7 +51,13 @@ namespace pdamp::coupling
     CaseParameters c  = p;
     const double   w  = two_pi * cell.frequency_hz;
     const double   n  = static_cast<double>(p.characterize.ring_in_cycles(cell.frequency_hz) + p.characterize.cycles);
-    c.shake.form      = dem::ShakeForm::sin;
+    // From rest: z = A (1 - cos w t) starts with the cavity's velocity zero. A sine starts at
+    // velocity A w, which kicks a settled fill off the floor: a single 6.35 mm sphere at
+    // Gamma 1.0-1.05 then bounces on an orbit (M*/m 0.5-3.7 - 0.4-1.6i) instead of resting
+    // (M*/m = 1), and the 200mV prediction from such a map is 25 % below the coupled sweeps
+    // (docs/predict/README.md). The beam rings its cavity up gradually; a fill at rest on a
+    // cavity started at rest is the nearer start.
+    c.shake.form      = dem::ShakeForm::one_minus_cos;
     c.shake.frequency = cell.frequency_hz;
     c.shake.amplitude = cell.gamma * gravity / (w * w);
     c.shake.duration  = (n + 0.25) / cell.frequency_hz;

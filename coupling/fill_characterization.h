@@ -2,8 +2,9 @@
 /**
  * @file fill_characterization.h
  * @brief A fill as a design object: the cavity alone, in prescribed vertical motion
- * z(t) = A sin(w t) at the acceleration ratio Gamma = A w^2 / g, and what the fill does to it
- * (`pdamp characterize`; docs/reference/commands.md).
+ * z(t) = A (1 - cos w t) at the acceleration ratio Gamma = A w^2 / g, and what the fill does to
+ * it (`pdamp characterize`; docs/reference/commands.md). The motion starts at rest, so that a
+ * settled fill is not kicked off the floor by a velocity jump (cell_case()).
  *
  * - **Apparent mass** M* = F1 / a1, normalised by the fill's mass: the first harmonic of the
  *   vertical force the walls exert on the fill (its static weight removed) over the first
@@ -86,7 +87,7 @@ namespace pdamp::coupling
   };
 
   /** @brief The case of one cell: p with its `shake` section set to the cell's motion
-   * (z = A sin(w t)) and the run's length from `characterize` (ring-in and measured cycles,
+   * (z = A (1 - cos w t), from rest) and the run's length from `characterize` (ring-in and measured cycles,
    * each with a margin of a quarter cycle so that rounding to whole steps keeps them whole), and
    * the cell's fill seed. */
   CaseParameters cell_case(const CaseParameters& p, const CharacterizationCell& cell);

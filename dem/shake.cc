@@ -84,6 +84,9 @@ namespace pdamp::dem
     // lid's arrivals, the first lift-off; and whether floor and lid were touched after the step before.
     double n_steps_in = 0.0, n_floor = 0.0, n_lid = 0.0, lid_arrivals = 0.0;
     double lift_off     = std::numeric_limits<double>::quiet_NaN();
+    // The lift-off phase is the motion's own: theta with z = z0 + A sin(theta), so that it
+    // means the same for both forms (1 - cos(w t) = 1 + sin(w t - pi / 2)).
+    const double phase_of_sine = setup.shake.form == ShakeForm::sin ? 0.0 : 0.5 * pi;
     bool   on_floor     = true, on_lid = false;
     const double half_h = 0.5 * ss.inside_size.z();
     std::complex<double> force_sum, accel_sum;
@@ -151,7 +154,7 @@ namespace pdamp::dem
       n_lid += lid ? 1.0 : 0.0;
       lid_arrivals += lid && !was_on_lid ? 1.0 : 0.0;
       if (was_on_floor && !floor_ && std::isnan(lift_off))
-        lift_off = std::fmod(omega * t, 2.0 * pi);
+        lift_off = std::fmod(omega * t - phase_of_sine + 2.0 * pi, 2.0 * pi);
       if (next != c)
         close_cycle();
     };

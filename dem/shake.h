@@ -98,7 +98,9 @@ namespace pdamp::dem
     double               floor_contact_fraction; ///< of the cycle's steps with a sphere on the floor [-]
     double               lid_contact_fraction;   ///< with a sphere on the lid [-]
     double               lid_impacts;            ///< times the lid went from no sphere to one or more [-]
-    double               lift_off_phase_rad;     ///< w t mod 2 pi where the floor's contact first ended in the cycle; NaN if it did not
+    /// theta (mod 2 pi) of the motion z = z0 + A sin(theta) where the floor's contact first ended
+    /// in the cycle (w t for ShakeForm::sin, w t - pi / 2 for one_minus_cos); NaN if it did not
+    double               lift_off_phase_rad;
   };
 
   /** @brief Outcome of a shaken run; powers are averages over the last `window` of shaking. */

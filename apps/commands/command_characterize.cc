@@ -1,4 +1,4 @@
-// `pdamp characterize`: the case's fill in the cavity alone, shaken z = A sin(w t) over the grid
+// `pdamp characterize`: the case's fill in the cavity alone, shaken z = A (1 - cos w t) over the grid
 // characterize/gamma x characterize/frequencies, each cell from the settled fill and (with
 // characterize/thrown) from a thrown one, an ensemble of characterize/seeds fills; its apparent
 // mass, loss factor and dissipated power (coupling/fill_characterization.h). The cells are

@@ -47,7 +47,7 @@ namespace pdamp
       {"lid_contact_fraction", "1", "fraction of the cycle with a sphere on the lid", PD_CELL(lid_contact_fraction)},
       {"lid_impacts_per_cycle", "1", "times per cycle the lid went from no sphere to one or more",
        PD_CELL(lid_impacts_per_cycle)},
-      {"lift_off_phase", "rad", "w t (mod 2 pi) where the floor's contact ends: circular mean; NaN if it never did",
+      {"lift_off_phase", "rad", "theta (mod 2 pi) of z = z0 + A sin(theta) where the floor's contact ends: circular mean; NaN if it never did",
        PD_CELL(lift_off_phase_rad)},
       {"power_identity_gap", "1", "(power - first_harmonic_power) in combined standard errors: the cell's check",
        [](const CellEstimate& e) { return e.power_identity_gap(); }, nullptr},

@@ -282,12 +282,12 @@ TEST(CharacterizeCommand, AStoppedMapRestartsToTheUninterruptedOne)
 // the impact phase phi of z = A sin(w t) satisfies cos(phi) = pi (1 - e) / (Gamma (1 + e)), so
 // F1 = 2 m g exp(-i phi) and M*/m = -(2 / Gamma) (sin(phi) + i cos(phi)). The orbit exists above
 // Gamma = pi (1 - e)/(1 + e) = 0.35; the settled sphere rests there (it needs Gamma > 1 to lift
-// off), the thrown one lands on the orbit at Gamma = 0.6 and 0.7 (at 0.45-0.5 it falls to rest,
-// at 0.8 it does not settle on it: docs/characterize/README.md). Within 3 standard errors plus
+// off), the thrown one lands on the orbit at Gamma = 0.65 and 0.7 (and 0.55; at 0.6 it falls to
+// rest, at 0.75-0.8 it does not settle on it within the cells' 72 cycles). Within 3 standard errors plus
 // 2e-3 of |M*| (the contacts' finite duration).
 TEST(CharacterizeCommand, AThrownSphereOnItsPeriodOneOrbitIsTheBouncingBallsClosedForm)
 {
-  const auto r = run_pdamp(one_bouncing_ball + "--set characterize/gamma=0.6,0.7 --set time/settle=0.3 --set characterize/ring_in=40 "
+  const auto r = run_pdamp(one_bouncing_ball + "--set characterize/gamma=0.65,0.7 --set time/settle=0.3 --set characterize/ring_in=40 "
                            "--set characterize/cycles=32 --json --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto           gamma = json_array(r.out, "gamma"), thrown = json_array(r.out, "thrown");

@@ -100,7 +100,7 @@ TEST(FillCharacterization, ACellsCaseHoldsWholeCyclesWithAMargin)
   EXPECT_NEAR(c.shake.duration, 13.25 / 40.0, 1e-15);
   EXPECT_NEAR(c.shake.window, 10.5 / 40.0, 1e-15);
   EXPECT_EQ(c.particles.seed, p.particles.seed + 2);
-  EXPECT_EQ(c.shake.form, dem::ShakeForm::sin);
+  EXPECT_EQ(c.shake.form, dem::ShakeForm::one_minus_cos) << "the cavity starts at rest, not kicking the fill";
   // A ring-in also of at least 0.2 s: 8 whole cycles at 40 Hz (exactly 8, not 9 by rounding),
   // and the 3 cycles where they last longer.
   p.characterize.ring_in_time = 0.2;
