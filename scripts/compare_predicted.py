@@ -50,7 +50,8 @@ def predict(pdamp, case_file, model, frequencies, fill_map, start, output):
            "--set", "sweep/frequencies=" + ", ".join(f"{f:.10g}" for f in frequencies)]
     t = time.time()
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-    return time.time() - t, " ".join(cmd[:6] + ["--set", f"structure/model={model}", "--set", "sweep/frequencies=..."])
+    shown = [os.path.relpath(c, ROOT) if os.path.isabs(c) else c for c in cmd[:12]]
+    return time.time() - t, " ".join(shown + ["--set", "'sweep/frequencies=(GRID and the coupled curve's)'"])
 
 
 def branch(data, direction, frequencies=None):
