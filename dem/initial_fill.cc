@@ -14,6 +14,41 @@
 
 namespace pdamp::dem
 {
+  namespace
+  {
+    /**
+     * `count` of the points of a simple cubic lattice of pitch `cell` that spans the box of
+     * half-widths `span`, drawn at random. Random sequential addition jams long before the
+     * cavity is full, and soonest for spheres nearly as large as the cavity: 8 spheres of
+     * 3.175 mm, which a 2 x 2 x 2 lattice holds in the paper's cavity, fail it, as do more than
+     * about 650 of 0.79 mm, where the lattice holds 968. Settling randomises the lattice.
+     */
+    std::vector<Eigen::Vector3d> lattice_fill(const unsigned int count, const Eigen::Vector3d& span,
+                                              const double cell, std::mt19937_64& rng)
+    {
+      int n[3];
+      for (int d = 0; d < 3; ++d)
+        n[d] = static_cast<int>(std::floor(2.0 * span[d] / cell * (1.0 + 1e-12))) + 1;
+      std::vector<Eigen::Vector3d> points;
+      for (int k = 0; k < n[2]; ++k)
+        for (int j = 0; j < n[1]; ++j)
+          for (int i = 0; i < n[0]; ++i)
+          {
+            const int       idx[3] = {i, j, k};
+            Eigen::Vector3d x;
+            // Centred in the box: the lattice's slack shared between its two walls.
+            for (int d = 0; d < 3; ++d)
+              x[d] = (idx[d] - 0.5 * (n[d] - 1)) * cell;
+            points.push_back(x);
+          }
+      if (points.size() < count)
+        pdamp::reject_parameter("particles/count", count, "too many spheres for a random fill of this cavity");
+      std::shuffle(points.begin(), points.end(), rng);
+      points.resize(count);
+      return points;
+    }
+  } // namespace
+
   Particles random_fill(const ParticlesParameters& pp, const MaterialParameters& material,
                         const Eigen::Vector3d& inside_size, double gap)
   {
@@ -56,7 +91,10 @@ namespace pdamp::dem
         }
       }
       if (!ok)
-        pdamp::reject_parameter("particles/count", pp.count, "too many spheres for a random fill of this cavity");
+      {
+        placed = lattice_fill(pp.count, span, cell, rng);
+        break;
+      }
     }
     Particles p;
     for (const Eigen::Vector3d& x : placed)

@@ -19,12 +19,14 @@ namespace pdamp::dem
   /**
    * @brief `count` spheres of `diameter` at uniformly random, mutually non-overlapping positions
    * inside the cavity (random sequential addition, std::mt19937_64 seeded with `seed`), at rest.
-   * Positions in the cavity frame = world frame of a cavity at rest at the origin.
+   * Where random addition jams (1000 tries for a sphere), `count` points of a simple cubic
+   * lattice of pitch diameter + gap drawn at random instead. Positions in the cavity frame =
+   * world frame of a cavity at rest at the origin.
    * @param[in] particles   count, diameter, seed
    * @param[in] material    density
    * @param[in] inside_size cavity inside dimensions x, y, z [m]
    * @param[in] gap         extra clearance between spheres and from walls [m], >= 0
-   * @throws std::invalid_argument if the spheres do not fit after 1000 tries per sphere
+   * @throws std::invalid_argument if the lattice does not hold them either
    */
   Particles random_fill(const ParticlesParameters& particles, const MaterialParameters& material,
                         const Eigen::Vector3d& inside_size, double gap = 0.0);

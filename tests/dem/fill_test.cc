@@ -8,6 +8,8 @@
 
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 using namespace pdamp::dem;
 using pdamp::pi;
@@ -31,6 +33,33 @@ TEST(DemFill, RandomFillIsNonOverlappingInsideAndSeeded)
   }
   EXPECT_NE(a.position_world[0], c.position_world[0]);
   pp.count = 100000;
+  EXPECT_THROW(random_fill(pp, m, size), std::invalid_argument);
+}
+
+// Where random addition jams, the spheres go on a lattice: 8 spheres of 3.175 mm (the paper's
+// fill mass as 8) fit 2 x 2 x 2 in the paper's cavity but jam at random; 968 of 0.79 mm fill
+// its 8 x 11 x 11 lattice, 969 do not fit. Inside, not overlapping, and seeded as before.
+TEST(DemFill, AFillThatJamsAtRandomGoesOnALattice)
+{
+  ParticlesParameters      pp;
+  const MaterialParameters m;
+  const Eigen::Vector3d    size(6.68e-3, 9.45e-3, 9.45e-3);
+  for (const auto& [count, diameter] : std::vector<std::pair<unsigned int, double>>{{8, 3.175e-3}, {968, 0.79e-3}})
+  {
+    pp.count           = count;
+    pp.diameter        = diameter;
+    const Particles a  = random_fill(pp, m, size);
+    ASSERT_EQ(a.size(), count);
+    for (std::uint32_t i = 0; i < a.size(); ++i)
+    {
+      for (int d = 0; d < 3; ++d)
+        EXPECT_LE(std::abs(a.position_world[i][d]), 0.5 * size[d] - a.radius[i]) << count << " " << i;
+      for (std::uint32_t j = i + 1; j < a.size(); ++j)
+        EXPECT_GE((a.position_world[i] - a.position_world[j]).norm(), 2.0 * a.radius[i] * (1.0 - 1e-12));
+    }
+    EXPECT_EQ(random_fill(pp, m, size).position_world[0], a.position_world[0]) << "seeded";
+  }
+  pp.count = 969;
   EXPECT_THROW(random_fill(pp, m, size), std::invalid_argument);
 }
 
