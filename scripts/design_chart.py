@@ -43,7 +43,7 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "apps"))
 sys.path.insert(0, HERE)
 import plot_sweep  # noqa: E402
-from sweep_runner import run_sweep  # noqa: E402
+from sweep_runner import MPI_ENV, mpi_command, run_sweep  # noqa: E402
 
 import matplotlib  # noqa: E402
 
@@ -65,26 +65,16 @@ def fills_per_cell(n):
     return 4 if n <= 8 else 1
 
 
-def mpi(cmd, ranks):
-    if ranks <= 1:
-        return cmd
-    return ["mpirun", "-np", str(ranks)] + cmd
-
-
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-           OMPI_MCA_rmaps_base_oversubscribe="1")
-
-
 def particles(n, d):
     return ["--set", f"particles/count={n}", "--set", f"particles/diameter={d:.6g}"]
 
 
 def characterize(pdamp, n, d, path, ranks):
-    cmd = mpi([pdamp, "characterize", os.path.join(ROOT, "apps", "cases", "olson2003", "fill64.prm"), "--quiet",
+    cmd = mpi_command([pdamp, "characterize", os.path.join(ROOT, "apps", "cases", "olson2003", "fill64.prm"), "--quiet",
                "-o", path, "--set", f"characterize/gamma={GAMMA}", "--set", "characterize/thrown=false",
                "--set", f"characterize/seeds={fills_per_cell(n)}", "--set", "time/dt=auto"] + particles(n, d), ranks)
     t = time.time()
-    r = subprocess.run(cmd, env=ENV, capture_output=True, text=True)
+    r = subprocess.run(cmd, env=MPI_ENV, capture_output=True, text=True)
     if r.returncode != 0:
         # A map of some cells only (another rank stopped) is no map; the first error line says why.
         for leftover in (path, path + ".part"):
