@@ -223,13 +223,15 @@ TEST(FailureWithOutput, EachCommandClosesItsFileAndKeepsWhatItHolds)
   for (const auto& [name, args] : runs)
   {
     // The directory goes once a checkpoint is in it (for the sweep: and a point is in its file,
-    // so that the file has something to keep).
+    // so that the file has something to keep). It is renamed away, which is atomic: `rm -rf`
+    // can fail with "Directory not empty" when pdamp writes its next checkpoint meanwhile, and
+    // the run then finishes unharmed.
     const std::string ck      = "gone_" + name;
     const std::string trigger = ck + "/c*" + (name == "sweep" ? " sweep.h5" : "");
     const Outcome     r       = run_shell(
       "cd '" + dir + "' && mkdir -p " + ck + " && (" + PDAMP_BINARY + " " + args + " --checkpoint-every 0.2 "
       "--checkpoint-file " + ck + "/c & pid=$!; for i in $(seq 1500); do if ls " + trigger + " >/dev/null 2>&1; then "
-      "rm -rf " + ck + "; break; fi; sleep 0.02; done; wait $pid; echo exit=$?)");
+      "mv " + ck + " " + ck + ".removed; break; fi; sleep 0.02; done; wait $pid; echo exit=$?)");
     EXPECT_NE(r.out.find("exit=1\n"), std::string::npos) << name << ": " << r.out << r.err;
     EXPECT_NE(r.err.find("pdamp: error: --checkpoint-file = " + ck + "/c"), std::string::npos) << name << ": " << r.err;
     EXPECT_NE(r.err.find("cannot be written"), std::string::npos) << name << ": " << r.err;
