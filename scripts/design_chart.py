@@ -7,16 +7,17 @@ count and sphere diameter, characterisations included, in one command.
 
 Two families of fills in the paper's cavity, steel, the olson contact law (as the case files):
 
-- COUNT: N spheres of 0.79 mm (the 512 fill's), N = 1, 8, 64 and 512 (21 % of the cavity's
-  volume; the initial fill's lattice holds at most 968, dem/initial_fill.h). Maps of these
-  small spheres are the chart's dearest (64 of them: 16 min on 2 ranks), so the axis is sparse.
+- COUNT: N spheres of 0.79 mm (the 512 fill's), N = 1, 8, 64, 128, 256 and 512 (512: 21 % of
+  the cavity's volume). The axis stops there: the initial fill's lattice holds at most 968
+  (dem/initial_fill.h), random close packing about 1450, and 2000 would fill 87 % of the
+  cavity, more than any packing of equal spheres (74 %).
 - DIAMETER: the paper's fill mass (one 6.35 mm sphere, 1.05 g) as N equal spheres,
   d = 6.35 mm / N^(1/3), N = 1 to 512; at 512 the paper's 0.79 mm (its fill 1.8 % lighter), so
   that the two families share that fill.
 
 Each fill is characterised at 38 Hz over GAMMA (refined through lift-off, where the 200mV and
-400mV peaks sit, docs/predict/README.md), the settled start, FILLS_PER_CELL fills per cell,
-time/dt = auto; maps go to DIR/maps/, and a map already there is kept (delete it to redo it).
+400mV peaks sit, docs/predict/README.md), the settled start, fills_per_cell() fills per cell,
+at step_of(d); maps go to DIR/maps/, and a map already there is kept (delete it to redo it).
 A map's cost is its cells' wall time summed (core-seconds, characterize/wall_time). Each map then predicts the first resonance of the
 paper's beam with that fill at 200mV and 400mV (`pdamp predict` on
 apps/cases/olson2003/spheres64_<level>.prm with the fill's particles/count and diameter, over
@@ -51,7 +52,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 PAPER_D = 6.35e-3
-COUNT = [(n, 0.79e-3) for n in (1, 8, 64, 512)]
+COUNT = [(n, 0.79e-3) for n in (1, 8, 64, 128, 256, 512)]
 DIAMETER = [(n, PAPER_D / n ** (1.0 / 3.0)) for n in (1, 2, 4, 8, 16, 27, 64, 125, 216)] + [(512, 0.79e-3)]
 GAMMA = "0.25:1:0.25, 1.05:1.5:0.05, 1.6, 1.75, 2, 2.25, 2.5, 3, 3.5, 4"
 GRID = "36.5:39.5:0.0125"
@@ -65,6 +66,16 @@ def fills_per_cell(n):
     return 4 if n <= 8 else 1
 
 
+def step_of(d):
+    """The map's step: 0.25 us for 0.79 mm spheres, where halving it moved the 512 fill's M*/m
+    by at most 0.7 % of |M*| up to Gamma 20 (docs/characterize/README.md, the step of the 512
+    fill), in proportion to the diameter for the others, so that every fill has as many steps
+    per contact (the Hertz time at one impact speed is proportional to the diameter). The
+    64 x 0.79 mm map at it against time/dt = auto, 3.6x finer: docs/design-chart/README.md.
+    time/dt = auto bounds the worst impact at Gamma 4 and is 2.6-3.6x finer, at that cost."""
+    return 2.5e-7 * d / 0.79e-3
+
+
 def particles(n, d):
     return ["--set", f"particles/count={n}", "--set", f"particles/diameter={d:.6g}"]
 
@@ -72,7 +83,8 @@ def particles(n, d):
 def characterize(pdamp, n, d, path, ranks):
     cmd = mpi_command([pdamp, "characterize", os.path.join(ROOT, "apps", "cases", "olson2003", "fill64.prm"), "--quiet",
                "-o", path, "--set", f"characterize/gamma={GAMMA}", "--set", "characterize/thrown=false",
-               "--set", f"characterize/seeds={fills_per_cell(n)}", "--set", "time/dt=auto"] + particles(n, d), ranks)
+               "--set", f"characterize/seeds={fills_per_cell(n)}", "--set", f"time/dt={step_of(d):.4g}"] + particles(n, d),
+                      ranks)
     t = time.time()
     r = subprocess.run(cmd, env=MPI_ENV, capture_output=True, text=True)
     if r.returncode != 0:

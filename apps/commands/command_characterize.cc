@@ -18,7 +18,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <set>
@@ -56,9 +58,20 @@ namespace pdamp
           throw UsageError(e.what());
         }
         std::set<std::pair<double, double>> checked;
+        double                              finest = std::numeric_limits<double>::infinity();
         for (const coupling::CharacterizationCell& c : results_.plan())
           if (checked.insert({c.gamma, c.frequency_hz}).second)
-            (void)coupling::assemble_shaken_cavity(coupling::cell_case(p_, c));
+            finest = std::min(finest, coupling::assemble_shaken_cavity(coupling::cell_case(p_, c)).step.dt);
+        // One step for the whole map, with time/dt = auto the finest any cell needs: a fill
+        // settles once per seed and step (coupling::SettledFills) and every cell shakes a copy,
+        // whereas a step per cell settled the fill again in each. Settling is what small
+        // spheres cost: 64 x 0.79 mm on the floor roll on and settle for time/settle_max, 2 s,
+        // longer than a cell shakes (docs/design-chart/README.md, Cost).
+        if (p_.time.dt_auto)
+        {
+          p_.time.dt      = finest;
+          p_.time.dt_auto = false;
+        }
         if (const std::optional<StudyCheckpoint> c = runner_.restored())
         {
           results_ = CharacterizationResults(CharacterizationResults::unpack_plan(c->plan));
@@ -142,7 +155,7 @@ namespace pdamp
       JobRunner               runner_;
       coupling::SettledFills  settled_; ///< this rank's settled fills
       RunContext&             run_;
-      const coupling::CaseParameters& p_;
+      coupling::CaseParameters p_; ///< the case, its step fixed for the map
       CharacterizationResults results_;
       Checkpointer            checkpointer_;
       std::optional<Progress> progress_;

@@ -129,6 +129,29 @@ TEST(CharacterizeCommand, AFillThatRidesAlongIsItsOwnMass)
   EXPECT_LT(std::abs(json_array(r.out, "loss_factor")[0]), 1e-3);
 }
 
+// With time/dt = auto a map takes one step, the finest its cells need (the fastest impact grows
+// with Gamma): the Gamma 3 cell's own, for the Gamma 0.5 cell too, so that the fill settles once
+// and every cell shakes a copy of it (the same settling in each).
+TEST(CharacterizeCommand, AMapTakesTheFinestStepItsCellsNeedAndSettlesOnce)
+{
+  const std::string args = "characterize --set particles/count=1 --set particles/diameter=6.35e-3 "
+                           "--set characterize/thrown=false --set time/dt=auto" +
+                           short_cells;
+  const auto both = run_pdamp(args + " --set characterize/gamma=0.5,3");
+  const auto low  = run_pdamp(args + " --set characterize/gamma=0.5");
+  const auto high = run_pdamp(args + " --set characterize/gamma=3");
+  ASSERT_EQ(both.exit_code, 0) << both.err;
+  ASSERT_EQ(low.exit_code, 0) << low.err;
+  ASSERT_EQ(high.exit_code, 0) << high.err;
+  const auto dt = json_array(both.out, "dt");
+  ASSERT_EQ(dt.size(), 2u);
+  EXPECT_EQ(dt[0], dt[1]);
+  EXPECT_EQ(dt[1], json_array(high.out, "dt")[0]);
+  EXPECT_GT(json_array(low.out, "dt")[0], dt[0]) << "Gamma 0.5 alone takes a coarser step";
+  const auto settle = json_array(both.out, "settle_time");
+  EXPECT_EQ(settle[0], settle[1]);
+}
+
 // A cell stops measuring once its M*/m is known to characterize/target_error (checked at 8, 16,
 // ... cycles): the resting sphere's errors are 1e-5 after 8 cycles, so it measures 8 of the 32
 // it may; without a target it measures all 32.
