@@ -1,7 +1,7 @@
 #!/bin/bash
 # The characterize map through its plot script (apps/plot_characterize.py, h5py + matplotlib):
 # a quick map of one sphere at three levels, the PNG written and one curve per start reported;
-# then the slopes script on a map of known power laws; then a prediction from the quick map drawn
+# then the slopes script on a map of known power laws, and the map comparison on it; then a prediction from the quick map drawn
 # beside a sweep by apps/plot_sweep.py.
 # Usage: characterize_plot.sh PDAMP SOURCE_DIR SCRATCH
 set -euo pipefail
@@ -37,6 +37,24 @@ echo "$fits"
 echo "$fits" | grep -q 're_apparent_mass *-2.000 +- .* (5 of 6 cells' || { echo "Re M* slope not -2 on 5 cells"; exit 1; }
 echo "$fits" | grep -q 'minus_im_apparent_mass *-1.000 +- .* (6 of 6 cells' || { echo "-Im M* slope not -1"; exit 1; }
 echo "$fits" | grep -q 'power *+1.000 +- ' || { echo "power slope not +1"; exit 1; }
+
+# The map comparison (apps/compare_maps.py) of the laws' map against a copy with one cell's
+# Re M* moved by 3 of its standard errors (each map's 1 %, combined 1.41 %: z = 3 / sqrt 2)
+# and one cell more: that cell's z and relative change, the others 0, the extra cell unmatched.
+/usr/bin/python3 - "$scratch/laws.h5" "$scratch/moved.h5" <<'PY'
+import sys, h5py, numpy as np
+with h5py.File(sys.argv[1], "r") as a, h5py.File(sys.argv[2], "w") as b:
+    c = b.create_group("characterize")
+    for k in a["characterize"]:
+        v = np.array(a["characterize"][k])
+        c[k] = np.append(v, v[-1] if k != "gamma" else 30.0)
+    re = np.array(c["apparent_mass_re"]); re[2] += 3 * c["apparent_mass_re_stderr"][2]
+    c["apparent_mass_re"][...] = re
+PY
+compared=$(/usr/bin/python3 "$source/apps/compare_maps.py" "$scratch/laws.h5" "$scratch/moved.h5")
+echo "$compared"
+echo "$compared" | grep -q '^  8.000 .* +2.1 *+0.0 ' || { echo "the moved cell's z is not 3 / sqrt 2"; exit 1; }
+echo "$compared" | grep -q '^6 cells (1 in one map only): largest |z| 2.1' || { echo "summary wrong"; exit 1; }
 
 # `pdamp predict` from the quick map, in the sweep file's layout, drawn with a structure-only
 # sweep on one figure: plot_sweep.py tells the prediction from the sweep and reads both curves.
