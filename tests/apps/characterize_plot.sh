@@ -1,7 +1,8 @@
 #!/bin/bash
 # The characterize map through its plot script (apps/plot_characterize.py, h5py + matplotlib):
 # a quick map of one sphere at three levels, the PNG written and one curve per start reported;
-# then the slopes script on a map of known power laws, and the map comparison on it; then a prediction from the quick map drawn
+# then the slopes script on a map of known power laws, and the map comparison on it; the coupled
+# points' fill loss against the quick map (scripts/fill_memory.py); then a prediction from the quick map drawn
 # beside a sweep by apps/plot_sweep.py.
 # Usage: characterize_plot.sh PDAMP SOURCE_DIR SCRATCH
 set -euo pipefail
@@ -55,6 +56,28 @@ compared=$(/usr/bin/python3 "$source/apps/compare_maps.py" "$scratch/laws.h5" "$
 echo "$compared"
 echo "$compared" | grep -q '^  8.000 .* +2.1 *+0.0 ' || { echo "the moved cell's z is not 3 / sqrt 2"; exit 1; }
 echo "$compared" | grep -q '^6 cells (1 in one map only): largest |z| 2.1' || { echo "summary wrong"; exit 1; }
+
+# The coupled points' fill loss against the map (scripts/fill_memory.py): a sweep file written
+# here with one point bouncing at Gamma 0.6, 38 Hz, whose dissipation per cycle is that of
+# -Im M*/m = 0.3 for the quick map's sphere (E = 0.3 pi w^2 A^2 m), and one riding along.
+/usr/bin/python3 - "$scratch/map.h5" "$scratch/bouncing.h5" <<'PY'
+import sys, math, h5py, numpy as np
+m = float(h5py.File(sys.argv[1], "r")["characterize/fill_mass"][0])
+w = 2 * math.pi * 38.0
+a = np.array([0.6, 0.3]) * 9.80665 / w**2
+with h5py.File(sys.argv[2], "w") as f:
+    g = f.create_group("sweep")
+    g["frequency"], g["tip_amplitude"], g["regime"] = np.full(2, 38.0), a, np.array([2, 1])
+    g["dissipated_per_cycle_normal"] = np.array([0.2, 0.0]) * math.pi * w**2 * a**2 * m
+    g["dissipated_per_cycle_friction_pp"] = np.zeros(2)
+    g["dissipated_per_cycle_friction_pw"] = np.array([0.1, 0.0]) * math.pi * w**2 * a**2 * m
+PY
+memory=$(/usr/bin/python3 "$source/scripts/fill_memory.py" --map "$scratch/map.h5" "$scratch/bouncing.h5=written" \
+  -o "$scratch/memory.png")
+echo "$memory"
+echo "$memory" | grep -q '^written: 2 points in .* 1 bouncing below Gamma 1$' || { echo "points not counted"; exit 1; }
+echo "$memory" | grep -q '38.0000 Hz: Gamma 0.600, -Im M\*/m 0.3000 (settled map there ' || { echo "loss not 0.3"; exit 1; }
+head -c 8 "$scratch/memory.png" | od -An -c | grep -q 'P   N   G' || { echo "memory plot not a PNG"; exit 1; }
 
 # `pdamp predict` from the quick map, in the sweep file's layout, drawn with a structure-only
 # sweep on one figure: plot_sweep.py tells the prediction from the sweep and reads both curves.
