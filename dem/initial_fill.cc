@@ -17,11 +17,34 @@ namespace pdamp::dem
   namespace
   {
     /**
+     * The corners of the box of half-widths `span` that the centres may take, in random order,
+     * each kept if it is at least `cell` from those kept before. Spheres larger than half the
+     * cavity's shortest side fit only far apart along its diagonals, where no lattice of pitch
+     * `cell` reaches: two of 5.04 mm (the paper's fill mass halved) in the paper's cavity, whose
+     * lattice holds one.
+     */
+    std::vector<Eigen::Vector3d> corner_fill(const Eigen::Vector3d& span, const double cell, std::mt19937_64& rng)
+    {
+      std::vector<Eigen::Vector3d> corners;
+      for (int c = 0; c < 8; ++c)
+        corners.emplace_back((c & 1 ? 1.0 : -1.0) * span[0], (c & 2 ? 1.0 : -1.0) * span[1],
+                             (c & 4 ? 1.0 : -1.0) * span[2]);
+      std::shuffle(corners.begin(), corners.end(), rng);
+      std::vector<Eigen::Vector3d> kept;
+      for (const Eigen::Vector3d& x : corners)
+        if (std::all_of(kept.begin(), kept.end(),
+                        [&](const Eigen::Vector3d& y) { return (x - y).norm() >= cell * (1.0 - 1e-12); }))
+          kept.push_back(x);
+      return kept;
+    }
+
+    /**
      * `count` of the points of a simple cubic lattice of pitch `cell` that spans the box of
      * half-widths `span`, drawn at random. Random sequential addition jams long before the
      * cavity is full, and soonest for spheres nearly as large as the cavity: 8 spheres of
      * 3.175 mm, which a 2 x 2 x 2 lattice holds in the paper's cavity, fail it, as do more than
      * about 650 of 0.79 mm, where the lattice holds 968. Settling randomises the lattice.
+     * A lattice too small for `count` gives way to the box's corners (corner_fill).
      */
     std::vector<Eigen::Vector3d> lattice_fill(const unsigned int count, const Eigen::Vector3d& span,
                                               const double cell, std::mt19937_64& rng)
@@ -41,9 +64,11 @@ namespace pdamp::dem
               x[d] = (idx[d] - 0.5 * (n[d] - 1)) * cell;
             points.push_back(x);
           }
+      std::shuffle(points.begin(), points.end(), rng);
+      if (points.size() < count)
+        points = corner_fill(span, cell, rng);
       if (points.size() < count)
         pdamp::reject_parameter("particles/count", count, "too many spheres for a random fill of this cavity");
-      std::shuffle(points.begin(), points.end(), rng);
       points.resize(count);
       return points;
     }

@@ -20,7 +20,8 @@ namespace pdamp::dem
    * @brief `count` spheres of `diameter` at uniformly random, mutually non-overlapping positions
    * inside the cavity (random sequential addition, std::mt19937_64 seeded with `seed`), at rest.
    * Where random addition jams (1000 tries for a sphere), `count` points of a simple cubic
-   * lattice of pitch diameter + gap drawn at random instead. Positions in the cavity frame =
+   * lattice of pitch diameter + gap drawn at random instead, or for spheres too large for that
+   * lattice, corners of the centres' box at least that pitch apart. Positions in the cavity frame =
    * world frame of a cavity at rest at the origin.
    * @param[in] particles   count, diameter, seed
    * @param[in] material    density

@@ -38,13 +38,15 @@ TEST(DemFill, RandomFillIsNonOverlappingInsideAndSeeded)
 
 // Where random addition jams, the spheres go on a lattice: 8 spheres of 3.175 mm (the paper's
 // fill mass as 8) fit 2 x 2 x 2 in the paper's cavity but jam at random; 968 of 0.79 mm fill
-// its 8 x 11 x 11 lattice, 969 do not fit. Inside, not overlapping, and seeded as before.
+// its 8 x 11 x 11 lattice, 969 do not fit; 2 of 5.04 mm (the paper's fill mass halved), for
+// which the lattice has one point, go on opposite corners of the centres' box (6.45 mm apart).
+// Inside, not overlapping, and seeded as before; 3 of 5.04 mm do not fit.
 TEST(DemFill, AFillThatJamsAtRandomGoesOnALattice)
 {
   ParticlesParameters      pp;
   const MaterialParameters m;
   const Eigen::Vector3d    size(6.68e-3, 9.45e-3, 9.45e-3);
-  for (const auto& [count, diameter] : std::vector<std::pair<unsigned int, double>>{{8, 3.175e-3}, {968, 0.79e-3}})
+  for (const auto& [count, diameter] : std::vector<std::pair<unsigned int, double>>{{8, 3.175e-3}, {968, 0.79e-3}, {2, 5.04e-3}})
   {
     pp.count           = count;
     pp.diameter        = diameter;
@@ -60,6 +62,9 @@ TEST(DemFill, AFillThatJamsAtRandomGoesOnALattice)
     EXPECT_EQ(random_fill(pp, m, size).position_world[0], a.position_world[0]) << "seeded";
   }
   pp.count = 969;
+  EXPECT_THROW(random_fill(pp, m, size), std::invalid_argument);
+  pp.count    = 3;
+  pp.diameter = 5.04e-3;
   EXPECT_THROW(random_fill(pp, m, size), std::invalid_argument);
 }
 
