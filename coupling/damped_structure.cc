@@ -11,6 +11,8 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <memory>
+#include <optional>
 #include <sstream>
 
 namespace pdamp::coupling
@@ -41,10 +43,17 @@ namespace pdamp::coupling
   } // namespace
 
   DampedStructure::DampedStructure(const CaseParameters& p, const std::vector<double>& frequencies,
-                                   CaseStructureFactory make_structure)
+                                   CaseStructureFactory make_structure, ReferenceModesFactory reference)
     : p_(p)
     , make_structure_(std::move(make_structure))
   {
+    // The reference modes do not depend on the frequency: one answer serves every point.
+    reference_ = [reference = std::move(reference), known = std::make_shared<std::optional<ReferenceModes>>()](
+                   const fem::StructureInputs& c) {
+      if (!*known)
+        *known = reference_modes_of(c, reference);
+      return **known;
+    };
     const bool     simulated = p.particles.count > 0 && !p.particles.rigid;
     dem::Particles particles = simulated ? initial_fill(p) : dem::Particles{};
     try
@@ -64,7 +73,7 @@ namespace pdamp::coupling
       if (shared_modes_)
       {
         fem::StructureInputs c = inputs_;
-        shared_                = resolve_modes(c, frequencies, fill_).modes;
+        shared_                = resolve_modes(c, frequencies, fill_, reference_).modes;
       }
       for (const double f : frequencies)
         (void)select(f);
@@ -128,9 +137,9 @@ namespace pdamp::coupling
     if (at == modes_.end())
     {
       fem::StructureInputs c = inputs_;
-      fem::ModeChoice      m = resolve_modes(c, {frequency}, fill_);
+      fem::ModeChoice      m = resolve_modes(c, {frequency}, fill_, reference_);
       if (shared_modes_ && std::isfinite(m.truncation_error)) // chosen by auto (a fixed K: NaN)
-        m = {shared_, fem::case_truncation_error(inputs_, shared_, frequency, fill_)};
+        m = {shared_, fem::truncation_error(reference_(inputs_).modes, shared_, frequency, fill_)};
       modes_.emplace_back(frequency, m);
       at = std::prev(modes_.end());
     }

@@ -55,11 +55,13 @@ namespace pdamp::coupling
      * @param[in] frequencies the drive frequencies it will run at [Hz]: the fastest impact the
      *                        fill can see is bounded from the structure's response there (step_choice.h)
      * @param[in] make_structure the structure model's factory (the program's: apps/setup/structure_builder.h)
+     * @param[in] reference   the reference modes of `structure/modes = auto` for a model the
+     *                        caller builds (the solid's); empty: the EB beam's. Asked once.
      * @throws UsageError for inconsistent input (a step the structure cannot take or that cannot
      *         resolve the fill's contacts, a bad fill), before any work
      */
     DampedStructure(const CaseParameters& p, const std::vector<double>& frequencies,
-                    CaseStructureFactory make_structure);
+                    CaseStructureFactory make_structure, ReferenceModesFactory reference = {});
 
     /**
      * @brief Run one frequency point.
@@ -123,6 +125,7 @@ namespace pdamp::coupling
 
     CaseParameters                   p_;
     CaseStructureFactory             make_structure_;
+    ReferenceModesFactory            reference_; ///< the caller's, answered once (the solid's solve is seconds)
     double                           force_ = 0.0;
     double                           cavity_speed_ = 0.0; ///< fastest wall point over the run [m/s]
     StepChoice                       step_;

@@ -74,4 +74,17 @@ namespace pdamp::fem
     }
     return {n, 0.0};
   }
+
+  ModeChoice choose_modes_over(const ModalData& all, const std::vector<double>& frequencies, const double tolerance,
+                               const FillLoad& fill)
+  {
+    if (frequencies.empty())
+      reject_parameter("structure/modes", "auto", "needs at least one drive frequency");
+    ModeChoice choice{0, 0.0};
+    for (const double f : frequencies)
+      choice.modes = std::max(choice.modes, choose_modes(all, f, tolerance, fill).modes);
+    for (const double f : frequencies)
+      choice.truncation_error = std::max(choice.truncation_error, truncation_error(all, choice.modes, f, fill));
+    return choice;
+  }
 } // namespace pdamp::fem

@@ -72,4 +72,13 @@ namespace pdamp::fem
    * @throws std::invalid_argument for a frequency not positive or a tolerance outside (0, 1)
    */
   ModeChoice choose_modes(const ModalData& all, double frequency, double tolerance, const FillLoad& fill);
+
+  /**
+   * @brief choose_modes() at each frequency, the largest K kept (each term of eps is a tail of
+   * the modal sums, which falls as modes are added: the largest K serves every frequency), with
+   * the largest error it leaves at any of them.
+   * @throws std::invalid_argument for no frequency, or as choose_modes()
+   */
+  ModeChoice choose_modes_over(const ModalData& all, const std::vector<double>& frequencies, double tolerance,
+                               const FillLoad& fill);
 } // namespace pdamp::fem

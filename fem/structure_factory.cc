@@ -104,26 +104,14 @@ namespace pdamp::fem
       reject_parameter("structure/modes", "auto",
                        (std::string("is not chosen for structure/model = ") + option_keyword(c.structure.model) +
                         " (set K)").c_str());
-    if (frequencies.empty())
-      reject_parameter("structure/modes", "auto", "needs at least one drive frequency");
-    const BeamModel m   = case_beam_model(c);
-    const ModalData all = m.modal_data(m.beam.n_unknowns());
-    ModeChoice      choice{0, 0.0};
-    for (const double f : frequencies)
-      choice.modes = std::max(choice.modes, choose_modes(all, f, c.structure.modes_tolerance, fill).modes);
-    // Each term of eps is a tail of the modal sums, which falls as modes are added (the modes'
-    // static shares fall as 1/omega_i^2): the largest K serves every frequency. Its error at each
-    // is reported as it is.
-    for (const double f : frequencies)
-      choice.truncation_error = std::max(choice.truncation_error, truncation_error(all, choice.modes, f, fill));
-    return choice;
+    return choose_modes_over(reference_modes(c), frequencies, c.structure.modes_tolerance, fill);
   }
 
-  double case_truncation_error(const StructureInputs& c, const unsigned int k, const double frequency,
-                               const FillLoad& fill)
+  ModalData reference_modes(const StructureInputs& c)
   {
+    refuse_solid(c.structure.model);
     const BeamModel m = case_beam_model(c);
-    return truncation_error(m.modal_data(m.beam.n_unknowns()), k, frequency, fill);
+    return m.modal_data(m.beam.n_unknowns());
   }
 
   std::unique_ptr<Structure> make_structure(const StructureInputs& c)

@@ -55,8 +55,10 @@ namespace pdamp::fem
   ModeChoice choose_case_modes(const StructureInputs& c, const std::vector<double>& frequencies,
                                const FillLoad& fill);
 
-  /** @brief eps(k, f) of the case's EB beam against all its modes (fem/modal_truncation.h) [-]. */
-  double case_truncation_error(const StructureInputs& c, unsigned int k, double frequency, const FillLoad& fill);
+  /** @brief Every mode of the case's EB beam, 2 x beam/elements: the reference of its truncation
+   * error. @throws std::invalid_argument for a deal.II model */
+  ModalData reference_modes(const StructureInputs& c);
+
 
   /** @brief What `pdamp modes` reports for a case. */
   struct ModesReport

@@ -56,7 +56,7 @@ namespace pdamp::fem
      "the EB beam's K lowest modes"},
     {StructureModel::solid, "solid", false, false, true, true, StableStepRule::power_method,
      "deal.II 3D solid, full mesh (verification)"},
-    {StructureModel::solid_modal, "solid-modal", true, false, true, true, StableStepRule::kept_modes,
+    {StructureModel::solid_modal, "solid-modal", true, true, true, true, StableStepRule::kept_modes,
      "the deal.II solid's K modes"},
   }};
 

@@ -202,7 +202,8 @@ namespace pdamp
     JsonObject bench_coupled(const unsigned int n, const BenchOptions& b, const double dt, const bool print)
     {
       const auto      file = coupled_case(b, n, b.coupled_duration, dt);
-      coupling::DampedStructure damped(file->values(), {37.5}, case_structure_factory(file->values()));
+      coupling::DampedStructure damped(file->values(), {37.5}, case_structure_factory(file->values()),
+                                       case_reference_modes(file->values()));
       std::vector<CavityMotion>        motions;
       std::unique_ptr<dem::DemStepper> first;
       const auto                       record = [&](double, const fem::Structure&) {

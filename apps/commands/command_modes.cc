@@ -57,7 +57,8 @@ namespace pdamp
         // band the modes are for (each point of a fresh sweep may keep fewer), with the case's fill.
         fem::StructureInputs c = coupling::structure_inputs(run.parameters());
         outcome.chosen = coupling::resolve_modes(c, run.parameters().sweep.frequency_list(),
-                                                 coupling::fill_load(run.parameters()));
+                                                 coupling::fill_load(run.parameters()),
+                                                 case_reference_modes(run.parameters()));
         outcome.report = describe_case_modes(run.parameters(), c, outcome.shapes);
         if (*measure)
           outcome.probe = measure_case_stable_step(run.parameters(), c);

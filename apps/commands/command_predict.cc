@@ -79,7 +79,7 @@ namespace pdamp
       try
       {
         fem::StructureInputs c = coupling::structure_inputs(p);
-        (void)coupling::resolve_modes(c, frequencies, coupling::fill_load(p));
+        (void)coupling::resolve_modes(c, frequencies, coupling::fill_load(p), case_reference_modes(p));
         const std::unique_ptr<fem::Structure> s = make_case_structure(p, c);
         const double                          j = coupling::rigid_fill_inertia_per_mass(p);
         StructureAtCavity                     out{{}, s->attachment_motion().position_world};

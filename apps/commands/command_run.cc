@@ -46,7 +46,7 @@ namespace pdamp
       const coupling::CaseParameters& p = run.parameters();
       // The case is checked in full (structure, fill, step, restart file) before the results
       // file exists.
-      coupling::DampedStructure coupled(p, {p.drive.frequency}, case_structure_factory(p));
+      coupling::DampedStructure coupled(p, {p.drive.frequency}, case_structure_factory(p), case_reference_modes(p));
       if (!run.quiet())
         coupling::warn_if_coarse(coupled.step_choice(), p);
       Checkpointer checkpointer(*checkpoint_options, run);

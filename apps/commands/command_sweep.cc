@@ -51,7 +51,7 @@ namespace pdamp
         // One structure + fill per rank for the whole sweep (for the solid, its modes are ~2 s),
         // built before any point so that a bad case fails at once, on every rank alike. A fresh
         // point resets its whole state, so the points a rank takes do not see each other.
-        , structure_(p_, p_.sweep.frequency_list(), case_structure_factory(p_))
+        , structure_(p_, p_.sweep.frequency_list(), case_structure_factory(p_), case_reference_modes(p_))
         , starts_(effective_starts())
         , results_(coupling::plan_sweep(p_.sweep.frequency_list(), p_.sweep.mode,
                                         continuation_ ? std::vector<coupling::PointStart>{p_.time.start} : starts_))

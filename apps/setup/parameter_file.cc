@@ -148,9 +148,10 @@ namespace pdamp
       prm.add_parameter("model", s.model, "Structure carrying the cavity: " + models);
       // `auto` or a count: declared as text, turned into s.modes / modes_auto by its action.
       prm.declare_entry("modes", Patterns::Tools::to_string(s.modes), Patterns::Anything(),
-                        "Modes K kept by the modal models [-], or auto (eb-modal): at each drive frequency the fewest "
-                        "whose truncation error (tip receptance, and the cavity's receptance to the fill's force and "
-                        "moment) is within structure/modes_tolerance of all the beam's");
+                        "Modes K kept by the modal models [-], or auto: at each drive frequency the fewest whose "
+                        "truncation error (tip receptance, and the cavity's receptance to the fill's force and "
+                        "moment) is within structure/modes_tolerance of all the EB beam's (eb-modal) or of the "
+                        "solid's first 40 (solid-modal; 16 with mode_selection = vertical-bending)");
       prm.add_action("modes", [&s](const std::string& text) {
         if (text == "auto")
         {

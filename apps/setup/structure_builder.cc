@@ -20,6 +20,16 @@ namespace pdamp
     return [p](const fem::StructureInputs& c) { return make_case_structure(p, c); };
   }
 
+  coupling::ReferenceModesFactory case_reference_modes(const coupling::CaseParameters& p)
+  {
+    if (!is_solid_model(p.structure.model))
+      return {};
+    return [solid = p.solid](const fem::StructureInputs& c) {
+      require_mpi();
+      return coupling::ReferenceModes{fem::solid_reference_modes(c, solid, c.structure.mode_selection), false};
+    };
+  }
+
   CaseModes describe_case_modes(const coupling::CaseParameters& p, const fem::StructureInputs& c, const std::string& shapes_path)
   {
     CaseModes out;

@@ -35,6 +35,12 @@ namespace pdamp
   /** @brief make_case_structure() for the case p, as coupling::DampedStructure takes it. */
   coupling::CaseStructureFactory case_structure_factory(const coupling::CaseParameters& p);
 
+  /** @brief The reference modes of `structure/modes = auto` for the case's model, as
+   * coupling::DampedStructure and coupling::resolve_modes take them: the solid's first
+   * fem::solid_reference_modes_count (fem::solid_reference_modes), incomplete; empty for the beam
+   * models (the EB beam's own, all of them). */
+  coupling::ReferenceModesFactory case_reference_modes(const coupling::CaseParameters& p);
+
   /** @brief What `pdamp modes` reports; exactly one of the two reports is set. */
   struct CaseModes
   {

@@ -78,6 +78,18 @@ namespace pdamp::fem
     return std::make_unique<LinearStructure>(modal_system(modes.selected(which, c.structure.modes)));
   }
 
+  ModalData solid_reference_modes(const StructureInputs& c, const SolidParameters& solid,
+                                  const SolidModeSelection which)
+  {
+    require_solid(c);
+    StructureInputs reference     = c;
+    reference.structure.modes      = solid_reference_modes_count(which);
+    reference.structure.modes_auto = false;
+    const SolidModel m(reference, solid);
+    return m.modes_for(SolidMass::consistent, which, reference.structure.modes)
+      .selected(which, reference.structure.modes);
+  }
+
   SolidModesReport describe_solid_modes(const StructureInputs&     c,
                                         const SolidParameters&   solid,
                                         const SolidModeSelection which)

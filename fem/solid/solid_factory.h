@@ -41,6 +41,23 @@ namespace pdamp::fem
                                                   const SolidParameters& solid,
                                                   SolidModeSelection which = SolidModeSelection::first);
 
+  /**
+   * @brief The reference of `structure/modes = auto` for `solid-modal` (fem/modal_truncation.h):
+   * the first solid_reference_modes(which) modes of the selection, consistent mass, solved once.
+   * The solid has as many modes as unknowns, and no choice needs them all: 40 of any class reach
+   * 20.5 kHz on the default mesh (16 vertical-bending ones beyond that), where a mode's static
+   * share of the 38 Hz tip receptance is (38 / 20500)^2 = 3e-6 of the first's. A K chosen in the
+   * upper half of the reference is refused (coupling/case_structure.h): the modes beyond it
+   * would be too few to stand for the rest.
+   */
+  ModalData solid_reference_modes(const StructureInputs& c, const SolidParameters& solid, SolidModeSelection which);
+
+  /** @brief How many modes solid_reference_modes() holds for a selection [-]. */
+  constexpr unsigned int solid_reference_modes_count(const SolidModeSelection which)
+  {
+    return which == SolidModeSelection::first ? 40u : 16u;
+  }
+
   /** @brief What `pdamp modes` reports for a solid case. */
   struct SolidModesReport
   {

@@ -144,6 +144,43 @@ TEST(SolidModesCommand, VerticalBendingSelection)
   EXPECT_NE(bad.err.find("vertical"), std::string::npos) << bad.err;
 }
 
+// structure/modes = auto for solid-modal: the fewest of the solid's first 40 modes whose
+// truncation error is within structure/modes_tolerance (1e-3), as for eb-modal. With the
+// vertical-bending selection the solid's modes are the beam's to ~1 % (above), and it keeps
+// what eb-modal keeps on the same frequencies; with every class it keeps at least as many (the
+// lateral and torsion modes in between add nothing to the cavity's vertical receptance). A run
+// records its K; a tolerance the reference cannot show (1e-12: all 40) is refused, exit 2.
+TEST(SolidModesCommand, AutoKeepsTheFewestModesWithinTheTolerance)
+{
+  const std::string band = " --set 'sweep/frequencies=34, 38, 42'";
+  const auto eb = run_pdamp("modes --json --set structure/model=eb-modal --set structure/modes=auto" + band);
+  ASSERT_EQ(eb.exit_code, 0) << eb.err;
+  const auto vertical = run_pdamp("modes --json --set structure/model=solid-modal --set structure/modes=auto"
+                                  " --set structure/mode_selection=vertical-bending" + band + coarse);
+  ASSERT_EQ(vertical.exit_code, 0) << vertical.err;
+  // `modes` reports the K it keeps, one frequency each.
+  const auto kept = [](const std::string& json) { return json_array(json, "frequencies_hz").size(); };
+  EXPECT_EQ(kept(vertical.out), kept(eb.out)) << vertical.out << eb.out;
+  EXPECT_LE(json_number(vertical.out, "predicted_truncation_error"), 1e-3) << vertical.out;
+  const auto first = run_pdamp("modes --json --set structure/model=solid-modal --set structure/modes=auto" + band + coarse);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_GE(kept(first.out), kept(vertical.out)) << first.out;
+  EXPECT_LE(json_number(first.out, "predicted_truncation_error"), 1e-3) << first.out;
+
+  const auto r = run_pdamp("run --json --quiet --set structure/model=solid-modal --set structure/modes=auto "
+                           "--set particles/count=0 --set drive/frequency=38 --set time/min=0.2 --set time/max=0.2" +
+                           coarse);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GE(json_number(r.out, "modes"), 1.0) << r.out;
+  EXPECT_LE(json_number(r.out, "predicted_truncation_error"), 1e-3) << r.out;
+
+  const auto tight = run_pdamp("modes --set structure/model=solid-modal --set structure/modes=auto "
+                               "--set structure/modes_tolerance=1e-12 --set sweep/frequencies=38" + coarse);
+  EXPECT_EQ(tight.exit_code, 2) << tight.err;
+  EXPECT_EQ(tight.err.rfind("pdamp: error: structure/modes = auto", 0), 0u) << tight.err;
+  EXPECT_EQ(tight.err.find('\n'), tight.err.size() - 1) << "one line: " << tight.err;
+}
+
 // The full solid's step limit measured (`modes --measure-stability`, ~8 s on refinement 0)
 // against its computed 2/omega_max: omega_max is found by power iteration, never below SLEPc's
 // and at most 2e-3 above (fem/solid/solid_explicit_structure.h), so the computed step is

@@ -205,9 +205,8 @@ TEST(ModesChoice, AutoRecordsKAndItsTruncationError)
                                 "--set time/min=0.2 --set time/max=0.2");
   ASSERT_EQ(lumped.exit_code, 0) << lumped.err;
   EXPECT_NE(lumped.out.find("\"modes\":null"), std::string::npos) << lumped.out;
-  // Refused: auto for solid-modal (not chosen there yet), a K that is not a whole number.
-  for (const std::string bad : {"--set structure/model=solid-modal --set structure/modes=auto",
-                                "--set structure/modes=2.5", "--set structure/modes=0"})
+  // Refused: a K that is not a whole number, or none (solid-modal's auto: tests/apps/solid_cli_test.cc).
+  for (const std::string bad : {"--set structure/modes=2.5", "--set structure/modes=0"})
   {
     const auto e = run_pdamp("run " + bad);
     EXPECT_EQ(e.exit_code, 2) << bad << ": " << e.err;
