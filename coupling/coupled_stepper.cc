@@ -55,11 +55,12 @@ namespace pdamp::coupling
   }
 
   CoupledStepper::CoupledStepper(fem::Structure& structure, dem::DemStepper* particles, const double dt,
-                                 const unsigned int substeps, const double accuracy_step)
+                                 const unsigned int substeps, const double accuracy_step, const bool follow_rotation)
     : structure_(structure)
     , dem_(particles)
     , dt_(dt)
     , n_sub_(substeps)
+    , follow_rotation_(follow_rotation)
     , t0_(structure.time())
   {
     if (!(dt > 0.0))
@@ -100,9 +101,12 @@ namespace pdamp::coupling
       one_dem_step(h);
       return;
     }
-    const CavityMotion before = structure_.attachment_motion();
+    const auto pose = [&] {
+      return follow_rotation_ ? structure_.attachment_motion() : translation_only(structure_.attachment_motion());
+    };
+    const CavityMotion before = pose();
     structure_.drift(h);
-    const CavityMotion after = structure_.attachment_motion();
+    const CavityMotion after = pose();
     CavityWrench       mean;
     // The walls move with each DEM step's mean velocity (c_{k+1} - c_k) / dt, the half-step
     // velocity the particles have in that step's contacts (velocity Verlet) and the one the
@@ -123,7 +127,7 @@ namespace pdamp::coupling
       mean.moment_world += dem_->wrench().moment_world;
     }
     mean.force_world /= n_sub_;
-    mean.moment_world /= n_sub_;
+    mean.moment_world = follow_rotation_ ? Eigen::Vector3d(mean.moment_world / n_sub_) : Eigen::Vector3d::Zero();
     dem_steps_ += n_sub_;
     impulse_ += h * mean.force_world;
     structure_.apply_wrench(mean);
@@ -137,17 +141,20 @@ namespace pdamp::coupling
     // kick does not move the structure) unless the structure moved since.
     if (structure_.time() != pose_time_)
     {
-      const CavityMotion start = structure_.attachment_pose();
+      const CavityMotion start =
+        follow_rotation_ ? structure_.attachment_pose() : translation_only(structure_.attachment_pose());
       pose_position_           = start.position_world;
       pose_rotation_           = rotation_vector(start.rotation_world);
     }
     structure_.drift(h);
-    CavityMotion          m = structure_.attachment_pose();
+    CavityMotion m = follow_rotation_ ? structure_.attachment_pose() : translation_only(structure_.attachment_pose());
     const Eigen::Vector3d r = rotation_vector(m.rotation_world);
     m.velocity_world         = (m.position_world - pose_position_) / h;
     m.angular_velocity_world = (r - pose_rotation_) / h;
     dem_->step(m);
-    const CavityWrench& w = dem_->wrench();
+    CavityWrench w = dem_->wrench();
+    if (!follow_rotation_)
+      w.moment_world = Eigen::Vector3d::Zero();
     ++dem_steps_;
     impulse_ += h * w.force_world;
     structure_.apply_wrench(w);

@@ -49,6 +49,14 @@ namespace pdamp::coupling
   void require_stable_structure_step(double dt, unsigned int substeps, double stable_step);
 
   /** @brief Steps a structure and, when there are particles, the DEM inside its cavity. */
+  /** @brief The cavity's motion with its rotation left out (`cavity/rotation = none`). */
+  inline CavityMotion translation_only(CavityMotion m)
+  {
+    m.rotation_world         = Eigen::Matrix3d::Identity();
+    m.angular_velocity_world = Eigen::Vector3d::Zero();
+    return m;
+  }
+
   class CoupledStepper
   {
   public:
@@ -61,11 +69,14 @@ namespace pdamp::coupling
      *                      omega_max Dt <= 0.3 (20 structure steps per period of its highest mode)
      *                      and Dt <= accuracy_step
      * @param[in] accuracy_step longest structure step the answer's accuracy allows [s]
+     * @param[in] follow_rotation false (`cavity/rotation = none`): the walls translate with the
+     *            attachment but do not turn, and the fill's moment is not applied to the
+     *            structure, so that the exchange of work stays exact (translation_only())
      * @throws std::invalid_argument naming time/dt or time/substeps when the structure step
      *         would exceed its stable step
      */
     CoupledStepper(fem::Structure& structure, dem::DemStepper* particles, double dt, unsigned int substeps,
-                   double accuracy_step = std::numeric_limits<double>::infinity());
+                   double accuracy_step = std::numeric_limits<double>::infinity(), bool follow_rotation = true);
 
     /** @brief One structure step (substeps() DEM steps). */
     void step();
@@ -100,6 +111,7 @@ namespace pdamp::coupling
     dem::DemStepper*  dem_;
     double            dt_;
     unsigned int      n_sub_;
+    bool              follow_rotation_ = true;
     double            t0_;
     std::uint64_t     dem_steps_ = 0;
     Eigen::Vector3d   impulse_   = Eigen::Vector3d::Zero();

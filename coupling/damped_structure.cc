@@ -251,6 +251,7 @@ namespace pdamp::coupling
     setup.drive               = fem::HarmonicDrive{force_, frequency};
     setup.dt                  = step_.dt;
     setup.substeps            = p_.time.substeps;
+    setup.follow_rotation     = p_.cavity.rotation == fem::CavityRotation::follow;
     setup.start               = start != coupling::PointStart::continued ? start
                                 : (used_ ? coupling::PointStart::continued : p_.time.start);
     setup.steady.batch_cycles = p_.steady.batch_cycles;

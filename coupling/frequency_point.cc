@@ -65,7 +65,8 @@ namespace pdamp::coupling
         structure.start_from_equilibrium(setup.start != PointStart::rest,
                                          particles != nullptr ? particles->view().total_mass() : 0.0);
         if (particles != nullptr)
-          particles->carry_with_cavity(structure.attachment_motion());
+          particles->carry_with_cavity(setup.follow_rotation ? structure.attachment_motion()
+                                                             : translation_only(structure.attachment_motion()));
         if (particles != nullptr && setup.start == PointStart::thrown)
           particles->throw_fill(dem::thrown_start_velocity(*particles)); // dem/thrown_start.h
       }
@@ -103,7 +104,8 @@ namespace pdamp::coupling
     // One time origin for drive and fit: the fit's sin(Omega t) with t from the point's start is
     // the drive's sin(theta) shifted by theta at that start.
     , phase_at_start_(structure.drive_phase())
-    , coupled_(structure, particles, setup.dt, setup.substeps, accuracy_step(setup.drive.frequency))
+    , coupled_(structure, particles, setup.dt, setup.substeps, accuracy_step(setup.drive.frequency),
+               setup.follow_rotation)
     , detector_(setup.drive.frequency, setup.steady, 0.0)
   {
     detector_.add(0.0, structure.tip_displacement(), structure.tip_acceleration());

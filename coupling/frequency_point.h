@@ -27,6 +27,9 @@ namespace pdamp::coupling
     double             dt       = scene_defaults::time_step;
     unsigned int       substeps = 0;   ///< DEM steps per structure step; 0: automatic (coupled_stepper.h)
     PointStart         start    = PointStart::steady;
+    /// false (`cavity/rotation = none`): the fill's cavity translates with the structure but
+    /// does not turn (CoupledStepper)
+    bool               follow_rotation = true;
     fem::SteadyOptions steady;         ///< batches, tolerance, min and max drive time
     std::function<void(double)> on_progress; ///< fraction of time/max done (may be empty)
     /** @brief Called after each structure step with the time since the drive started [s]. */

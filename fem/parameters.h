@@ -30,6 +30,18 @@ namespace pdamp::fem
     return {{{MassMatrix::consistent, "consistent"}, {MassMatrix::lumped, "lumped"}}};
   }
 
+  /** @brief `cavity/rotation`: whether the fill's cavity turns with the structure. */
+  enum class CavityRotation
+  {
+    follow, ///< the cavity moves as the structure's attachment: translation and rotation
+    none    ///< translation only; the fill's moment is not applied (lumped vs continuum studies)
+  };
+  /** @brief Keywords of CavityRotation. */
+  constexpr std::array<NamedOption<CavityRotation>, 2> option_names(CavityRotation)
+  {
+    return {{{CavityRotation::follow, "follow"}, {CavityRotation::none, "none"}}};
+  }
+
   /** @brief `structure/mode_selection`: which modes a solid modal reduction keeps. */
   enum class SolidModeSelection
   {
@@ -69,6 +81,7 @@ namespace pdamp::fem
     double mass    = 2.0e-3;   ///< empty cavity mass [kg] (assumed)
     double offset  = 6.325e-3; ///< inside centre above the beam's top face [m] (1.6 mm floor + height/2)
     double setback = 5.0e-3;   ///< inside centre's distance from the free end, along x [m] (pdamp's addition)
+    CavityRotation rotation = CavityRotation::follow; ///< whether the cavity turns with the structure
 
     void validate() const;
   };

@@ -81,6 +81,10 @@ namespace pdamp
                         length(1.0));
       prm.add_parameter("setback", p.setback,
                         "Distance of the inside centre from the beam's free end, along x [m]", length(10.0));
+      prm.add_parameter("rotation", p.rotation,
+                        "follow: the cavity turns with the structure (the continuum models' slope at the "
+                        "cavity); none: it follows the translation only and the fill's moment is not applied, "
+                        "to measure what the rotation does (the lumped model never turns)");
       prm.leave_subsection();
     }
 

@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <regex>
+#include <string>
 
 using namespace pdamp::testing;
 using pdamp::two_pi;
@@ -83,4 +85,35 @@ TEST(ModesCommand, MeasuredStableStepMatchesTheComputedOne)
     EXPECT_LE(json_number(r.out, "measured_stable_step_s"), json_number(r.out, "stable_step_s")) << r.out;
     EXPECT_GE(json_number(r.out, "measured_unstable_step_s"), json_number(r.out, "stable_step_s")) << r.out;
   }
+}
+
+// cavity/rotation = none: the cavity translates with the structure and does not turn, and the
+// fill's moment is not applied. The lumped model never turns, so there it changes nothing, bit
+// for bit; on eb-modal, whose cavity turns with the tip's slope, the 64 fill's tip amplitude
+// moves, and the work the walls do on the fill still equals what the structure's force does:
+// both sides leave out the rotation together, so the coupling mismatch stays where one DEM step
+// per structure step puts it, ~2e-9 of the dissipated energy (docs/speed-accuracy/README.md;
+// here 1.5e-9 without the rotation, 5e-9 with it), below 1e-7.
+TEST(RunCommand, ACavityThatDoesNotTurnChangesNothingOnLumpedAndKeepsTheWorkExact)
+{
+  const std::string point = "run " PDAMP_SOURCE_DIR "/apps/cases/olson2003/spheres64_200mV.prm "
+                            "--set drive/frequency=37.55 --set time/min=0.1 --set time/max=0.1 "
+                            "--set time/settle_max=0.05 --json --quiet";
+  std::map<std::string, std::string> out;
+  for (const std::string model : {"lumped", "eb-modal"})
+    for (const std::string rotation : {"follow", "none"})
+    {
+      const auto r = run_pdamp(point + " --set structure/model=" + model + " --set cavity/rotation=" + rotation);
+      ASSERT_EQ(r.exit_code, 0) << model << " " << rotation << ": " << r.err;
+      out[model + rotation] = r.out;
+    }
+  EXPECT_EQ(json_number(out["lumpednone"], "tip_amplitude_m"), json_number(out["lumpedfollow"], "tip_amplitude_m"));
+  EXPECT_EQ(json_number(out["lumpednone"], "dissipated_j"), json_number(out["lumpedfollow"], "dissipated_j"));
+  EXPECT_NE(json_number(out["eb-modalnone"], "tip_amplitude_m"), json_number(out["eb-modalfollow"], "tip_amplitude_m"));
+  for (const std::string key : {"eb-modalnone", "eb-modalfollow"})
+    EXPECT_LT(std::abs(json_number(out[key], "coupling_mismatch_j")), 1e-7 * json_number(out[key], "dissipated_j"))
+      << key << ": " << out[key];
+  const auto bad = run_pdamp("run --set cavity/rotation=sideways");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("cavity/rotation"), std::string::npos) << bad.err;
 }
