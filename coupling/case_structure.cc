@@ -29,10 +29,8 @@ namespace pdamp::coupling
     // K means nothing to the models that step all their unknowns.
     if (!c.structure.modes_auto || !fem::traits(c.structure.model).modal)
       return {c.structure.modes, std::numeric_limits<double>::quiet_NaN()};
-    if (!fem::traits(c.structure.model).modes_auto)
-      reject_parameter("structure/modes", "auto",
-                       (std::string("is not chosen for structure/model = ") + option_keyword(c.structure.model) +
-                        " (set K)").c_str());
+    fem::require_modes_auto(c.structure.model);
+    // Before the reference is solved (the solid's takes seconds); choose_modes_over checks it too.
     if (frequencies.empty())
       reject_parameter("structure/modes", "auto", "needs at least one drive frequency");
     const ReferenceModes  all    = reference_modes_of(c, reference);

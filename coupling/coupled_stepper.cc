@@ -101,12 +101,9 @@ namespace pdamp::coupling
       one_dem_step(h);
       return;
     }
-    const auto pose = [&] {
-      return follow_rotation_ ? structure_.attachment_motion() : translation_only(structure_.attachment_motion());
-    };
-    const CavityMotion before = pose();
+    const CavityMotion before = walls(structure_.attachment_motion());
     structure_.drift(h);
-    const CavityMotion after = pose();
+    const CavityMotion after = walls(structure_.attachment_motion());
     CavityWrench       mean;
     // The walls move with each DEM step's mean velocity (c_{k+1} - c_k) / dt, the half-step
     // velocity the particles have in that step's contacts (velocity Verlet) and the one the
@@ -141,13 +138,12 @@ namespace pdamp::coupling
     // kick does not move the structure) unless the structure moved since.
     if (structure_.time() != pose_time_)
     {
-      const CavityMotion start =
-        follow_rotation_ ? structure_.attachment_pose() : translation_only(structure_.attachment_pose());
+      const CavityMotion start = walls(structure_.attachment_pose());
       pose_position_           = start.position_world;
       pose_rotation_           = rotation_vector(start.rotation_world);
     }
     structure_.drift(h);
-    CavityMotion m = follow_rotation_ ? structure_.attachment_pose() : translation_only(structure_.attachment_pose());
+    CavityMotion          m = walls(structure_.attachment_pose());
     const Eigen::Vector3d r = rotation_vector(m.rotation_world);
     m.velocity_world         = (m.position_world - pose_position_) / h;
     m.angular_velocity_world = (r - pose_rotation_) / h;

@@ -112,6 +112,12 @@ namespace pdamp::coupling
     double            dt_;
     unsigned int      n_sub_;
     bool              follow_rotation_ = true;
+
+    /// The walls' motion from the attachment's: as it is, or without its rotation.
+    CavityMotion walls(const CavityMotion& attachment) const
+    {
+      return follow_rotation_ ? attachment : translation_only(attachment);
+    }
     double            t0_;
     std::uint64_t     dem_steps_ = 0;
     Eigen::Vector3d   impulse_   = Eigen::Vector3d::Zero();

@@ -97,13 +97,17 @@ namespace pdamp::fem
     return s;
   }
 
+  void require_modes_auto(const StructureModel model)
+  {
+    if (!traits(model).modes_auto)
+      reject_parameter("structure/modes", "auto",
+                       (std::string("is not chosen for structure/model = ") + option_keyword(model) + " (set K)").c_str());
+  }
+
   ModeChoice choose_case_modes(const StructureInputs& c, const std::vector<double>& frequencies,
                                const FillLoad& fill)
   {
-    if (!traits(c.structure.model).modes_auto)
-      reject_parameter("structure/modes", "auto",
-                       (std::string("is not chosen for structure/model = ") + option_keyword(c.structure.model) +
-                        " (set K)").c_str());
+    require_modes_auto(c.structure.model);
     return choose_modes_over(reference_modes(c), frequencies, c.structure.modes_tolerance, fill);
   }
 

@@ -55,6 +55,10 @@ namespace pdamp::fem
   ModeChoice choose_case_modes(const StructureInputs& c, const std::vector<double>& frequencies,
                                const FillLoad& fill);
 
+  /** @brief Refuses `structure/modes = auto` for a model it is not chosen for.
+   * @throws std::invalid_argument naming structure/modes */
+  void require_modes_auto(StructureModel model);
+
   /** @brief Every mode of the case's EB beam, 2 x beam/elements: the reference of its truncation
    * error. @throws std::invalid_argument for a deal.II model */
   ModalData reference_modes(const StructureInputs& c);

@@ -63,10 +63,10 @@ namespace pdamp
           if (checked.insert({c.gamma, c.frequency_hz}).second)
             finest = std::min(finest, coupling::assemble_shaken_cavity(coupling::cell_case(p_, c)).step.dt);
         // One step for the whole map, with time/dt = auto the finest any cell needs: a fill
-        // settles once per seed and step (coupling::SettledFills) and every cell shakes a copy,
-        // whereas a step per cell settled the fill again in each. Settling is what small
-        // spheres cost: 64 x 0.79 mm on the floor roll on and settle for time/settle_max, 2 s,
-        // longer than a cell shakes (docs/design-chart/README.md, Cost).
+        // settles once per seed and step (coupling::SettledFills) and every cell shakes a copy;
+        // with a step per cell it would settle again for each. Settling is what small spheres
+        // cost: 64 x 0.79 mm on the floor roll on and settle for time/settle_max, 2 s, longer
+        // than a cell shakes (docs/design-chart/README.md, Cost).
         if (p_.time.dt_auto)
         {
           p_.time.dt      = finest;

@@ -43,7 +43,7 @@ namespace pdamp::fem
 
   /**
    * @brief The reference of `structure/modes = auto` for `solid-modal` (fem/modal_truncation.h):
-   * the first solid_reference_modes(which) modes of the selection, consistent mass, solved once.
+   * the first solid_reference_modes_count(which) modes of the selection, consistent mass, solved once.
    * The solid has as many modes as unknowns, and no choice needs them all: 40 of any class reach
    * 20.5 kHz on the default mesh (16 vertical-bending ones beyond that), where a mode's static
    * share of the 38 Hz tip receptance is (38 / 20500)^2 = 3e-6 of the first's. A K chosen in the
