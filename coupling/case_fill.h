@@ -7,6 +7,7 @@
  */
 #include "coupling/case_parameters.h"
 #include "dem/particles.h"
+#include "fem/carried_body.h"
 
 #include <Eigen/Core>
 
@@ -25,10 +26,10 @@ namespace pdamp::coupling
   }
 
   /** @brief A rigid fill's rotary inertia about y per its mass, a uniform box of the cavity's
-   * inside (fem/tip_body.h), (length^2 + height^2) / 12 [m^2]. */
+   * inside (fem/carried_body.h), (length^2 + height^2) / 12 [m^2]. */
   inline double rigid_fill_inertia_per_mass(const CaseParameters& p)
   {
-    return (p.cavity.length * p.cavity.length + p.cavity.height * p.cavity.height) / 12.0;
+    return fem::box_inertia_per_mass(p.cavity).y();
   }
 
   /** @brief Total mass of the fill as the parameters describe it [kg]. */

@@ -11,7 +11,7 @@ namespace pdamp::coupling
 {
   fem::FillLoad fill_load(const CaseParameters& p)
   {
-    if (p.particles.count == 0 || p.particles.rigid)
+    if (p.particles.count == 0)
       return {};
     return {fill_mass(p), 0.5 * std::hypot(p.cavity.length, p.cavity.height)};
   }

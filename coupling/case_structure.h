@@ -49,8 +49,8 @@ namespace pdamp::coupling
   /**
    * @brief The simulated fill's load on the cavity as the mode rule bounds it
    * (fem/modal_truncation.h): its mass, and the farthest wall point from the inside centre in the
-   * bending plane, half the inside length-height diagonal. Zero without a simulated fill (an
-   * empty cavity, or `particles/rigid`, whose mass is in the structure's modes).
+   * bending plane, half the inside length-height diagonal; a rigid fill loads it alike
+   * (fem/carried_body.h). Zero for an empty cavity.
    */
   fem::FillLoad fill_load(const CaseParameters& p);
 

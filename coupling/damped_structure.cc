@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -20,18 +21,19 @@ namespace pdamp::coupling
   namespace
   {
     /**
-     * @brief The first mode's decay time and its frequency with the fill riding along (its
-     * mass at the cavity) and without it, from the lumped model of the case's beam (the first
+     * @brief The first mode's decay time and its frequency with loaded_mass at the cavity (the
+     * fill riding along) and with empty_mass (a simulated fill: none; a rigid one: all of it,
+     * as it cannot move), from the lumped model of the case's beam (the first
      * mode of every beam model to within 1 %, docs/compare), which the point's stopping rule
      * needs only roughly.
      */
-    coupling::TransientScales free_response(const CaseParameters& p, const double carried_mass)
+    coupling::TransientScales free_response(const CaseParameters& p, const double loaded_mass, const double empty_mass)
     {
       fem::StructureInputs c = structure_inputs(p);
       c.structure.model      = fem::StructureModel::lumped;
-      c.added_mass           = p.particles.rigid ? fill_mass(p) : 0.0;
+      c.added_mass           = empty_mass;
       const fem::ModalData empty = fem::describe_modes(c).modes;
-      c.added_mass += carried_mass;
+      c.added_mass           = loaded_mass;
       const fem::ModalData loaded = fem::describe_modes(c).modes;
       const double zeta = std::min(empty.damping_ratio[0], loaded.damping_ratio[0]);
       coupling::TransientScales s;
@@ -54,16 +56,16 @@ namespace pdamp::coupling
         *known = reference_modes_of(c, reference);
       return **known;
     };
-    const bool     simulated = p.particles.count > 0 && !p.particles.rigid;
+    const bool     filled    = p.particles.count > 0;
+    const bool     simulated = filled && p.particles.model != dem::FillModel::rigid;
+    rigid_points_            = filled && p.particles.model != dem::FillModel::dem;
     dem::Particles particles = simulated ? initial_fill(p) : dem::Particles{};
     try
     {
       // The drive levels are calibrated on the empty-cavity beam (docs/design.md section 1).
       force_  = fem::level_tip_force(p.drive.level, p.drive.force, fem::calibrated_tip_force(p.beam, p.cavity));
-      inputs_ = structure_inputs(p);
-      if (p.particles.rigid)
-        inputs_.added_mass = fill_mass(p);
-      fill_ = fill_load(p);
+      inputs_ = structure_inputs(p); // empty: a rigid fill is carried by built()
+      fill_   = fill_load(p);
       if (simulated) // the fill as it will run (a start file's spheres may differ from the nominal)
         fill_.mass = particles.total_mass();
       // structure/modes = auto: each frequency's own K (a point's K does not depend on the run's
@@ -76,16 +78,19 @@ namespace pdamp::coupling
         shared_                = resolve_modes(c, frequencies, fill_, reference_).modes;
       }
       for (const double f : frequencies)
-        (void)select(f);
+        (void)select(f, !simulated && filled);
     }
     catch (const std::invalid_argument& e)
     {
       throw UsageError(e.what());
     }
-    step_ = step_without_contacts(p);
+    step_       = step_without_contacts(p);
+    rigid_step_ = step_;
     try
     {
-      transient_ = free_response(p, simulated ? fill_mass(p) : 0.0);
+      transient_ = free_response(p, filled ? fill_.mass : 0.0, simulated ? 0.0 : fill_.mass);
+      if (rigid_points_)
+        rigid_transient_ = free_response(p, fill_.mass, fill_.mass);
     }
     catch (const std::invalid_argument& e)
     {
@@ -131,11 +136,13 @@ namespace pdamp::coupling
     dem_     = dem::make_stepper(std::move(particles), setup);
   }
 
-  fem::Structure& DampedStructure::select(const double frequency)
+  fem::Structure& DampedStructure::built(const double frequency, const bool carries)
   {
     auto at = std::find_if(modes_.begin(), modes_.end(), [&](const auto& m) { return m.first == frequency; });
     if (at == modes_.end())
     {
+      // The rigid fill is carried as the simulated one loads the structure, so one rule and one
+      // K for both (fill_ is the fill's load either way).
       fem::StructureInputs c = inputs_;
       fem::ModeChoice      m = resolve_modes(c, {frequency}, fill_, reference_);
       if (shared_modes_ && std::isfinite(m.truncation_error)) // chosen by auto (a fixed K: NaN)
@@ -146,14 +153,34 @@ namespace pdamp::coupling
     fem::StructureInputs c = inputs_;
     c.structure.modes      = at->second.modes;
     c.structure.modes_auto = false;
-    auto built = std::find_if(structures_.begin(), structures_.end(), [&](const Built& b) { return b.modes == c.structure.modes; });
-    if (built == structures_.end())
+    c.added_mass           = carries ? fill_.mass : 0.0;
+    auto found = std::find_if(structures_.begin(), structures_.end(),
+                              [&](const Built& b) { return b.modes == c.structure.modes && b.carries == carries; });
+    if (found == structures_.end())
     {
-      structures_.push_back({c.structure.modes, make_structure_(c)});
-      built = std::prev(structures_.end());
+      structures_.push_back({c.structure.modes, carries, make_structure_(c)});
+      found = std::prev(structures_.end());
     }
-    structure_ = built->structure.get();
+    return *found->structure;
+  }
+
+  fem::Structure& DampedStructure::select(const double frequency, const bool carries)
+  {
+    structure_ = &built(frequency, carries);
     return *structure_;
+  }
+
+  double DampedStructure::rigid_gamma(const double frequency)
+  {
+    try
+    {
+      const std::complex<double> z = built(frequency, true).attachment_receptance(frequency).drive(2);
+      return std::abs(z) * std::abs(force_) * std::pow(two_pi * frequency, 2) / gravity;
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw UsageError(e.what());
+    }
   }
 
   std::vector<dem::CavityShaking> DampedStructure::cavity_motions(const std::vector<double>& frequencies)
@@ -203,20 +230,29 @@ namespace pdamp::coupling
     return k;
   }
 
-  coupling::PointResult DampedStructure::finish(coupling::PointRun& point)
+  coupling::PointResult DampedStructure::finish(coupling::PointRun& point, const coupling::PointFill model,
+                                                const double gamma)
   {
     point.run();
     coupling::PointResult r = point.result();
-    if (dem_ != nullptr)
-      r.fast_closings = dem_->n_fast_closings() - fast_before_;
-    r.settle_time_s           = settling_.time_s;
-    r.settle_kinetic_energy_j = settling_.kinetic_energy_j;
+    r.fill_model            = model;
+    r.rigid_gamma           = gamma;
+    if (model == coupling::PointFill::rigid)
+      r.regime = coupling::PointRegime::ride_along; // by construction
+    if (model == coupling::PointFill::dem)
+    {
+      r.fast_closings           = dem_->n_fast_closings() - fast_before_;
+      r.settle_time_s           = settling_.time_s;
+      r.settle_kinetic_energy_j = settling_.kinetic_energy_j;
+    }
+    last_fill_   = model;
+    last_regime_ = r.regime;
     return r;
   }
 
   void DampedStructure::checkpoint(StateArchive& a)
   {
-    a(settling_, used_, fast_before_);
+    a(settling_, used_, fast_before_, last_fill_, last_regime_, point_fill_);
     bool settled = settled_ != nullptr;
     a.expect_equal(dem_ != nullptr, "fill (simulated or not)");
     a(settled);
@@ -226,40 +262,64 @@ namespace pdamp::coupling
       settled_->checkpoint(a);
     if (dem_ != nullptr)
       dem_->checkpoint(a);
-    // Which structure holds the state (its K), then the state.
-    unsigned int k = std::find_if(structures_.begin(), structures_.end(), [&](const Built& b) {
-                       return b.structure.get() == structure_;
-                     })->modes;
-    a(k);
+    // Which structure holds the state (its K, empty or carrying), then the state.
+    const auto current = std::find_if(structures_.begin(), structures_.end(),
+                                      [&](const Built& b) { return b.structure.get() == structure_; });
+    unsigned int k       = current->modes;
+    bool         carries = current->carries;
+    a(k, carries);
     if (a.loading())
     {
-      const auto built = std::find_if(structures_.begin(), structures_.end(), [&](const Built& b) { return b.modes == k; });
-      if (built == structures_.end())
+      const auto found = std::find_if(structures_.begin(), structures_.end(),
+                                      [&](const Built& b) { return b.modes == k && b.carries == carries; });
+      if (found == structures_.end())
         throw std::invalid_argument("--restart: the checkpoint's structure keeps " + std::to_string(k) +
                                     " modes, which this run's frequencies do not use");
-      structure_ = built->structure.get();
+      structure_ = found->structure.get();
     }
     structure_->checkpoint(a);
   }
 
-  coupling::PointResult DampedStructure::run(const double frequency, const coupling::PointStart start,
-                                             const std::function<void(double)>&                      progress,
-                                             const std::function<void(double, const fem::Structure&)>& on_step,
-                                             const PointCheckpoint& checkpoint)
+  coupling::PointFill DampedStructure::fill_model_at(const double gamma, const coupling::PointStart start) const
   {
+    if (p_.particles.count == 0)
+      return coupling::PointFill::none;
+    if (dem_ == nullptr)
+      return coupling::PointFill::rigid;
+    if (p_.particles.model == dem::FillModel::dem)
+      return coupling::PointFill::dem;
+    const bool bouncing_on = start == coupling::PointStart::continued && used_ &&
+                             last_fill_ == coupling::PointFill::dem && last_regime_ == coupling::PointRegime::bouncing;
+    return gamma < p_.particles.rigid_below && !bouncing_on ? coupling::PointFill::rigid : coupling::PointFill::dem;
+  }
+
+  coupling::PointSetup DampedStructure::point_setup(const double frequency, const coupling::PointStart start,
+                                                    const coupling::PointFill model,
+                                                    const std::function<void(double)>&                      progress,
+                                                    const std::function<void(double, const fem::Structure&)>& on_step,
+                                                    const PointCheckpoint& checkpoint)
+  {
+    const bool rigid = model == coupling::PointFill::rigid;
+    const coupling::TransientScales& scales = rigid ? rigid_transient_ : transient_;
     coupling::PointSetup setup;
     setup.drive               = fem::HarmonicDrive{force_, frequency};
-    setup.dt                  = step_.dt;
+    setup.dt                  = rigid ? rigid_step_.dt : step_.dt;
     setup.substeps            = p_.time.substeps;
     setup.follow_rotation     = p_.cavity.rotation == fem::CavityRotation::follow;
     setup.start               = start != coupling::PointStart::continued ? start
                                 : (used_ ? coupling::PointStart::continued : p_.time.start);
+    // The rigid fill's steady state is its answer, and the state it hands a DEM point is that
+    // steady state with the bed carried along (file comment).
+    const bool handed_over = model == coupling::PointFill::dem && setup.start == coupling::PointStart::continued &&
+                             last_fill_ == coupling::PointFill::rigid;
+    if ((rigid && setup.start != coupling::PointStart::rest) || handed_over)
+      setup.start = coupling::PointStart::steady;
     setup.steady.batch_cycles = p_.steady.batch_cycles;
     setup.steady.tolerance    = p_.steady.tolerance;
     setup.steady.min_time     = p_.time.min;
     setup.steady.max_time     = p_.time.max;
-    setup.steady.min_window   = coupling::averaging_window(transient_, frequency);
-    setup.steady.decay_time   = transient_.decay_time;
+    setup.steady.min_window   = coupling::averaging_window(scales, frequency);
+    setup.steady.decay_time   = scales.decay_time;
     setup.on_progress         = progress;
     setup.on_step             = on_step;
     if (checkpoint.at_cycle_end)
@@ -269,24 +329,54 @@ namespace pdamp::coupling
           save_point(a);
         });
       };
+    return setup;
+  }
+
+  coupling::PointResult DampedStructure::resume(const double frequency, const coupling::PointSetup& setup,
+                                                StateArchive& restore)
+  {
+    // The state, settled bed included, is the checkpoint's. The point is built on it as a first
+    // run builds it (which moves the structure and the fill to its start), then the states are
+    // put back and the point's own part read.
+    used_ = true;
+    const coupling::PointFill model = point_fill_;
+    if (structure_ != &built(frequency, model == coupling::PointFill::rigid))
+      throw std::invalid_argument("--restart: the checkpoint's structure is not the one of drive/frequency = " +
+                                  std::to_string(frequency) + " Hz");
+    dem::DemStepper* fill = model == coupling::PointFill::dem ? dem_.get() : nullptr;
+    StateArchive     kept = StateArchive::for_saving();
+    structure_->checkpoint(kept);
+    if (dem_ != nullptr)
+      dem_->checkpoint(kept);
+    coupling::PointRun point(*structure_, fill, setup);
+    StateArchive back = StateArchive::for_loading(kept.bytes());
+    structure_->checkpoint(back);
+    if (dem_ != nullptr)
+      dem_->checkpoint(back);
+    point.checkpoint(restore);
+    restore.expect_end();
+    return finish(point, model, std::numeric_limits<double>::quiet_NaN());
+  }
+
+  coupling::PointResult DampedStructure::run(const double frequency, const coupling::PointStart start,
+                                             const std::function<void(double)>&                      progress,
+                                             const std::function<void(double, const fem::Structure&)>& on_step,
+                                             const PointCheckpoint& checkpoint)
+  {
     try
     {
-      fem::Structure& structure = select(frequency);
       if (checkpoint.restore != nullptr)
       {
-        // The state, settled bed included, is the checkpoint's: the point is built on the
-        // fresh structure and fill as a first run builds it, then everything is overwritten.
-        used_ = true;
-        coupling::PointRun point(structure, dem_.get(), setup);
         this->checkpoint(*checkpoint.restore);
-        if (structure_ != &structure)
-          throw std::invalid_argument("--restart: the checkpoint's structure is not the one of drive/frequency = " +
-                                      std::to_string(frequency) + " Hz");
-        point.checkpoint(*checkpoint.restore);
-        checkpoint.restore->expect_end();
-        return finish(point);
+        return resume(frequency, point_setup(frequency, start, point_fill_, progress, on_step, checkpoint),
+                      *checkpoint.restore);
       }
-      if (dem_ != nullptr && settled_ == nullptr)
+      const double gamma = rigid_points_ ? rigid_gamma(frequency) : std::numeric_limits<double>::quiet_NaN();
+      const coupling::PointFill  model = fill_model_at(gamma, start);
+      const coupling::PointSetup setup = point_setup(frequency, start, model, progress, on_step, checkpoint);
+      point_fill_                      = model;
+      select(frequency, model == coupling::PointFill::rigid);
+      if (model == coupling::PointFill::dem && settled_ == nullptr)
       {
         // Once per case, with the structure at rest (its weight and the fill's are left out
         // while settling, docs/design.md section 1).
@@ -297,13 +387,13 @@ namespace pdamp::coupling
                     << settling_.kinetic_limit_j << " J (time/settle_kinetic x m g d)\n";
         settled_ = dem_->clone();
       }
-      else if (setup.start != coupling::PointStart::continued && used_ && settled_ != nullptr)
+      else if (model == coupling::PointFill::dem && setup.start != coupling::PointStart::continued && used_)
         dem_ = settled_->clone(); // the structure needs no rebuild: a fresh start resets its whole state
 
       used_        = true;
       fast_before_ = dem_ != nullptr ? dem_->n_fast_closings() : 0;
-      coupling::PointRun point(*structure_, dem_.get(), setup);
-      return finish(point);
+      coupling::PointRun point(*structure_, model == coupling::PointFill::dem ? dem_.get() : nullptr, setup);
+      return finish(point, model, gamma);
     }
     catch (const std::invalid_argument& e)
     {

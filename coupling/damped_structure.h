@@ -2,8 +2,19 @@
 /**
  * @file damped_structure.h
  * @brief A case's structure with its damper, ready to run frequency points: the structure model
- * of `structure/model` carrying the cavity, and the DEM fill in it (none for an empty cavity; a
- * rigid mass instead for `particles/rigid`). Used by `pdamp run` and `pdamp sweep`.
+ * of `structure/model` carrying the cavity, and the fill in it as `particles/model` says: the
+ * DEM fill, a rigid body at the cavity centre (fem/carried_body.h), or per point the one of the
+ * two that `auto` picks (none for an empty cavity). Used by `pdamp run` and `pdamp sweep`.
+ *
+ * `auto` takes the rigid fill where the cavity's peak acceleration predicted with the fill rigid
+ * (the carried structure's linear response at the drive frequency, before any step) is below
+ * particles/rigid_below g: there the fill cannot lift off and rides along, and the DEM answer
+ * differs from the rigid one by what docs/rigid-fill measures. A continued point stays DEM after a
+ * DEM point that bounced, since a bouncing fill keeps bouncing below 1 g on the way down (the
+ * single sphere to 0.53 g, docs/predict). A rigid point starts in its linear steady state, its
+ * exact answer, whatever the sweep asks; a DEM point after a rigid one in a continuation starts
+ * from the state the rigid fill hands over: the same steady state at its own frequency with the
+ * settled bed carried on the floor, moving with the cavity (`steady`, coupling/point_start.h).
  *
  * The case is put together here and only here, in this order: the drive's force from the
  * empty-cavity calibration, the structure of each frequency's K, the fill placed at the
@@ -91,6 +102,12 @@ namespace pdamp::coupling
     fem::ModeChoice mode_choice() const;
     /** @brief Each frequency's K, in the order the frequencies were given. */
     std::vector<unsigned int> modes_by_frequency() const;
+    /**
+     * @brief The cavity's peak acceleration / g at a frequency with the fill carried rigid, from
+     * the linear response (what `auto` decides by) [-].
+     */
+    double rigid_gamma(double frequency);
+
     /** @brief The case's structure model. */
     fem::StructureModel model() const { return p_.structure.model; }
     /**
@@ -109,17 +126,29 @@ namespace pdamp::coupling
     const dem::DemStepper* fill() const { return dem_.get(); }
 
   private:
+    /// How a point at `frequency` started as `start` carries the fill (the file comment's rule).
+    coupling::PointFill fill_model_at(double gamma, coupling::PointStart start) const;
+    /// The point's setup for the model it carries the fill by.
+    coupling::PointSetup point_setup(double frequency, coupling::PointStart start, coupling::PointFill model,
+                                     const std::function<void(double)>& progress,
+                                     const std::function<void(double, const fem::Structure&)>& on_step,
+                                     const PointCheckpoint& checkpoint);
+    /// Continue a point from a checkpoint inside it.
+    coupling::PointResult resume(double frequency, const coupling::PointSetup& setup, StateArchive& restore);
     /// Run a built point to its end and report, with the fill's and settling's figures.
-    coupling::PointResult finish(coupling::PointRun& point);
+    coupling::PointResult finish(coupling::PointRun& point, coupling::PointFill model, double gamma);
     /// The cavity's fastest motion at each frequency, for the impact bound (sets cavity_speed_).
     std::vector<dem::CavityShaking> cavity_motions(const std::vector<double>& frequencies);
-    /// The structure of frequency f, built on first use, made the current one.
-    fem::Structure& select(double frequency);
+    /// The structure of frequency f, empty or carrying the fill rigid, built on first use.
+    fem::Structure& built(double frequency, bool carries);
+    /// built(), made the current one.
+    fem::Structure& select(double frequency, bool carries = false);
 
-    /// A structure of the case with its K (structure/modes as resolved).
+    /// A structure of the case with its K (structure/modes as resolved), empty or carrying.
     struct Built
     {
       unsigned int                    modes;
+      bool                            carries; ///< the fill as a rigid body (fem/carried_body.h)
       std::unique_ptr<fem::Structure> structure;
     };
 
@@ -130,6 +159,12 @@ namespace pdamp::coupling
     double                           cavity_speed_ = 0.0; ///< fastest wall point over the run [m/s]
     StepChoice                       step_;
     coupling::TransientScales        transient_;
+    bool                             rigid_points_ = false; ///< particles/model rigid or auto, with a fill
+    StepChoice                       rigid_step_;           ///< a rigid point's step (no contacts)
+    coupling::TransientScales        rigid_transient_;      ///< and its free response
+    coupling::PointFill              last_fill_   = coupling::PointFill::none; ///< of the last point run
+    coupling::PointRegime            last_regime_ = coupling::PointRegime::no_fill;
+    coupling::PointFill              point_fill_  = coupling::PointFill::none; ///< of the point running
     fem::StructureInputs             inputs_; ///< the case's structure, K unresolved
     fem::FillLoad                    fill_;   ///< the simulated fill's load, for the mode rule
     bool                             shared_modes_ = false; ///< a continued sweep: one K for all points

@@ -15,6 +15,7 @@
 #include "fem/steady_state.h"
 
 #include <functional>
+#include <limits>
 #include <vector>
 
 namespace pdamp::coupling
@@ -64,6 +65,10 @@ namespace pdamp::coupling
     std::uint64_t   fast_closings = 0;
     PointStart      start    = PointStart::steady; ///< how the point began
     PointRegime     regime   = PointRegime::no_fill; ///< what the fill did over the averaged cycles
+    PointFill       fill_model = PointFill::none;      ///< how the point carried the fill
+    /// the cavity's peak acceleration / g with the fill rigid, from the linear response before
+    /// the point ran (`particles/model = auto` decides by it); NaN where not computed [-]
+    double rigid_gamma = std::numeric_limits<double>::quiet_NaN();
     double settle_time_s           = 0.0; ///< settling of the bed this point's fill came from [s] (0: no fill)
     double settle_kinetic_energy_j = 0.0; ///< its kinetic energy at the end of settling [J]
   };

@@ -21,7 +21,8 @@ namespace pdamp::coupling
     count, ///< a whole number (exact in a double below 2^53); JSON prints it as one
     flag,  ///< 0 or 1; JSON true or false, HDF5 integers
     start, ///< a PointStart code; JSON its keyword (arrays: the code), HDF5 integers
-    regime ///< a PointRegime code; likewise
+    regime, ///< a PointRegime code; likewise
+    fill_model ///< a PointFill code; likewise
   };
 
   /** @brief A field's column in the sweep's table on stdout (apps/output/sweep_results.h). */

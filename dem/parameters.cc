@@ -11,6 +11,9 @@ namespace pdamp::dem
   {
     if (!(diameter > 0.0) || !std::isfinite(diameter))
       reject_parameter("particles/diameter", diameter, "must be a positive length");
+    if (!(rigid_below >= 0.0 && rigid_below <= 1.0))
+      reject_parameter("particles/rigid_below", rigid_below,
+                       "must lie in [0, 1]: at a cavity acceleration of 1 g the fill can lift off");
     if (!(skin >= 0.0 && skin <= 10.0))
       reject_parameter("particles/skin", skin, "must lie in [0, 10] (a fraction of the largest diameter)");
   }

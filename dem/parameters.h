@@ -79,6 +79,21 @@ namespace pdamp::dem
     return {{{ShakeForm::sin, "sin"}, {ShakeForm::one_minus_cos, "one-minus-cos"}}};
   }
 
+  /** @brief `particles/model`: how a point carries the fill. */
+  enum class FillModel
+  {
+    dem,   ///< every sphere simulated
+    rigid, ///< the fill's mass as a rigid body at the cavity centre (the paper's added-mass case)
+    /// rigid where the cavity's acceleration predicted with the fill rigid is below
+    /// particles/rigid_below (and the fill is not bouncing on from the point before), dem elsewhere
+    automatic
+  };
+  /** @brief Keywords of FillModel. */
+  constexpr std::array<NamedOption<FillModel>, 3> option_names(FillModel)
+  {
+    return {{{FillModel::dem, "dem"}, {FillModel::rigid, "rigid"}, {FillModel::automatic, "auto"}}};
+  }
+
   /** @brief Section `particles`: the fill. */
   struct ParticlesParameters
   {
@@ -86,7 +101,9 @@ namespace pdamp::dem
     double       diameter = 1.59e-3;  ///< sphere diameter [m]
     unsigned int seed     = 1;        ///< seed of the random initial placement [-]
     std::string  start_file;          ///< LAMMPS data file with start positions; empty: random fill
-    bool         rigid = false;       ///< the fill's mass as a rigid mass at the cavity centre (the paper's added-mass case)
+    FillModel    model = FillModel::dem; ///< how a point carries the fill
+    /// cavity acceleration / g below which `auto` takes the rigid fill (docs/rigid-fill) [-]
+    double       rigid_below = 0.5;
     /// neighbour skin / largest diameter (StepperOptions::skin_fraction): speed only, the
     /// contacts found are the same (docs/speed-accuracy, chart (d)) [-]
     double       skin = 0.025;

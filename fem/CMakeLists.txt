@@ -3,6 +3,7 @@
 add_library(pdamp_fem
   parameters.cc
   tip_body.cc
+  carried_body.cc
   euler_bernoulli_beam.cc
   modal_data.cc
   modal_reduction.cc

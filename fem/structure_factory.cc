@@ -2,6 +2,7 @@
 
 #include "core/invalid_parameter.h"
 #include "fem/beam_model.h"
+#include "fem/carried_body.h"
 #include "fem/linear_structure.h"
 #include "fem/modal_reduction.h"
 #include "fem/tip_body.h"
@@ -55,41 +56,50 @@ namespace pdamp::fem
   LinearSystem build_system(const StructureInputs& c)
   {
     refuse_solid(c.structure.model);
+    const StableStepRule rule = traits(c.structure.model).stable_step;
+    // A reduced model carries an added mass as a simulated fill loads it: on the empty beam's
+    // reduction, through the cavity's attachment (fem/carried_body.h). Reduced on the loaded
+    // beam instead, the rigid fill would differ from a fill at rest by the reduction itself
+    // (lumped: 0.15 % of the tip at 34 Hz, eb-modal 0.4 %) and be driven and damped otherwise.
+    if (c.added_mass > 0.0 && rule != StableStepRule::all_unknowns)
+    {
+      StructureInputs empty = c;
+      empty.added_mass      = 0.0;
+      LinearSystem s        = build_system(empty);
+      carry_rigid_body(s, c.added_mass, box_inertia_per_mass(c.cavity));
+      return s;
+    }
     const BeamModel m = case_beam_model(c);
-    // Damping is the empty cavity's in every case (the paper kept the beam's tuned c whatever
-    // the cavity held): modal ratios imposed on the loaded modes would give a rigid fill
-    // sqrt(1 + m_f / m_eq) = 1.0137 times the damping of the particle runs, and the added-mass
-    // reference a peak 1.4 % low against a passive fill.
-    StructureInputs empty_inputs = c;
-    empty_inputs.added_mass      = 0.0;
-    const BeamModel empty        = c.added_mass > 0.0 ? case_beam_model(empty_inputs) : m;
     LinearSystem    s;
     Eigen::MatrixXd q_map; // beam unknowns per unit of the system's unknowns
-    const StableStepRule rule = traits(c.structure.model).stable_step;
-    if (rule == StableStepRule::all_unknowns) // eb
+    if (rule == StableStepRule::all_unknowns) // eb: the added mass is the tip body's, exactly A^T D A
     {
-      s         = m.system;
-      s.damping = empty.system.damping; // the same unknowns
-      q_map     = Eigen::MatrixXd::Identity(m.beam.n_unknowns(), m.beam.n_unknowns());
+      s = m.system;
+      // Damping is the empty cavity's in every case (the paper kept the beam's tuned c whatever
+      // the cavity held): Rayleigh or modal ratios formed on the loaded beam would give a rigid
+      // fill sqrt(1 + m_f / m_eq) = 1.0137 times the damping of the particle runs. So is the
+      // drive: a level's tip-equivalent force becomes the stinger's through the empty beam's
+      // mode 1, as for a simulated fill (the loaded mode's would drive it 0.35 % harder).
+      if (c.added_mass > 0.0)
+      {
+        StructureInputs empty = c;
+        empty.added_mass      = 0.0;
+        const LinearSystem e  = case_beam_model(empty).system; // the same unknowns
+        s.damping             = e.damping;
+        s.drive               = e.drive;
+      }
+      q_map = Eigen::MatrixXd::Identity(m.beam.n_unknowns(), m.beam.n_unknowns());
     }
     else if (rule == StableStepRule::kept_modes) // eb-modal
     {
       const unsigned int k = kept_modes(c, m);
       s     = modal_system(m.modal_data(k));
       q_map = m.modes.shapes.leftCols(k);
-      // The empty beam's C in the loaded modes (diagonal when nothing is added).
-      if (c.added_mass > 0.0)
-      {
-        const Eigen::MatrixXd d = q_map.transpose() * empty.system.damping * q_map;
-        s.damping               = 0.5 * (d + d.transpose()); // exact symmetry, as modal_damping_matrix()
-      }
     }
     else // lumped (the only single-mode Eigen model): the coordinate is the cavity z of mode 1
     {
-      const ModalData  mode1  = m.modal_data(1);
-      LumpedEquivalent lumped = lumped_equivalent(mode1);
-      lumped.damping          = lumped_equivalent(empty.modal_data(1)).damping; // c = 2 zeta sqrt(k m) of the empty m_eq
-      s     = lumped_system(lumped, m.system.attachment_rest_world);
+      const ModalData mode1 = m.modal_data(1);
+      s     = lumped_system(lumped_equivalent(mode1), m.system.attachment_rest_world);
       q_map = m.modes.shapes.col(0) / mode1.attachment(2, 0);
     }
     s.node_x          = m.beam.node_coordinates();
@@ -133,8 +143,7 @@ namespace pdamp::fem
 
     if (rule == StableStepRule::single_mode) // lumped
     {
-      const LumpedEquivalent l = lumped_equivalent(m.modal_data(1));
-      const LinearSystem     s = lumped_system(l, m.system.attachment_rest_world);
+      const LinearSystem s = build_system(c); // as it is stepped: m_eq + the added mass
       r.modes = project_modes(s, solve_eigenmodes(s.stiffness, s.mass, s.attachment),
                               Eigen::VectorXd::Constant(1, m.damping_ratio), 1);
       r.modes.model    = "lumped";

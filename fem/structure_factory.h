@@ -32,8 +32,10 @@ namespace pdamp::fem
 
   /**
    * @brief The LinearSystem of the case's model. `lumped`: m_eq, k_eq from mode 1 of the EB beam
-   * with cavity and added mass (beam/elements elements); `eb`: the beam itself; `eb-modal`: its
-   * first structure/modes modes.
+   * with the empty cavity (beam/elements elements); `eb`: the beam itself; `eb-modal`: its first
+   * structure/modes modes. An added mass is the tip body's on `eb` and is carried through the
+   * attachment on the reduced models (fem/carried_body.h): m_eq + m, the empty beam's modes
+   * with A^T D A; both are the same body.
    * @throws std::invalid_argument for invalid parameters, a deal.II model, or K > 2 N
    */
   LinearSystem build_system(const StructureInputs& c);
@@ -47,7 +49,7 @@ namespace pdamp::fem
    * receptance and the cavity's own receptance to the fill's force and moment) is within
    * structure/modes_tolerance, against all its 2 x beam/elements modes; the largest of those K
    * and the largest error it leaves at any of the frequencies (one frequency: its own K).
-   * @param[in] c           the case's structure (its added mass, if any, is in the modes)
+   * @param[in] c           the case's structure (an added mass is treated as `fill` is)
    * @param[in] frequencies drive frequencies [Hz], at least one
    * @param[in] fill        the simulated fill's load (zero for none or a rigid fill)
    * @throws std::invalid_argument for another model, no frequency or one not positive

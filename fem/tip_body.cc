@@ -1,6 +1,7 @@
 #include "fem/tip_body.h"
 
 #include "core/invalid_parameter.h"
+#include "fem/carried_body.h"
 
 #include <cmath>
 
@@ -48,8 +49,7 @@ namespace pdamp::fem
     body.setback = cavity.setback;
     body.height  = 0.5 * beam.thickness + cavity.offset;
     if (include_rotary_inertia)
-      body.rotary_inertia =
-        body.mass * (cavity.length * cavity.length + cavity.height * cavity.height) / 12.0;
+      body.rotary_inertia = body.mass * box_inertia_per_mass(cavity).y();
     return body;
   }
 } // namespace pdamp::fem

@@ -43,9 +43,9 @@ namespace pdamp
         , results_(CharacterizationResults::plan_of(p_.characterize))
         , checkpointer_(checkpoint_options, run, true)
       {
-        if (p_.particles.count == 0 || p_.particles.rigid)
+        if (p_.particles.count == 0 || p_.particles.model == dem::FillModel::rigid)
           throw UsageError("particles/count = " + std::to_string(p_.particles.count) +
-                           (p_.particles.rigid ? " with particles/rigid" : "") +
+                           (p_.particles.model == dem::FillModel::rigid ? " with particles/model = rigid" : "") +
                            ": characterize needs a simulated fill");
         // Every cell's step is checked before any work: the fastest impact grows with the
         // cavity's speed A w = Gamma g / w, so a grid can be fine at one corner and refused at another.

@@ -158,9 +158,9 @@ namespace pdamp
     command->callback([options, o, uff, command_line] {
       RunContext                      run(*options, "predict", command_line);
       const coupling::CaseParameters& p = run.parameters();
-      if (p.particles.count == 0 || p.particles.rigid)
+      if (p.particles.count == 0 || p.particles.model == dem::FillModel::rigid)
         throw UsageError("particles/count = " + std::to_string(p.particles.count) +
-                         (p.particles.rigid ? " with particles/rigid" : "") +
+                         (p.particles.model == dem::FillModel::rigid ? " with particles/model = rigid" : "") +
                          ": predict replaces a simulated fill by its map");
       const coupling::FillMap map         = read_fill_map(*o, coupling::fill_mass(p));
       const std::vector<double> frequency = p.sweep.frequency_list();

@@ -1,6 +1,6 @@
 // `pdamp run`: the structure with the damper at its tip, driven at drive/frequency until steady
-// state (coupling/frequency_point.h). Without particles (particles/count = 0, or
-// particles/rigid) it is the structure alone.
+// state (coupling/frequency_point.h). Without simulated particles (particles/count = 0, or a
+// rigid fill) it is the structure alone.
 #include "apps/commands/commands.h"
 #include "apps/output/point_summary.h"
 #include "apps/output/run_output.h"

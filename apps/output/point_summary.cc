@@ -45,7 +45,10 @@ namespace pdamp
       }
     }
 
-    bool is_code(const FieldKind k) { return k == FieldKind::flag || k == FieldKind::start || k == FieldKind::regime; }
+    bool is_code(const FieldKind k)
+    {
+      return k == FieldKind::flag || k == FieldKind::start || k == FieldKind::regime || k == FieldKind::fill_model;
+    }
   } // namespace
 
   JsonObject point_summary(const coupling::PointResult& r)
@@ -60,6 +63,7 @@ namespace pdamp
         case FieldKind::flag: o.add(key, v > 0.5); break;
         case FieldKind::start: o.add(key, option_keyword(r.start)); break;
         case FieldKind::regime: o.add(key, option_keyword(r.regime)); break;
+        case FieldKind::fill_model: o.add(key, option_keyword(r.fill_model)); break;
       }
     });
     return j;

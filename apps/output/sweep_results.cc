@@ -235,6 +235,7 @@ namespace pdamp
       f.set_attribute("sweep", "points_done", std::to_string(c.points.size()));
       f.set_attribute("sweep", "start_codes", codes<coupling::PointStart>());
       f.set_attribute("sweep", "regime_codes", codes<coupling::PointRegime>());
+      f.set_attribute("sweep", "fill_model_codes", codes<coupling::PointFill>());
       f.write_scalar("sweep/tip_force", tip_force, "N");
       write_point_arrays(f, "sweep", c.points);
       f.write_integers("sweep/direction", c.direction, "1");
@@ -283,13 +284,15 @@ namespace pdamp
       if (f.table.heading == nullptr)
         continue;
       const int  width = std::max(f.table.width, static_cast<int>(std::strlen(f.table.heading)));
-      const bool words = f.kind == coupling::FieldKind::start || f.kind == coupling::FieldKind::regime;
+      const bool words = f.kind == coupling::FieldKind::start || f.kind == coupling::FieldKind::regime ||
+                         f.kind == coupling::FieldKind::fill_model;
       columns.push_back({f.table.heading, width, words, [&f, text](std::size_t, const coupling::PointResult& r) {
                            switch (f.kind)
                            {
                              case coupling::FieldKind::flag: return std::string(f.get(r) > 0.5 ? "yes" : "no");
                              case coupling::FieldKind::start: return std::string(option_keyword(r.start));
                              case coupling::FieldKind::regime: return std::string(option_keyword(r.regime));
+                             case coupling::FieldKind::fill_model: return std::string(option_keyword(r.fill_model));
                              default: return text(f.table.format, f.get(r));
                            }
                          }});

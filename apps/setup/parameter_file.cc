@@ -99,10 +99,15 @@ namespace pdamp
                         "relative path in a case file is relative to the case file's directory, one given "
                         "with --set to the current directory",
                         Patterns::Anything());
-      prm.add_parameter("rigid", p.rigid,
-                        "true: the fill's mass rides as a rigid mass at the cavity centre instead of being "
-                        "simulated (the paper's added-mass case)",
-                        Patterns::Bool());
+      prm.add_parameter("model", p.model,
+                        "dem: the spheres are simulated; rigid: the fill's mass rides as a rigid body at the "
+                        "cavity centre, carried as a fill at rest loads the structure (the paper's added-mass "
+                        "case); auto: rigid at a point whose cavity acceleration, predicted with the fill "
+                        "rigid, is below particles/rigid_below g, dem elsewhere (docs/rigid-fill)");
+      prm.add_parameter("rigid_below", p.rigid_below,
+                        "Cavity acceleration / g below which particles/model = auto takes the rigid fill [-] "
+                        "(docs/rigid-fill: the measured difference to the simulated fill)",
+                        Patterns::Double(0.0, 1.0));
       prm.add_parameter("skin", p.skin,
                         "Neighbour skin as a fraction of the largest diameter [-]: changes the speed, not the "
                         "contacts (rebuilt when a sphere has moved half of it)",

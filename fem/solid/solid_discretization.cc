@@ -3,6 +3,7 @@
 #include "fem/solid/solid_discretization.h"
 
 #include "core/invalid_parameter.h"
+#include "fem/carried_body.h"
 
 #include <deal.II/base/hdf5.h>
 #include <deal.II/base/index_set.h>
@@ -111,14 +112,12 @@ namespace pdamp::fem
       return area;
     }
 
-    // Box inertia at the centre of mass (tip_body.h uses m (l^2 + h^2) / 12 about y).
+    // Box inertia at the centre of mass (fem/carried_body.h, as tip_body.h about y).
     Eigen::Matrix<double, 6, 6> box_body_mass(const CavityParameters& cavity, const double added_mass)
     {
       const double m = cavity.mass + added_mass;
-      const double l = cavity.length, w = cavity.width, h = cavity.height;
       Eigen::Matrix<double, 6, 1> d;
-      d << m, m, m, m * (w * w + h * h) / 12.0, m * (l * l + h * h) / 12.0,
-        m * (l * l + w * w) / 12.0;
+      d << m, m, m, m * box_inertia_per_mass(cavity);
       return d.asDiagonal();
     }
 

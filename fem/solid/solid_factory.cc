@@ -1,11 +1,13 @@
 #include "fem/solid/solid_factory.h"
 
 #include "core/invalid_parameter.h"
+#include "fem/carried_body.h"
 #include "fem/linear_structure.h"
 #include "fem/modal_reduction.h"
 
 #include <algorithm>
 #include <cstdio>
+#include <utility>
 
 namespace pdamp::fem
 {
@@ -64,6 +66,13 @@ namespace pdamp::fem
       }
       return out;
     }
+
+    LinearSystem solid_modal_system(const SolidModel& m, const SolidModeSelection which)
+    {
+      const unsigned int k     = m.structure_inputs().structure.modes;
+      const SolidModes   modes = m.modes_for(SolidMass::consistent, which, k);
+      return modal_system(modes.selected(which, k));
+    }
   } // namespace
 
   std::unique_ptr<Structure> make_solid_structure(const StructureInputs&     c,
@@ -71,11 +80,19 @@ namespace pdamp::fem
                                                   const SolidModeSelection which)
   {
     require_solid(c);
-    const SolidModel m(c, solid);
-    if (!traits(c.structure.model).modal) // solid: the full mesh
+    if (!traits(c.structure.model).modal) // solid: the full mesh, an added mass on the cavity's body
+    {
+      const SolidModel m(c, solid);
       return std::make_unique<SolidExplicitStructure>(m.explicit_setup(damped_modes(m)));
-    const SolidModes modes = m.modes_for(SolidMass::consistent, which, c.structure.modes);
-    return std::make_unique<LinearStructure>(modal_system(modes.selected(which, c.structure.modes)));
+    }
+    // As the Eigen reductions carry an added mass (fem/carried_body.h): the empty solid's modes
+    // with the body through the attachment, the structure a simulated fill acts on.
+    StructureInputs empty = c;
+    empty.added_mass      = 0.0;
+    LinearSystem s        = solid_modal_system(SolidModel(empty, solid), which);
+    if (c.added_mass > 0.0)
+      carry_rigid_body(s, c.added_mass, box_inertia_per_mass(c.cavity));
+    return std::make_unique<LinearStructure>(std::move(s));
   }
 
   ModalData solid_reference_modes(const StructureInputs& c, const SolidParameters& solid,

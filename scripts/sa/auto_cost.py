@@ -14,7 +14,7 @@ simulated time per point is assumed (the stopping rule's length does not follow 
 without particles keep the fixed step (auto has no contact to resolve).
 Where the fill changes nothing: the 64 and 512 fills at 200mV at 34 and 36 Hz (cavity
 acceleration ~0.02-0.05 g, far below the 1 g at which spheres leave the floor), simulated by DEM
-against `particles/rigid = true` (the fill's mass carried rigidly), both from the linear steady
+against `particles/model = rigid` (the fill's mass carried rigidly), both from the linear steady
 state over the same drive: the amplitude difference and the cost the rigid fill saves.
 """
 import os
@@ -72,9 +72,9 @@ def ride_along_rows(pdamp, quick):
     for case in ("spheres64_200mV",) if quick else ("spheres64_200mV", "spheres512_200mV"):
         for f in (34.0, 36.0):
             out = {"case": case, "part": "ride", "frequency_hz": f}
-            for name, rigid in (("dem", "false"), ("rigid", "true")):
+            for name in ("dem", "rigid"):
                 r = common.pdamp_json(pdamp, ["run", os.path.join(CASES, case + ".prm")] + common.sets({
-                    "structure/model": "lumped", "drive/frequency": f, "particles/rigid": rigid,
+                    "structure/model": "lumped", "drive/frequency": f, "particles/model": name,
                     "time/min": drive, "time/max": drive}))
                 out[name] = {"tip_amplitude_m": r["tip_amplitude_m"], "wall_s": r["wall_time_s"],
                              "settle_s": r["settle_time_s"]}
@@ -145,7 +145,7 @@ def table(rows):
                   "%.6g" % (g["tip_amplitude_m"] * 1e3), "%.2g" % (d["tip_amplitude_m"] / g["tip_amplitude_m"] - 1.0),
                   "%.2f / %.3f" % (d["wall_s"], g["wall_s"]), "%.1f" % (d["wall_s"] / max(g["wall_s"], 1e-9))])
     if t:
-        text += "\nWhere the fill changes nothing: riding along below 1 g, DEM against particles/rigid = true:\n\n"
+        text += "\nWhere the fill changes nothing: riding along below 1 g, DEM against particles/model = rigid:\n\n"
         text += common.markdown_table(["case", "f [Hz]", "tip amplitude DEM [mm]", "rigid fill [mm]", "DEM / rigid - 1",
                                        "wall of the point DEM / rigid [s]", "cost saved [x]"], t)
     return text

@@ -61,16 +61,14 @@ namespace
 } // namespace
 
 // A fill that moves with the cavity at every level (M*/m = 1) is the rigid fill: the prediction
-// has the frequency response of the rigid fill's sweep (`particles/rigid`, whose points start in
-// the linear steady state) to a constant factor. The factor is the drive's: a drive level is a
-// tip-equivalent force, turned into the stinger's force by each structure's own first mode, and
-// the rigid fill's structure carries the fill in its modes while the prediction, like a coupled
-// DEM point, drives the empty cavity's structure (0.35 %). On eb, with all its unknowns, the
-// factor is the same at the 3 frequencies to 1e-6 (52 s of sweep); on eb-modal, here, the two
-// structures' truncated modes differ by 2e-4. 1e-3 is far below what a wrong mass or stiffness
-// changes between the resonance's flanks (a 1e-3 shift of the resonance moves the ratio by
-// about 4 % at 36.5 Hz and more at 37.5). One response, stable, at every frequency; both sweeps
-// alike.
+// has the frequency response of the rigid fill's sweep (`particles/model = rigid`, whose points
+// start in the linear steady state). Both carry the fill on the empty structure's modes with its
+// drive (fem/carried_body.h), so they are one linear model, and the sweep's points differ from
+// its exact response by the central difference's error only, within 1e-3 even on a resonance
+// flank (coupling/frequency_point.cc; measured 3e-5 to 2e-4 here). 1e-3 is far below what a wrong
+// mass or stiffness changes between the resonance's flanks (a 1e-3 shift of the resonance moves
+// the ratio by about 4 % at 36.5 Hz and more at 37.5), and than the 0.35 % of a drive converted
+// by the loaded structure's mode. One response, stable, at every frequency; both sweeps alike.
 TEST(PredictCommand, AFillThatRidesAlongAtEveryLevelIsTheRigidFill)
 {
   const std::string dir = scratch_dir("predict_rigid");
@@ -79,17 +77,15 @@ TEST(PredictCommand, AFillThatRidesAlongAtEveryLevelIsTheRigidFill)
   ASSERT_EQ(predicted.exit_code, 0) << predicted.err;
   const auto rigid =
     run_pdamp("sweep " + case64 + modal +
-              " --set particles/rigid=true --set sweep/refine_rounds=0 --json --quiet");
+              " --set particles/model=rigid --set sweep/refine_rounds=0 --json --quiet");
   ASSERT_EQ(rigid.exit_code, 0) << rigid.err;
   const auto up = json_array(predicted.out, "up_tip_amplitude"), down = json_array(predicted.out, "down_tip_amplitude");
   const auto want = json_array(rigid.out, "tip_amplitude_m");
   ASSERT_EQ(up.size(), 3u);
   ASSERT_EQ(want.size(), 3u);
-  const double factor = up[0] / want[0];
-  EXPECT_NEAR(factor, 1.0, 0.01) << "the drive's conversion differs by a fraction of a percent";
   for (std::size_t k = 0; k < up.size(); ++k)
   {
-    EXPECT_NEAR(up[k] / want[k], factor, 1e-3) << k;
+    EXPECT_NEAR(up[k] / want[k], 1.0, 1e-3) << k;
     EXPECT_EQ(up[k], down[k]) << k;
     EXPECT_EQ(json_array(predicted.out, "responses_per_frequency")[k], 1.0) << k;
   }

@@ -6,6 +6,7 @@ pdamp_add_test(test_fem
     explicit_stepping_test.cc
     steady_state_test.cc
     steady_start_test.cc
+    carried_body_test.cc
     attachment_test.cc
     modal_truncation_test.cc
     cavity_envelope_test.cc

@@ -42,16 +42,18 @@ namespace
 } // namespace
 
 // A rigid fill adds mass, not damping: the added-mass case keeps the empty cavity's damping
-// matrix (the paper kept its tuned c), as every particle run does. Before, the modal ratio was
-// imposed on the loaded modes, giving sqrt(1 + m_f / m_eq) = 1.0137 times the damping.
-// Lumped: c equal to rounding. EB: the same C on the same unknowns. EB modal with all 2N modes
-// is the EB model in other coordinates: the receptances agree to 1e-9 relative (two LU solves of
-// a Q = 250 system, ~1e-13 x condition).
+// matrix (the paper kept its tuned c), as every particle run does; a modal ratio imposed on the
+// loaded modes would give sqrt(1 + m_f / m_eq) = 1.0137 times the damping.
+// Lumped: c equal to rounding, m_eq + m. EB: the same C on the same unknowns. EB modal with all
+// 2N modes, the body carried on the empty modes (fem/carried_body.h), is the EB model in other
+// coordinates: the receptances agree to rounding. The carried body fills the modal mass matrix,
+// whose solve rounds at eps (omega_max / omega_1)^2 = 1.1e-16 x 2.0e6 = 2.2e-10, amplified up
+// to the Q = 250 of the resonance nearby: 6e-8 bounds it (measured 7e-9 at 37.5 Hz).
 TEST(FemSteadyStart, AddedMassKeepsTheEmptyCavityDamping)
 {
   const LinearSystem lumped_empty = build_system(scene("lumped"));
   const LinearSystem lumped_full  = build_system(scene("lumped", fill_mass));
-  EXPECT_GT(lumped_full.mass(0, 0), lumped_empty.mass(0, 0) + 0.9 * fill_mass);
+  EXPECT_NEAR(lumped_full.mass(0, 0), lumped_empty.mass(0, 0) + fill_mass, 1e-15 * lumped_full.mass(0, 0));
   EXPECT_NEAR(lumped_full.damping(0, 0) / lumped_empty.damping(0, 0), 1.0, 1e-12);
 
   const LinearSystem eb_empty = build_system(scene("eb"));
@@ -61,7 +63,7 @@ TEST(FemSteadyStart, AddedMassKeepsTheEmptyCavityDamping)
   const auto eb    = make_structure(scene("eb", fill_mass));
   const auto modal = make_structure(scene("eb-modal", fill_mass, 20));
   for (const double f : {20.0, 37.5, 37.9, 38.3, 230.0})
-    EXPECT_NEAR(std::abs(modal->tip_receptance(f) / eb->tip_receptance(f) - 1.0), 0.0, 1e-9) << f << " Hz";
+    EXPECT_NEAR(std::abs(modal->tip_receptance(f) / eb->tip_receptance(f) - 1.0), 0.0, 6e-8) << f << " Hz";
 }
 
 // Static equilibrium: with a held wrench and no drive, a start from equilibrium does not move

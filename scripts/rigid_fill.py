@@ -1,0 +1,141 @@
+#!/usr/bin/python3
+"""The rigid fill against the simulated one below lift-off: the threshold of `particles/model = auto`.
+
+For each fill of the paper (1, 64 and 512 spheres) the tip amplitude of a coupled point with the
+fill simulated (DEM, from the linear steady state, seeds 1 and 2) is compared with the same point
+with the fill rigid (`particles/model = rigid`: its mass carried at the cavity centre through the
+structure the DEM fill acts on, fem/carried_body.h), at a drive force set so that the cavity's
+peak acceleration predicted with the fill rigid (`rigid_gamma`) is each of GAMMAS, on a resonance
+flank and near the loaded resonance. Where the DEM fill rides along the two must agree to within
+the DEM point's own error; the threshold is the largest Gamma below which they do, for every fill,
+well inside the points' tolerance (steady/tolerance, 2 % standard error).
+
+Writes OUT/rigid_fill.json, OUT/table.md and OUT/rigid_fill.png.
+Run: scripts/rigid_fill.py --pdamp build/apps/pdamp --out docs/rigid-fill [--jobs 2] [--quick]
+"""
+import argparse
+import concurrent.futures
+import json
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sa import common  # noqa: E402
+
+CASES = os.path.join(common.ROOT, "apps", "cases", "olson2003")
+FILLS = [("one_sphere_200mV", "1 x 6.35 mm"), ("spheres64_200mV", "64 x 1.59 mm"), ("spheres512_200mV", "512 x 0.79 mm")]
+GAMMAS = [0.1, 0.3, 0.5, 0.7, 0.85, 0.95]
+# A flank and the loaded first resonance (37.54 Hz lumped and eb-modal), where the tip is most
+# sensitive to the fill's mass: d ln X / d ln m is about 0.1 at 36 Hz and 8 at the peak.
+FREQUENCIES = [36.0, 37.54]
+SEEDS = [1, 2]
+UNIT_FORCE = 1e-3  # [N]: the rigid fill's response is linear, so Gamma scales with the force
+
+
+def run(pdamp, case, sets):
+    return common.pdamp_json(pdamp, ["run", os.path.join(CASES, case + ".prm")] + common.sets(sets))
+
+
+def point_sets(model, frequency, force, structure, extra=None):
+    s = {"structure/model": structure, "drive/frequency": frequency, "drive/level": "force",
+         "drive/force": "%.9g" % force, "particles/model": model, "time/start": "steady"}
+    s.update(extra or {})
+    return s
+
+
+def measure(pdamp, case, structure, frequency, gamma, quick):
+    """One row: the rigid point and the DEM points at the force that gives `gamma`."""
+    unit = run(pdamp, case, point_sets("rigid", frequency, UNIT_FORCE, structure))
+    force = UNIT_FORCE * gamma / unit["rigid_gamma"]
+    rigid = run(pdamp, case, point_sets("rigid", frequency, force, structure))
+    row = {"case": case, "structure": structure, "frequency_hz": frequency, "gamma_target": gamma,
+           "force_n": force, "rigid_gamma": rigid["rigid_gamma"],
+           "rigid": {"tip_amplitude_m": rigid["tip_amplitude_m"], "wall_s": rigid["wall_time_s"]}, "dem": []}
+    seeds = SEEDS[:1] if quick or case.startswith("one_sphere") else SEEDS
+    for seed in seeds:
+        extra = {"particles/seed": seed}
+        if quick:
+            extra.update({"time/min": 0.5, "time/max": 0.5})
+        d = run(pdamp, case, point_sets("dem", frequency, force, structure, extra))
+        omega = 2 * math.pi * frequency
+        row["dem"].append({"seed": seed, "tip_amplitude_m": d["tip_amplitude_m"],
+                           "tip_amplitude_stderr_m": d["tip_amplitude_stderr_m"],
+                           "gamma": d["tip_amplitude_accel_m"] * omega ** 2 / 9.81,
+                           "regime": d["regime"], "wall_s": d["wall_time_s"], "simulated_s": d["simulated_time_s"]})
+    return row
+
+
+def difference(row):
+    """(DEM - rigid) / rigid over the seeds, and its standard error: each seed's batch error and,
+    with two seeds, their spread (the larger of the two, as a bed's error omits the bed-to-bed part)."""
+    a = [d["tip_amplitude_m"] for d in row["dem"]]
+    x = row["rigid"]["tip_amplitude_m"]
+    mean = sum(a) / len(a)
+    batch = math.sqrt(sum(d["tip_amplitude_stderr_m"] ** 2 for d in row["dem"])) / len(a)
+    spread = abs(a[0] - a[1]) / 2 if len(a) == 2 else 0.0
+    return (mean - x) / x, max(batch, spread) / x
+
+
+def write_outputs(rows, out):
+    common.write_json(os.path.join(out, "rigid_fill.json"), rows)
+    table = []
+    for r in rows:
+        d, e = difference(r)
+        table.append([r["case"].replace("_200mV", ""), r["structure"], "%.2f" % r["frequency_hz"],
+                      "%.3f" % r["rigid_gamma"], "%.3f" % (sum(x["gamma"] for x in r["dem"]) / len(r["dem"])),
+                      ", ".join(sorted(set(x["regime"] for x in r["dem"]))),
+                      "%+.3f +- %.3f" % (100 * d, 100 * e),
+                      "%.0f" % (sum(x["wall_s"] for x in r["dem"]) / len(r["dem"]) / max(r["rigid"]["wall_s"], 1e-3))])
+    with open(os.path.join(out, "table.md"), "w") as f:
+        f.write(common.markdown_table(["fill", "model", "f [Hz]", "rigid Gamma", "DEM Gamma", "DEM regime",
+                                       "(DEM - rigid) / rigid [%]", "cost DEM / rigid"], table))
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+    for ax, f in zip(axes, FREQUENCIES):
+        for (case, label), marker in zip(FILLS, "osd"):
+            for structure, style in (("lumped", "-"), ("eb-modal", "--")):
+                pts = [r for r in rows if r["case"] == case and r["structure"] == structure and r["frequency_hz"] == f]
+                if not pts:
+                    continue
+                g = [r["rigid_gamma"] for r in pts]
+                de = [difference(r) for r in pts]
+                ax.errorbar(g, [100 * d for d, _ in de], yerr=[200 * e for _, e in de], marker=marker, ls=style,
+                            capsize=3, label="%s, %s" % (label, structure))
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.set_xlabel("cavity peak acceleration with the fill rigid, Gamma [g]")
+        ax.set_title("%.2f Hz" % f)
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("tip amplitude, (DEM - rigid) / rigid [%] (+-2 s.e.)")
+    axes[0].legend(fontsize=8)
+    common.save_figure(fig, out, "rigid_fill.png", plt)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--pdamp", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--quick", action="store_true", help="one fill, two levels, 0.5 s points (a smoke test)")
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    jobs = []
+    fills = FILLS[1:2] if a.quick else FILLS
+    gammas = [0.1, 0.5] if a.quick else GAMMAS
+    frequencies = FREQUENCIES[:1] if a.quick else FREQUENCIES
+    for case, _ in fills:
+        for f in frequencies:
+            for g in gammas:
+                jobs.append((case, "lumped", f, g))
+                if case.startswith("spheres64") and not a.quick:
+                    jobs.append((case, "eb-modal", f, g))
+    with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        rows = list(pool.map(lambda j: measure(a.pdamp, j[0], j[1], j[2], j[3], a.quick), jobs))
+    write_outputs(rows, a.out)
+    print(open(os.path.join(a.out, "table.md")).read())
+
+
+if __name__ == "__main__":
+    main()

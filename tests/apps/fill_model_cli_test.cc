@@ -1,0 +1,91 @@
+// `particles/model`: the rigid fill against the simulated one, `auto`'s choice per point, its
+// record in the JSON and the sweep file, and the state a continuation hands between the two.
+#include "run_pdamp.h"
+
+#include <deal.II/base/hdf5.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+using namespace pdamp::testing;
+
+namespace
+{
+  const std::string sphere = PDAMP_SOURCE_DIR "/apps/cases/olson2003/one_sphere_200mV.prm";
+  // PointFill codes (coupling/point_regime.h), as the arrays of the JSON and the file carry them.
+  constexpr double dem_code = 1.0, rigid_code = 2.0;
+  // PointStart codes (coupling/point_start.h).
+  constexpr double steady_code = 0.0, continued_code = 3.0;
+  // PointRegime code of a bouncing fill.
+  constexpr double bouncing_code = 2.0;
+} // namespace
+
+// Far below lift-off (34 Hz at 200mV: 0.02 g) the single sphere rests on the floor and the
+// simulated point is the rigid fill's: on lumped the rigid fill is m_eq + m, which is what the
+// resting sphere's contact force adds, so they differ by the contact's compliance ((f / f_c)^2,
+// 4e-7 at a 60 kHz contact) and the DEM point's own error (its standard error, checked below
+// 1e-4). 5e-4 bounds both with room; the rigid point costs a fraction of the simulated one.
+TEST(FillModel, ARigidFillIsTheSimulatedFillAtRest)
+{
+  const std::string point = "run " + sphere + " --set structure/model=lumped --set drive/frequency=34 --json --quiet";
+  const auto        dem   = run_pdamp(point + " --set particles/model=dem");
+  const auto        rigid = run_pdamp(point + " --set particles/model=rigid");
+  ASSERT_EQ(dem.exit_code, 0) << dem.err;
+  ASSERT_EQ(rigid.exit_code, 0) << rigid.err;
+  const double a_dem = json_number(dem.out, "tip_amplitude_m"), a_rigid = json_number(rigid.out, "tip_amplitude_m");
+  EXPECT_LT(json_number(dem.out, "tip_amplitude_stderr_m"), 1e-4 * a_dem);
+  EXPECT_NEAR(a_dem / a_rigid, 1.0, 5e-4);
+  EXPECT_NE(dem.out.find("\"fill_model\":\"dem\""), std::string::npos) << dem.out;
+  EXPECT_NE(rigid.out.find("\"fill_model\":\"rigid\""), std::string::npos) << rigid.out;
+  EXPECT_NE(rigid.out.find("\"regime\":\"ride-along\""), std::string::npos) << rigid.out;
+  EXPECT_LT(json_number(rigid.out, "rigid_gamma"), 0.05);
+}
+
+// `auto` on an increasing sweep through 34 Hz (0.02 g with the fill rigid) and the loaded
+// resonance (37.54 Hz, about 1.1 g): rigid, then simulated; the simulated point takes the state
+// the rigid one hands over, its steady state with the settled sphere carried on the floor (start `steady`).
+// Coming down, the sphere that bounced at the resonance is still simulated at 34 Hz (a bouncing
+// fill keeps bouncing below 1 g on the way down), continuing its state. Each point records its
+// model and the predicted Gamma, in the JSON and in the sweep file with the codes' key.
+TEST(FillModel, AutoTakesTheRigidFillBelowItsThresholdAndRecordsIt)
+{
+  const std::string dir   = scratch_dir("fill_model_auto");
+  const std::string sweep = "sweep " + sphere +
+                            " --set structure/model=lumped --set particles/model=auto --set sweep/refine_rounds=0"
+                            " --set time/min=0.5 --set time/max=1 --json --quiet";
+  const auto up = run_pdamp(sweep + " --set sweep/mode=up --set sweep/frequencies=34,37.54 -o " + dir + "/up.h5");
+  ASSERT_EQ(up.exit_code, 0) << up.err;
+  EXPECT_EQ(json_array(up.out, "fill_model"), (std::vector<double>{rigid_code, dem_code})) << up.out;
+  EXPECT_EQ(json_array(up.out, "start"), (std::vector<double>{steady_code, steady_code})) << up.out;
+  const std::vector<double> gamma = json_array(up.out, "rigid_gamma");
+  ASSERT_EQ(gamma.size(), 2u);
+  EXPECT_LT(gamma[0], 0.5);
+  EXPECT_GT(gamma[1], 1.0);
+
+  dealii::HDF5::File file(dir + "/up.h5", dealii::HDF5::File::FileAccessMode::open);
+  auto               g = file.open_group("sweep");
+  EXPECT_EQ(g.get_attribute<std::string>("fill_model_codes"), "0 none, 1 dem, 2 rigid");
+  EXPECT_EQ(g.open_dataset("fill_model").read<std::vector<int>>(), (std::vector<int>{2, 1}));
+  EXPECT_EQ(g.open_dataset("rigid_gamma").get_attribute<std::string>("units"), "1");
+
+  const auto down = run_pdamp(sweep + " --set sweep/mode=down --set sweep/frequencies=34,37.54");
+  ASSERT_EQ(down.exit_code, 0) << down.err;
+  EXPECT_EQ(json_array(down.out, "fill_model"), (std::vector<double>{dem_code, dem_code})) << down.out;
+  EXPECT_EQ(json_array(down.out, "frequency_hz"), (std::vector<double>{37.54, 34.0})) << down.out; // as run
+  EXPECT_EQ(json_array(down.out, "regime")[0], bouncing_code) << down.out;
+  EXPECT_EQ(json_array(down.out, "start")[1], continued_code) << down.out;
+}
+
+// Bad entries are refused before any work, naming the entry.
+TEST(FillModel, BadEntriesAreRefused)
+{
+  for (const std::string set : {"particles/model=gas", "particles/rigid_below=1.5", "particles/rigid_below=-0.1"})
+  {
+    const auto r = run_pdamp("run " + sphere + " --set " + set);
+    EXPECT_EQ(r.exit_code, 2) << set;
+    EXPECT_NE(r.err.find(set.substr(0, set.find('='))), std::string::npos) << r.err;
+  }
+}
