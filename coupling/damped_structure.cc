@@ -102,6 +102,7 @@ namespace pdamp::coupling
     // The fill, placed in the cavity at the structure's rest position (the same for every K).
     const dem::ImpactSpeeds impacts = fastest_impacts(p, particles, cavity_motions(frequencies));
     const CavityMotion      rest    = structure_->attachment_motion();
+    rest_                           = rest;
     for (auto& x : particles.position_world)
       x = rest.rotation_world * x + rest.position_world;
     dem::StepperSetup setup;
@@ -150,15 +151,20 @@ namespace pdamp::coupling
       modes_.emplace_back(frequency, m);
       at = std::prev(modes_.end());
     }
-    fem::StructureInputs c = inputs_;
-    c.structure.modes      = at->second.modes;
-    c.structure.modes_auto = false;
-    c.added_mass           = carries ? fill_.mass : 0.0;
+    return built_with(at->second.modes, carries);
+  }
+
+  fem::Structure& DampedStructure::built_with(const unsigned int modes, const bool carries)
+  {
     auto found = std::find_if(structures_.begin(), structures_.end(),
-                              [&](const Built& b) { return b.modes == c.structure.modes && b.carries == carries; });
+                              [&](const Built& b) { return b.modes == modes && b.carries == carries; });
     if (found == structures_.end())
     {
-      structures_.push_back({c.structure.modes, carries, make_structure_(c)});
+      fem::StructureInputs c = inputs_;
+      c.structure.modes      = modes;
+      c.structure.modes_auto = false;
+      c.added_mass           = carries ? fill_.mass : 0.0;
+      structures_.push_back({modes, carries, make_structure_(c)});
       found = std::prev(structures_.end());
     }
     return *found->structure;
@@ -252,12 +258,14 @@ namespace pdamp::coupling
 
   void DampedStructure::checkpoint(StateArchive& a)
   {
-    a(settling_, used_, fast_before_, last_fill_, last_regime_, point_fill_);
+    a(settling_, used_, fast_before_, last_fill_, last_regime_, point_fill_, point_gamma_);
     bool settled = settled_ != nullptr;
     a.expect_equal(dem_ != nullptr, "fill (simulated or not)");
     a(settled);
     if (a.loading() && settled && settled_ == nullptr)
       settled_ = dem_->clone(); // its state follows
+    if (a.loading() && !settled)
+      settled_.reset(); // a state from before the fill first settled (rigid points before it)
     if (settled)
       settled_->checkpoint(a);
     if (dem_ != nullptr)
@@ -270,12 +278,11 @@ namespace pdamp::coupling
     a(k, carries);
     if (a.loading())
     {
-      const auto found = std::find_if(structures_.begin(), structures_.end(),
-                                      [&](const Built& b) { return b.modes == k && b.carries == carries; });
-      if (found == structures_.end())
+      const bool known = std::any_of(modes_.begin(), modes_.end(), [&](const auto& m) { return m.second.modes == k; });
+      if (!known)
         throw std::invalid_argument("--restart: the checkpoint's structure keeps " + std::to_string(k) +
                                     " modes, which this run's frequencies do not use");
-      structure_ = found->structure.get();
+      structure_ = &built_with(k, carries); // a carrying one is built when a rigid point first needs it
     }
     structure_->checkpoint(a);
   }
@@ -288,8 +295,10 @@ namespace pdamp::coupling
       return coupling::PointFill::rigid;
     if (p_.particles.model == dem::FillModel::dem)
       return coupling::PointFill::dem;
-    const bool bouncing_on = start == coupling::PointStart::continued && used_ &&
-                             last_fill_ == coupling::PointFill::dem && last_regime_ == coupling::PointRegime::bouncing;
+    // A thrown start asks for the bouncing branch; a fill that bounced keeps bouncing below 1 g.
+    const bool bouncing_on = start == coupling::PointStart::thrown ||
+                             (start == coupling::PointStart::continued && used_ && last_fill_ == coupling::PointFill::dem &&
+                              last_regime_ == coupling::PointRegime::bouncing);
     return gamma < p_.particles.rigid_below && !bouncing_on ? coupling::PointFill::rigid : coupling::PointFill::dem;
   }
 
@@ -355,7 +364,7 @@ namespace pdamp::coupling
       dem_->checkpoint(back);
     point.checkpoint(restore);
     restore.expect_end();
-    return finish(point, model, std::numeric_limits<double>::quiet_NaN());
+    return finish(point, model, point_gamma_);
   }
 
   coupling::PointResult DampedStructure::run(const double frequency, const coupling::PointStart start,
@@ -375,12 +384,13 @@ namespace pdamp::coupling
       const coupling::PointFill  model = fill_model_at(gamma, start);
       const coupling::PointSetup setup = point_setup(frequency, start, model, progress, on_step, checkpoint);
       point_fill_                      = model;
+      point_gamma_                     = gamma;
       select(frequency, model == coupling::PointFill::rigid);
       if (model == coupling::PointFill::dem && settled_ == nullptr)
       {
-        // Once per case, with the structure at rest (its weight and the fill's are left out
-        // while settling, docs/design.md section 1).
-        settling_ = coupling::settle_fill(*structure_, *dem_, coupling::settling_rules(p_.time));
+        // Once per case, in the cavity held at its rest pose (its weight and the fill's are left
+        // out while settling, docs/design.md section 1), whatever points ran rigid before.
+        settling_ = coupling::settle_fill(rest_, *dem_, coupling::settling_rules(p_.time));
         if (!settling_.at_rest)
           std::cerr << "pdamp: warning: the fill is not at rest after time/settle_max = " << p_.time.settle_max
                     << " s: kinetic energy " << settling_.kinetic_energy_j << " J, above "

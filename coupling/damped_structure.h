@@ -11,7 +11,8 @@
  * particles/rigid_below g: there the fill cannot lift off and rides along, and the DEM answer
  * differs from the rigid one by what docs/rigid-fill measures. A continued point stays DEM after a
  * DEM point that bounced, since a bouncing fill keeps bouncing below 1 g on the way down (the
- * single sphere to 0.53 g, docs/predict). A rigid point starts in its linear steady state, its
+ * single sphere to 0.53 g, docs/predict), and so does a thrown start (a start on the bouncing
+ * branch). A rigid point starts in its linear steady state, its
  * exact answer, whatever the sweep asks; a DEM point after a rigid one in a continuation starts
  * from the state the rigid fill hands over: the same steady state at its own frequency with the
  * settled bed carried on the floor, moving with the cavity (`steady`, coupling/point_start.h).
@@ -141,6 +142,8 @@ namespace pdamp::coupling
     std::vector<dem::CavityShaking> cavity_motions(const std::vector<double>& frequencies);
     /// The structure of frequency f, empty or carrying the fill rigid, built on first use.
     fem::Structure& built(double frequency, bool carries);
+    /// The structure with K modes, empty or carrying, built on first use.
+    fem::Structure& built_with(unsigned int modes, bool carries);
     /// built(), made the current one.
     fem::Structure& select(double frequency, bool carries = false);
 
@@ -165,6 +168,8 @@ namespace pdamp::coupling
     coupling::PointFill              last_fill_   = coupling::PointFill::none; ///< of the last point run
     coupling::PointRegime            last_regime_ = coupling::PointRegime::no_fill;
     coupling::PointFill              point_fill_  = coupling::PointFill::none; ///< of the point running
+    double                           point_gamma_ = 0.0; ///< its rigid_gamma
+    CavityMotion                     rest_;              ///< the cavity at rest, where the fill settles
     fem::StructureInputs             inputs_; ///< the case's structure, K unresolved
     fem::FillLoad                    fill_;   ///< the simulated fill's load, for the mode rule
     bool                             shared_modes_ = false; ///< a continued sweep: one K for all points

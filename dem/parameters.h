@@ -85,7 +85,8 @@ namespace pdamp::dem
     dem,   ///< every sphere simulated
     rigid, ///< the fill's mass as a rigid body at the cavity centre (the paper's added-mass case)
     /// rigid where the cavity's acceleration predicted with the fill rigid is below
-    /// particles/rigid_below (and the fill is not bouncing on from the point before), dem elsewhere
+    /// particles/rigid_below (and the fill is not bouncing on from the point before, nor thrown),
+    /// dem elsewhere
     automatic
   };
   /** @brief Keywords of FillModel. */
@@ -101,8 +102,11 @@ namespace pdamp::dem
     double       diameter = 1.59e-3;  ///< sphere diameter [m]
     unsigned int seed     = 1;        ///< seed of the random initial placement [-]
     std::string  start_file;          ///< LAMMPS data file with start positions; empty: random fill
-    FillModel    model = FillModel::dem; ///< how a point carries the fill
-    /// cavity acceleration / g below which `auto` takes the rigid fill (docs/rigid-fill) [-]
+    FillModel    model = FillModel::automatic; ///< how a point carries the fill
+    /// cavity acceleration / g below which `auto` takes the rigid fill [-]. 0.5: a start from
+    /// rest beats up to twice its steady amplitude, so the fill stays below 1 g whatever the
+    /// start; the lowest level a bouncing fill was seen at is 0.53 g, and riding fills differ from
+    /// the rigid one by <= 0.1 % +- 0.3 % up to 0.95 g (docs/rigid-fill).
     double       rigid_below = 0.5;
     /// neighbour skin / largest diameter (StepperOptions::skin_fraction): speed only, the
     /// contacts found are the same (docs/speed-accuracy, chart (d)) [-]

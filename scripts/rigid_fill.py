@@ -2,16 +2,16 @@
 """The rigid fill against the simulated one below lift-off: the threshold of `particles/model = auto`.
 
 For each fill of the paper (1, 64 and 512 spheres) the tip amplitude of a coupled point with the
-fill simulated (DEM, from the linear steady state, seeds 1 and 2) is compared with the same point
+fill simulated (DEM, from the linear steady state; two seeds where JOBS says) is compared with the same point
 with the fill rigid (`particles/model = rigid`: its mass carried at the cavity centre through the
 structure the DEM fill acts on, fem/carried_body.h), at a drive force set so that the cavity's
-peak acceleration predicted with the fill rigid (`rigid_gamma`) is each of GAMMAS, on a resonance
+peak acceleration predicted with the fill rigid (`rigid_gamma`) is each of the Gammas of JOBS, on a resonance
 flank and near the loaded resonance. Where the DEM fill rides along the two must agree to within
 the DEM point's own error; the threshold is the largest Gamma below which they do, for every fill,
 well inside the points' tolerance (steady/tolerance, 2 % standard error).
 
 Writes OUT/rigid_fill.json, OUT/table.md and OUT/rigid_fill.png.
-Run: scripts/rigid_fill.py --pdamp build/apps/pdamp --out docs/rigid-fill [--jobs 2] [--quick]
+Run: scripts/rigid_fill.py --pdamp build/apps/pdamp --out docs/rigid-fill [--jobs 2] [--quick | --no-run]
 """
 import argparse
 import concurrent.futures
@@ -25,11 +25,24 @@ from sa import common  # noqa: E402
 
 CASES = os.path.join(common.ROOT, "apps", "cases", "olson2003")
 FILLS = [("one_sphere_200mV", "1 x 6.35 mm"), ("spheres64_200mV", "64 x 1.59 mm"), ("spheres512_200mV", "512 x 0.79 mm")]
-GAMMAS = [0.1, 0.3, 0.5, 0.7, 0.85, 0.95]
 # A flank and the loaded first resonance (37.54 Hz lumped and eb-modal), where the tip is most
 # sensitive to the fill's mass: d ln X / d ln m is about 0.1 at 36 Hz and 8 at the peak.
-FREQUENCIES = [36.0, 37.54]
-SEEDS = [1, 2]
+FLANK, PEAK = 36.0, 37.54
+# (case, structure, frequency, Gammas, seeds, drive time [s], cycles per batch). Every point
+# starts steady (for a riding fill that is the rigid fill's state, its answer) and runs a fixed
+# drive time, long enough for 10 batches in its last 3/4: a DEM point of the 64 fill costs ~30 s
+# for 4 s, of the 512 fill ~100 s a second on this machine's cores.
+GAMMAS = [0.1, 0.3, 0.5, 0.7, 0.85, 0.95]
+JOBS = [
+    ("one_sphere_200mV", "lumped", FLANK, GAMMAS, [1], 4.0, 10),
+    ("one_sphere_200mV", "lumped", PEAK, GAMMAS, [1], 4.0, 10),
+    ("spheres64_200mV", "lumped", FLANK, GAMMAS, [1], 4.0, 10),
+    ("spheres64_200mV", "lumped", PEAK, GAMMAS, [1, 2], 4.0, 10),
+    ("spheres64_200mV", "eb-modal", PEAK, [0.3, 0.7, 0.95], [1], 4.0, 10),
+    ("spheres512_200mV", "lumped", PEAK, [0.3, 0.7, 0.95], [1], 2.0, 2),
+]
+QUICK_JOBS = [("spheres64_200mV", "lumped", FLANK, [0.1, 0.5], [1], 0.5, 2)]
+RIGID_BELOW = 0.5  # the default threshold (dem/parameters.h), drawn on the chart
 UNIT_FORCE = 1e-3  # [N]: the rigid fill's response is linear, so Gamma scales with the force
 
 
@@ -44,25 +57,27 @@ def point_sets(model, frequency, force, structure, extra=None):
     return s
 
 
-def measure(pdamp, case, structure, frequency, gamma, quick):
+def measure(pdamp, case, structure, frequency, gamma, seeds, drive_time, batch_cycles):
     """One row: the rigid point and the DEM points at the force that gives `gamma`."""
     unit = run(pdamp, case, point_sets("rigid", frequency, UNIT_FORCE, structure))
     force = UNIT_FORCE * gamma / unit["rigid_gamma"]
     rigid = run(pdamp, case, point_sets("rigid", frequency, force, structure))
     row = {"case": case, "structure": structure, "frequency_hz": frequency, "gamma_target": gamma,
-           "force_n": force, "rigid_gamma": rigid["rigid_gamma"],
+           "force_n": force, "rigid_gamma": rigid["rigid_gamma"], "drive_time_s": drive_time,
+           "batch_cycles": batch_cycles,
            "rigid": {"tip_amplitude_m": rigid["tip_amplitude_m"], "wall_s": rigid["wall_time_s"]}, "dem": []}
-    seeds = SEEDS[:1] if quick or case.startswith("one_sphere") else SEEDS
     for seed in seeds:
         extra = {"particles/seed": seed}
-        if quick:
-            extra.update({"time/min": 0.5, "time/max": 0.5})
+        extra.update({"time/min": drive_time, "time/max": drive_time, "steady/batch_cycles": batch_cycles})
         d = run(pdamp, case, point_sets("dem", frequency, force, structure, extra))
         omega = 2 * math.pi * frequency
         row["dem"].append({"seed": seed, "tip_amplitude_m": d["tip_amplitude_m"],
                            "tip_amplitude_stderr_m": d["tip_amplitude_stderr_m"],
                            "gamma": d["tip_amplitude_accel_m"] * omega ** 2 / 9.81,
-                           "regime": d["regime"], "wall_s": d["wall_time_s"], "simulated_s": d["simulated_time_s"]})
+                           "regime": d["regime"], "wall_s": d["wall_time_s"], "settle_s": d["settle_time_s"],
+                           "simulated_s": d["simulated_time_s"], "converged": d["converged"]})
+        print("%s %s %.2f Hz Gamma %.2f seed %d: %.0f s" % (case, structure, frequency, gamma, seed, d["wall_time_s"]),
+              flush=True)
     return row
 
 
@@ -72,7 +87,9 @@ def difference(row):
     a = [d["tip_amplitude_m"] for d in row["dem"]]
     x = row["rigid"]["tip_amplitude_m"]
     mean = sum(a) / len(a)
-    batch = math.sqrt(sum(d["tip_amplitude_stderr_m"] ** 2 for d in row["dem"])) / len(a)
+    # A point whose batches cannot give an error (too few) reports none: NaN, shown as such.
+    batch = math.sqrt(sum((d["tip_amplitude_stderr_m"] if d["tip_amplitude_stderr_m"] is not None else math.nan) ** 2
+                          for d in row["dem"])) / len(a)
     spread = abs(a[0] - a[1]) / 2 if len(a) == 2 else 0.0
     return (mean - x) / x, max(batch, spread) / x
 
@@ -94,7 +111,7 @@ def write_outputs(rows, out):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
-    for ax, f in zip(axes, FREQUENCIES):
+    for ax, f in zip(axes, (FLANK, PEAK)):
         for (case, label), marker in zip(FILLS, "osd"):
             for structure, style in (("lumped", "-"), ("eb-modal", "--")):
                 pts = [r for r in rows if r["case"] == case and r["structure"] == structure and r["frequency_hz"] == f]
@@ -108,31 +125,32 @@ def write_outputs(rows, out):
         ax.set_xlabel("cavity peak acceleration with the fill rigid, Gamma [g]")
         ax.set_title("%.2f Hz" % f)
         ax.grid(alpha=0.3)
+        ax.axvline(RIGID_BELOW, color="grey", ls=":", lw=1)
+        ax.text(RIGID_BELOW, ax.get_ylim()[1], " particles/rigid_below", va="top", fontsize=8, color="grey")
     axes[0].set_ylabel("tip amplitude, (DEM - rigid) / rigid [%] (+-2 s.e.)")
-    axes[0].legend(fontsize=8)
+    axes[1].legend(fontsize=8, loc="lower right")
     common.save_figure(fig, out, "rigid_fill.png", plt)
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--pdamp", required=True)
+    ap.add_argument("--pdamp", default=os.path.join(common.ROOT, "build", "apps", "pdamp"))
     ap.add_argument("--out", required=True)
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--quick", action="store_true", help="one fill, two levels, 0.5 s points (a smoke test)")
+    ap.add_argument("--no-run", action="store_true", help="redraw the table and chart from OUT/rigid_fill.json")
+    ap.add_argument("--quick", action="store_true", help="the 64 fill at two levels, 0.5 s points (a smoke test)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    jobs = []
-    fills = FILLS[1:2] if a.quick else FILLS
-    gammas = [0.1, 0.5] if a.quick else GAMMAS
-    frequencies = FREQUENCIES[:1] if a.quick else FREQUENCIES
-    for case, _ in fills:
-        for f in frequencies:
-            for g in gammas:
-                jobs.append((case, "lumped", f, g))
-                if case.startswith("spheres64") and not a.quick:
-                    jobs.append((case, "eb-modal", f, g))
+    if a.no_run:
+        with open(os.path.join(a.out, "rigid_fill.json")) as f:
+            write_outputs(json.load(f), a.out)
+        return
+    jobs = [(case, s, f, g, seeds, time, batch) for case, s, f, gammas, seeds, time, batch in
+            (QUICK_JOBS if a.quick else JOBS) for g in gammas]
+    # The costliest first, so that two workers finish together.
+    jobs.sort(key=lambda j: (j[0] != "spheres512_200mV", j[0] != "spheres64_200mV"))
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
-        rows = list(pool.map(lambda j: measure(a.pdamp, j[0], j[1], j[2], j[3], a.quick), jobs))
+        rows = list(pool.map(lambda j: measure(a.pdamp, *j), jobs))
     write_outputs(rows, a.out)
     print(open(os.path.join(a.out, "table.md")).read())
 

@@ -195,7 +195,8 @@ TEST(ExportRun, SeriesSnapshotsXdmfAndUff)
 {
   const std::string dir = scratch_dir("run_export");
   const auto        r   = run_pdamp("run --json --quiet --set particles/count=1 --set particles/diameter=6.35e-3 "
-                                    "--set time/settle=0.02 --set time/min=0.3 --set time/max=0.3 -o '" + dir +
+                                    "--set particles/model=dem --set time/settle=0.02 --set time/min=0.3 "
+                                    "--set time/max=0.3 -o '" + dir +
                                     "/r.h5' --uff '" + dir + "/r.uff'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const double f = 38.0, force = json_number(r.out, "tip_force_n");

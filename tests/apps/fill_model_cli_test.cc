@@ -24,24 +24,31 @@ namespace
 } // namespace
 
 // Far below lift-off (34 Hz at 200mV: 0.02 g) the single sphere rests on the floor and the
-// simulated point is the rigid fill's: on lumped the rigid fill is m_eq + m, which is what the
-// resting sphere's contact force adds, so they differ by the contact's compliance ((f / f_c)^2,
-// 4e-7 at a 60 kHz contact) and the DEM point's own error (its standard error, checked below
-// 1e-4). 5e-4 bounds both with room; the rigid point costs a fraction of the simulated one.
+// simulated point is the rigid fill's: the rigid fill is carried as the resting sphere loads the
+// structure (on lumped m_eq + m; on solid-modal the empty solid's modes with the body added
+// through the attachment), so they differ by the contact's compliance ((f / f_c)^2, 4e-7 at a
+// 60 kHz contact), the box inertia the rigid body has and the sphere lacks (second order in the
+// cavity's rotation, ~2 % of its translation: < 1e-4) and the DEM point's own error (its standard
+// error, checked below 1e-4). 5e-4 bounds them with room (measured 1e-4 on lumped, 7e-5 on
+// solid-modal); the rigid point costs a fraction of the simulated one.
 TEST(FillModel, ARigidFillIsTheSimulatedFillAtRest)
 {
-  const std::string point = "run " + sphere + " --set structure/model=lumped --set drive/frequency=34 --json --quiet";
-  const auto        dem   = run_pdamp(point + " --set particles/model=dem");
-  const auto        rigid = run_pdamp(point + " --set particles/model=rigid");
-  ASSERT_EQ(dem.exit_code, 0) << dem.err;
-  ASSERT_EQ(rigid.exit_code, 0) << rigid.err;
-  const double a_dem = json_number(dem.out, "tip_amplitude_m"), a_rigid = json_number(rigid.out, "tip_amplitude_m");
-  EXPECT_LT(json_number(dem.out, "tip_amplitude_stderr_m"), 1e-4 * a_dem);
-  EXPECT_NEAR(a_dem / a_rigid, 1.0, 5e-4);
-  EXPECT_NE(dem.out.find("\"fill_model\":\"dem\""), std::string::npos) << dem.out;
-  EXPECT_NE(rigid.out.find("\"fill_model\":\"rigid\""), std::string::npos) << rigid.out;
-  EXPECT_NE(rigid.out.find("\"regime\":\"ride-along\""), std::string::npos) << rigid.out;
-  EXPECT_LT(json_number(rigid.out, "rigid_gamma"), 0.05);
+  for (const std::string model : {"lumped", "solid-modal --set structure/modes=5 --set solid/refinement=0"})
+  {
+    const std::string point =
+      "run " + sphere + " --set drive/frequency=34 --json --quiet --set structure/model=" + model;
+    const auto dem   = run_pdamp(point + " --set particles/model=dem");
+    const auto rigid = run_pdamp(point + " --set particles/model=rigid");
+    ASSERT_EQ(dem.exit_code, 0) << dem.err;
+    ASSERT_EQ(rigid.exit_code, 0) << rigid.err;
+    const double a_dem = json_number(dem.out, "tip_amplitude_m"), a_rigid = json_number(rigid.out, "tip_amplitude_m");
+    EXPECT_LT(json_number(dem.out, "tip_amplitude_stderr_m"), 1e-4 * a_dem) << model;
+    EXPECT_NEAR(a_dem / a_rigid, 1.0, 5e-4) << model;
+    EXPECT_NE(dem.out.find("\"fill_model\":\"dem\""), std::string::npos) << dem.out;
+    EXPECT_NE(rigid.out.find("\"fill_model\":\"rigid\""), std::string::npos) << rigid.out;
+    EXPECT_NE(rigid.out.find("\"regime\":\"ride-along\""), std::string::npos) << rigid.out;
+    EXPECT_LT(json_number(rigid.out, "rigid_gamma"), 0.05) << model;
+  }
 }
 
 // `auto` on an increasing sweep through 34 Hz (0.02 g with the fill rigid) and the loaded
