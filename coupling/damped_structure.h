@@ -123,8 +123,11 @@ namespace pdamp::coupling
      * (for its time series and its rest pose, which every K shares). */
     const fem::Structure& structure() const { return *structure_; }
     /** @brief The fill's stepper (its particles() copies the arrays: ask only when needed),
-     * nullptr without a simulated fill. */
-    const dem::DemStepper* fill() const { return dem_.get(); }
+     * nullptr without a simulated fill or while the point runs (or last ran) the fill rigid. */
+    const dem::DemStepper* fill() const
+    {
+      return point_fill_ == coupling::PointFill::rigid ? nullptr : dem_.get();
+    }
 
   private:
     /// How a point at `frequency` started as `start` carries the fill (the file comment's rule).
