@@ -12,6 +12,7 @@ well inside the points' tolerance (steady/tolerance, 2 % standard error).
 
 Writes OUT/rigid_fill.json, OUT/table.md and OUT/rigid_fill.png.
 Run: scripts/rigid_fill.py --pdamp build/apps/pdamp --out docs/rigid-fill [--jobs 2] [--quick | --no-run]
+     scripts/rigid_fill.py --set-savings docs/olson2003/set   (what auto saves on the validation set)
 """
 import argparse
 import concurrent.futures
@@ -46,8 +47,8 @@ RIGID_BELOW = 0.5  # the default threshold (dem/parameters.h), drawn on the char
 UNIT_FORCE = 1e-3  # [N]: the rigid fill's response is linear, so Gamma scales with the force
 
 
-def run(pdamp, case, sets):
-    return common.pdamp_json(pdamp, ["run", os.path.join(CASES, case + ".prm")] + common.sets(sets))
+def run(pdamp, case, sets, command="run"):
+    return common.pdamp_json(pdamp, [command, os.path.join(CASES, case + ".prm")] + common.sets(sets))
 
 
 def point_sets(model, frequency, force, structure, extra=None):
@@ -132,14 +133,57 @@ def write_outputs(rows, out):
     common.save_figure(fig, out, "rigid_fill.png", plt)
 
 
+def set_savings(pdamp, set_dir):
+    """What `auto` would have carried rigid in a committed validation set (DIR/<model>/<case>.h5,
+    every point simulated): per damped curve file, the points whose cavity acceleration with the
+    fill rigid is below RIGID_BELOW (`rigid_gamma` of a rigid sweep at the same frequencies),
+    leaving out thrown starts and points that bounced (auto simulates a continuation whose fill
+    bounces on), and the share of the set's point wall time they took. An estimate: a continued
+    point after a bouncing one is counted when it rode along itself."""
+    import h5py
+    rows = []
+    for model in sorted(os.listdir(set_dir)):
+        if not os.path.isdir(os.path.join(set_dir, model)):
+            continue
+        for name in sorted(os.listdir(os.path.join(set_dir, model))):
+            case = name[:-3]
+            base = case.replace("_fresh", "")
+            if not name.endswith(".h5") or not base.startswith(("one_sphere", "spheres")):
+                continue
+            with h5py.File(os.path.join(set_dir, model, name), "r") as f:
+                s = f["sweep"]
+                freq, wall = s["frequency"][()], s["wall_time"][()]
+                start, regime = s["start"][()], s["regime"][()]
+            distinct = sorted(set(float(x) for x in freq))
+            r = run(pdamp, base, {"structure/model": model, "particles/model": "rigid", "sweep/mode": "fresh",
+                                  "sweep/starts": "steady", "sweep/refine_rounds": 0,
+                                  "sweep/frequencies": ",".join("%.12g" % x for x in distinct)}, command="sweep")
+            at = list(zip(r["frequency_hz"], r["rigid_gamma"]))
+
+            def gamma(x):  # the sweep's frequency nearest x (the list was printed to 12 digits)
+                return min(at, key=lambda fg: abs(fg[0] - x))[1]
+
+            rigid = [gamma(float(x)) < RIGID_BELOW and st != 2 and rg != 2 for x, st, rg in zip(freq, start, regime)]
+            saved = sum(w for w, k in zip(wall, rigid) if k)
+            rows.append([model, case, len(freq), sum(rigid), "%.0f" % wall.sum(), "%.0f" % saved,
+                         "%.0f %%" % (100 * saved / wall.sum())])
+    print(common.markdown_table(["model", "curve file", "points", "auto: rigid", "point wall [s]",
+                                 "of which rigid under auto [s]", "share"], rows))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--pdamp", default=os.path.join(common.ROOT, "build", "apps", "pdamp"))
-    ap.add_argument("--out", required=True)
+    ap.add_argument("--out", default=os.path.join(common.ROOT, "docs", "rigid-fill"))
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--no-run", action="store_true", help="redraw the table and chart from OUT/rigid_fill.json")
+    ap.add_argument("--set-savings", metavar="SET_DIR",
+                    help="instead: what auto would carry rigid in a validation set (e.g. docs/olson2003/set)")
     ap.add_argument("--quick", action="store_true", help="the 64 fill at two levels, 0.5 s points (a smoke test)")
     a = ap.parse_args()
+    if a.set_savings:
+        set_savings(a.pdamp, a.set_savings)
+        return
     os.makedirs(a.out, exist_ok=True)
     if a.no_run:
         with open(os.path.join(a.out, "rigid_fill.json")) as f:
