@@ -11,7 +11,8 @@ against frequency, as the paper's figures) and the table to DIR/table.md: resona
 and peak amplitude of every curve (its largest point: each sweep refines its grid at the peak,
 coupling/sweep_refinement.h; the frequency +- half the span of its neighbours), the
 accelerometer-processed peak (the paper's test processing), attenuation against the undamped
-peak of the same level and model with its error, the band mean, points (steady, bouncing),
+peak of the same level and model with its error, the band mean, points (steady, bouncing,
+carried rigid by particles/model = auto or rigid),
 simulated time per point and wall time. The figures draw each curve's accelerometer amplitude
 beside it, dotted.
 
@@ -207,9 +208,11 @@ def main(argv):
                     band, band_se = band_mean(f, a, se)
                     sel = curve_selection(data, d, st)
                     bouncing = int(np.sum(data["regime"][sel] == 2)) if "regime" in data else 0
+                    # sweep/fill_model_codes: 2 rigid (files written before the entry have none)
+                    rigid = int(np.sum(data["fill_model"][sel] == 2)) if "fill_model" in data else 0
                     rows.append(dict(model=model, level=level, case=case, curve=LABELS[case] + suffix, f=fp, a=ap,
                                      a_se=ape, bracket=bracket, accel=float(np.max(accel[c][2])), band=band,
-                                     band_se=band_se, n=len(f), conv=int(conv.sum()), bouncing=bouncing,
+                                     band_se=band_se, n=len(f), conv=int(conv.sum()), bouncing=bouncing, rigid=rigid,
                                      sim=float(data["simulated_time"][sel].mean()), thrown=st == 2,
                                      wall=float(data["wall_time"][sel].sum())))
         for fig, (level, members) in FIGURES.items():
@@ -224,7 +227,7 @@ def main(argv):
     with open(os.path.join(args.out, "table.md"), "w") as t:
         t.write(f"| model | level | curve | resonance [Hz] +- bracket | peak [mm] +- s.e. | accelerometer peak [mm] | "
                 f"peak attenuation vs undamped | mean {BAND[0]:g}-{BAND[1]:g} Hz [mm] +- s.e. | band-mean attenuation "
-                "vs added mass | points (steady, bouncing) | simulated s/point | wall s (sum of points) |\n"
+                "vs added mass | points (steady, bouncing, rigid) | simulated s/point | wall s (sum of points) |\n"
                 "|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             ref = [u for u in rows if u["model"] == r["model"] and u["level"] == r["level"] and u["case"] == "undamped"]
@@ -247,7 +250,7 @@ def main(argv):
             bracket = f"{r['bracket']:.3f}" if r["bracket"] == r["bracket"] else "grid end"
             t.write(f"| {r['model']} | {r['level']} | {r['curve']} | {r['f']:.3f} +- {bracket} | {1e3 * r['a']:.4f} +- "
                     f"{1e3 * r['a_se']:.2g} | {1e3 * r['accel']:.4f} | {att} | {1e3 * r['band']:.4f} +- "
-                    f"{1e3 * r['band_se']:.2g} | {batt} | {r['n']} ({r['conv']}, {r['bouncing']}) | {r['sim']:.2f} | "
+                    f"{1e3 * r['band_se']:.2g} | {batt} | {r['n']} ({r['conv']}, {r['bouncing']}, {r['rigid']}) | {r['sim']:.2f} | "
                     f"{r['wall']:.0f} |\n")
         if args.no_run:
             t.write("\nRedrawn from the sweeps already in the folder (--no-run): their commands and wall times are "
