@@ -127,7 +127,8 @@ def write_outputs(rows, out):
         ax.set_title("%.2f Hz" % f)
         ax.grid(alpha=0.3)
         ax.axvline(RIGID_BELOW, color="grey", ls=":", lw=1)
-        ax.text(RIGID_BELOW, ax.get_ylim()[1], " particles/rigid_below", va="top", fontsize=8, color="grey")
+        ax.text(RIGID_BELOW, 0.98, " particles/rigid_below", va="top", fontsize=8, color="grey",
+                transform=ax.get_xaxis_transform())
     axes[0].set_ylabel("tip amplitude, (DEM - rigid) / rigid [%] (+-2 s.e.)")
     axes[1].legend(fontsize=8, loc="lower right")
     common.save_figure(fig, out, "rigid_fill.png", plt)
