@@ -63,9 +63,7 @@ namespace pdamp::fem
     // (lumped: 0.15 % of the tip at 34 Hz, eb-modal 0.4 %) and be driven and damped otherwise.
     if (c.added_mass > 0.0 && rule != StableStepRule::all_unknowns)
     {
-      StructureInputs empty = c;
-      empty.added_mass      = 0.0;
-      LinearSystem s        = build_system(empty);
+      LinearSystem s = build_system(without_added_mass(c));
       carry_rigid_body(s, c.added_mass, box_inertia_per_mass(c.cavity));
       return s;
     }
@@ -82,9 +80,7 @@ namespace pdamp::fem
       // mode 1, as for a simulated fill (the loaded mode's would drive it 0.35 % harder).
       if (c.added_mass > 0.0)
       {
-        StructureInputs empty = c;
-        empty.added_mass      = 0.0;
-        const LinearSystem e  = case_beam_model(empty).system; // the same unknowns
+        const LinearSystem e = case_beam_model(without_added_mass(c)).system; // the same unknowns
         s.damping             = e.damping;
         s.drive               = e.drive;
       }

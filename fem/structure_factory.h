@@ -30,6 +30,13 @@ namespace pdamp::fem
     double drive_location = 0.0254; ///< stinger x_s from the root (`drive/location`) [m]
   };
 
+  /** @brief The same structure with nothing added at the cavity: what a simulated fill acts on. */
+  inline StructureInputs without_added_mass(StructureInputs c)
+  {
+    c.added_mass = 0.0;
+    return c;
+  }
+
   /**
    * @brief The LinearSystem of the case's model. `lumped`: m_eq, k_eq from mode 1 of the EB beam
    * with the empty cavity (beam/elements elements); `eb`: the beam itself; `eb-modal`: its first

@@ -87,9 +87,7 @@ namespace pdamp::fem
     }
     // As the Eigen reductions carry an added mass (fem/carried_body.h): the empty solid's modes
     // with the body through the attachment, the structure a simulated fill acts on.
-    StructureInputs empty = c;
-    empty.added_mass      = 0.0;
-    LinearSystem s        = solid_modal_system(SolidModel(empty, solid), which);
+    LinearSystem s = solid_modal_system(SolidModel(without_added_mass(c), solid), which);
     if (c.added_mass > 0.0)
       carry_rigid_body(s, c.added_mass, box_inertia_per_mass(c.cavity));
     return std::make_unique<LinearStructure>(std::move(s));
