@@ -41,6 +41,7 @@ add_library(pdamp_app STATIC
   output/run_series.cc
   output/shake_output.cc
   output/predicted_sweep.cc
+  output/step_check_results.cc
   output/sweep_results.cc
   session/run_context.cc
   output/uff.cc

@@ -14,6 +14,7 @@ add_library(pdamp_coupling
   parameters.cc
   point_fields.cc
   shaken_cavity.cc
+  step_check.cc
   step_choice.cc
   sweep_plan.cc
   sweep_refinement.cc

@@ -15,9 +15,9 @@ def mpi_command(cmd, ranks):
     return ["mpirun", "-np", str(ranks)] + cmd if ranks > 1 else cmd
 
 
-def run_sweep(pdamp, case_file, output, settings=(), ranks=1):
-    """Run `pdamp sweep case_file -o output --set s ...`; returns (wall seconds, command line)."""
-    cmd = [pdamp, "sweep", case_file, "--quiet", "-o", output]
+def run_sweep(pdamp, case_file, output, settings=(), ranks=1, options=()):
+    """Run `pdamp sweep case_file -o output [options] --set s ...`; returns (wall seconds, command line)."""
+    cmd = [pdamp, "sweep", case_file, "--quiet", "-o", output] + list(options)
     for s in settings:
         cmd += ["--set", s]
     cmd = mpi_command(cmd, ranks)

@@ -13,7 +13,9 @@ coupling/sweep_refinement.h; the frequency +- half the span of its neighbours), 
 accelerometer-processed peak (the paper's test processing), attenuation against the undamped
 peak of the same level and model with its error, the band mean, points (steady, bouncing,
 carried rigid by particles/model = auto or rigid),
-simulated time per point and wall time. The figures draw each curve's accelerometer amplitude
+simulated time per point and wall time, and with --check-step the step check of each damped curve
+(`pdamp sweep --check-step`: its peak and flank point at half the step, 3 fills, the change of the
+tip amplitude in per cent +- its standard error, coupling/step_check.h). The figures draw each curve's accelerometer amplitude
 beside it, dotted.
 
 --profile reduced keeps the case files' physics but samples fewer frequencies and shorter runs
@@ -24,6 +26,7 @@ full runs the case files as they are. --ranks N runs each sweep under mpirun -np
 import argparse
 import math
 
+import h5py
 import numpy as np
 import os
 import sys
@@ -146,6 +149,29 @@ def curve_selection(data, direction, start):
     return sel
 
 
+def step_checks(path, sel):
+    """The step checks of the curve whose points `sel` selects: [(peak?, relative difference,
+    its standard error, frequency)], peak first; empty for a file without them."""
+    with h5py.File(path, "r") as f:
+        if "sweep/step_check" not in f:
+            return []
+        g = f["sweep/step_check"]
+        point, peak = np.array(g["point"]), np.array(g["peak"])
+        rel, d, dse = np.array(g["relative_difference"]), np.array(g["difference"]), np.array(g["difference_stderr"])
+        freq, full = np.array(g["frequency"]), np.array(g["tip_amplitude_full"])
+    out = [(bool(peak[i]), float(rel[i]), float(dse[i] / full[i].mean()), float(freq[i]))
+           for i in range(len(point)) if sel[point[i]]]
+    return sorted(out, key=lambda c: not c[0])
+
+
+def step_check_cell(checks):
+    """The table's step-check cell: `peak; flank` changes in per cent +- s.e., '-' without."""
+    if not checks:
+        return "-"
+    return "; ".join(f"{'peak' if p else 'flank'} {100 * r:+.2f} +- {100 * e:.2f} % ({f:.2f} Hz)"
+                     for p, r, e, f in checks)
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--models", default="lumped,eb-modal", help="comma-separated structure models")
@@ -160,6 +186,8 @@ def main(argv):
     parser.add_argument("--before", default="",
                         help="a directory of earlier sweeps (same layout): also write before_after.md, how far each "
                              "curve's peak and band mean moved")
+    parser.add_argument("--check-step", action="store_true",
+                        help="run the damped sweeps with --check-step: the table gets each curve's step check")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="extra pdamp setting for every sweep, after the profile's (e.g. time/max=4)")
     args = parser.parse_args(argv)
@@ -198,7 +226,9 @@ def main(argv):
                         continue
                     wall, cmd = float("nan"), "(not rerun) " + output
                 else:
-                    wall, cmd = run_sweep(args.pdamp, case_file, output, settings, args.ranks)
+                    damped = case not in ("undamped", "added_mass")
+                    options = ["--check-step"] if args.check_step and damped else []
+                    wall, cmd = run_sweep(args.pdamp, case_file, output, settings, args.ranks, options)
                 commands.append(cmd)
                 print(f"{model:9s} {name:18s} {wall:8.1f} s", flush=True)
                 data = plot_sweep.read_sweep(output)
@@ -214,7 +244,7 @@ def main(argv):
                                      a_se=ape, bracket=bracket, accel=float(np.max(accel[c][2])), band=band,
                                      band_se=band_se, n=len(f), conv=int(conv.sum()), bouncing=bouncing, rigid=rigid,
                                      sim=float(data["simulated_time"][sel].mean()), thrown=st == 2,
-                                     wall=float(data["wall_time"][sel].sum())))
+                                     wall=float(data["wall_time"][sel].sum()), checks=step_checks(output, sel)))
         for fig, (level, members) in FIGURES.items():
             entries = [(os.path.join(args.out, model, f"{c}_{level}.h5"), LABELS[c]) for c in members
                        if c in cases and os.path.isfile(os.path.join(args.out, model, f"{c}_{level}.h5"))]
@@ -227,8 +257,9 @@ def main(argv):
     with open(os.path.join(args.out, "table.md"), "w") as t:
         t.write(f"| model | level | curve | resonance [Hz] +- bracket | peak [mm] +- s.e. | accelerometer peak [mm] | "
                 f"peak attenuation vs undamped | mean {BAND[0]:g}-{BAND[1]:g} Hz [mm] +- s.e. | band-mean attenuation "
-                "vs added mass | points (steady, bouncing, rigid) | simulated s/point | wall s (sum of points) |\n"
-                "|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+                "vs added mass | points (steady, bouncing, rigid) | simulated s/point | wall s (sum of points) | "
+                "step check: half - full step [%] +- s.e. |\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             ref = [u for u in rows if u["model"] == r["model"] and u["level"] == r["level"] and u["case"] == "undamped"]
             att = "-"
@@ -251,7 +282,7 @@ def main(argv):
             t.write(f"| {r['model']} | {r['level']} | {r['curve']} | {r['f']:.3f} +- {bracket} | {1e3 * r['a']:.4f} +- "
                     f"{1e3 * r['a_se']:.2g} | {1e3 * r['accel']:.4f} | {att} | {1e3 * r['band']:.4f} +- "
                     f"{1e3 * r['band_se']:.2g} | {batt} | {r['n']} ({r['conv']}, {r['bouncing']}, {r['rigid']}) | {r['sim']:.2f} | "
-                    f"{r['wall']:.0f} |\n")
+                    f"{r['wall']:.0f} | {step_check_cell(r['checks'])} |\n")
         if args.no_run:
             t.write("\nRedrawn from the sweeps already in the folder (--no-run): their commands and wall times are "
                     "those of the runs that made them (the folder's README).\n\nSweeps:\n\n")

@@ -11,6 +11,11 @@
 // that rank keeps. Each rank builds its structure + fill once; rank 0 holds every point, rewrites
 // the results file whenever it has new ones (an interrupted sweep keeps every point finished),
 // plans each round and sends the plan to the others.
+//
+// `--check-step` (coupling/step_check.h): after the rounds, each curve's peak and flank point run
+// again, an ensemble of fills at the sweep's step and at half of it; the runs are one more round
+// of the work queue, each rank building the structures + fills it needs (one per step and fill,
+// kept for the round). The check is not checkpointed: a sweep restarted in it runs it again.
 #include "apps/output/case_resolution.h"
 #include "apps/commands/commands.h"
 #include "apps/output/sweep_results.h"
@@ -22,6 +27,7 @@
 #include "apps/session/run_context.h"
 #include "apps/setup/structure_builder.h"
 #include "coupling/damped_structure.h"
+#include "coupling/step_check.h"
 
 #include <CLI/CLI.hpp>
 
@@ -32,6 +38,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <tuple>
 
 namespace pdamp
 {
@@ -41,7 +48,7 @@ namespace pdamp
     class Sweep : public JobStudy
     {
     public:
-      Sweep(RunContext& run, const CheckpointOptions& checkpoint_options)
+      Sweep(RunContext& run, const CheckpointOptions& checkpoint_options, const bool check_step)
         // First, so that the rank's accounts include building the structure (checkpointer_ is
         // only referred to until the first round).
         : runner_(*this, checkpointer_, "branch")
@@ -61,6 +68,7 @@ namespace pdamp
         // points. Started again with the same command, the sweep takes the plan and the finished
         // points from the sweep's file and continues each branch from its file.
         , checkpointer_(checkpoint_options, run, true)
+        , check_step_(check_step)
       {
         if (const std::optional<StudyCheckpoint> c = runner_.restored())
         {
@@ -87,9 +95,11 @@ namespace pdamp
         unsigned int round = 0;
         for (const auto& s : results_.plan())
           round = std::max(round, s.round);
+        bool completed = true;
         for (;; ++round)
         {
-          if (!run_round(round) || round >= p_.sweep.refine_rounds)
+          completed = run_round(round);
+          if (!completed || round >= p_.sweep.refine_rounds)
             break;
           // Rank 0 holds every point: it plans the next round, the others take its plan.
           std::vector<double> added;
@@ -106,6 +116,8 @@ namespace pdamp
             break;
           runner_.write(true);
         }
+        if (completed && check_step_)
+          run_step_check();
         runner_.finish();
         progress_->finish();
       }
@@ -141,8 +153,14 @@ namespace pdamp
       }
 
       // JobStudy: what rank 0 keeps and writes.
-      std::size_t n_finished() const override { return results_.n_done(); }
-      void        accept(std::vector<double>&& packed) override { (void)results_.set_packed(packed); }
+      std::size_t n_finished() const override { return results_.n_done() + results_.step_checks().n_done(); }
+      void        accept(std::vector<double>&& packed) override
+      {
+        if (StepCheckResults::is_packed_run(packed))
+          results_.step_checks().set_packed(packed);
+        else
+          (void)results_.set_packed(packed);
+      }
       void        write_results_file() override
       {
         if (!run_.output_path().empty())
@@ -295,6 +313,67 @@ namespace pdamp
           std::remove(path.c_str()); // its points are delivered
       }
 
+      /// The step check's round: rank 0 picks the points from the finished sweep, every rank
+      /// plans the same runs, the queue hands them out.
+      void run_step_check()
+      {
+        std::vector<double> targets;
+        if (runner_.rank() == 0)
+        {
+          std::vector<coupling::PointResult> points;
+          for (std::size_t k = 0; k < results_.plan().size(); ++k)
+            points.push_back(*results_.result(k));
+          targets = StepCheckResults::pack_targets(coupling::step_check_targets(results_.plan(), points, starts_));
+        }
+        targets = runner_.share_from_root(targets);
+        std::vector<std::optional<coupling::PointResult>> points;
+        for (std::size_t k = 0; k < results_.plan().size(); ++k)
+          points.push_back(results_.result(k));
+        const double dt = structure_.step_choice().dt;
+        results_.step_checks().plan(StepCheckResults::unpack_targets(targets), results_.plan(), points, dt, 0.5 * dt);
+        StepCheckResults& checks = results_.step_checks();
+        (void)runner_.run_round(checks.runs().size(), [&](const std::size_t u) {
+          const coupling::StepCheckRun&    run    = checks.runs()[u];
+          const coupling::StepCheckTarget& target = checks.targets()[run.target];
+          coupling::DampedStructure&       s      = check_structure(run.half, run.fill, target.fill_model);
+          const coupling::PointResult      r      = runner_.timed([&] {
+            return s.run(target.frequency, target.start, [&](const double f) { on_check_progress(u, f); });
+          });
+          checks.set(u, r);
+          runner_.deliver(checks.packed(u));
+        });
+      }
+
+      /// The structure + fill of a step-check run: the case at that step, particles/seed +
+      /// fill and the checked point's fill model, built on first use; the sweep's own where it
+      /// is that (a fresh start resets its state).
+      coupling::DampedStructure& check_structure(const bool half, const unsigned int fill, const coupling::PointFill model)
+      {
+        const dem::FillModel fixed = model == coupling::PointFill::rigid ? dem::FillModel::rigid : dem::FillModel::dem;
+        if (!half && fill == 0 && (model == coupling::PointFill::none || p_.particles.model == fixed))
+          return structure_;
+        auto& built = check_structures_[{half, fill, model}];
+        if (!built)
+        {
+          // The sweep's step as chosen (auto chooses it from the case, not the seed), fixed.
+          coupling::CaseParameters q = p_;
+          q.particles.seed += fill;
+          if (model != coupling::PointFill::none)
+            q.particles.model = fixed;
+          q.time.dt_auto = false;
+          q.time.dt      = (half ? 0.5 : 1.0) * structure_.step_choice().dt;
+          built = std::make_unique<coupling::DampedStructure>(q, q.sweep.frequency_list(), case_structure_factory(q),
+                                                              case_reference_modes(q));
+        }
+        return *built;
+      }
+
+      void on_check_progress(const std::size_t u, const double f)
+      {
+        runner_.keep_receiving();
+        progress_->update((static_cast<double>(u) + f) / static_cast<double>(results_.step_checks().runs().size()));
+      }
+
       void on_progress(const double f)
       {
         runner_.keep_receiving();
@@ -310,6 +389,10 @@ namespace pdamp
       SweepResults                       results_;
       Checkpointer                       checkpointer_;
       std::optional<Progress>            progress_;
+      const bool                         check_step_;
+      /// --check-step: the structures + fills of the other steps, fills and models, by (half, fill, model)
+      std::map<std::tuple<bool, unsigned int, coupling::PointFill>, std::unique_ptr<coupling::DampedStructure>>
+        check_structures_;
       std::map<std::size_t, std::string> states_;        ///< continuation: the state each point left
       std::size_t                        n_resumed_ = 0; ///< points taken from the sweep's checkpoint
     };
@@ -324,9 +407,14 @@ namespace pdamp
     add_uff_option(*command, *uff);
     auto checkpoint_options = std::make_shared<CheckpointOptions>();
     add_checkpoint_options(*command, *checkpoint_options);
-    command->callback([options, command_line, uff, checkpoint_options] {
+    auto check_step = std::make_shared<bool>(false);
+    command->add_flag("--check-step", *check_step,
+                      "after the sweep, run each curve's peak and flank point again, 3 fills (particles/seed, +1, +2) "
+                      "at the sweep's step and at half of it, and record the tip amplitude's change with its "
+                      "standard error (sweep/step_check/ in the results file; not checkpointed)");
+    command->callback([options, command_line, uff, checkpoint_options, check_step] {
       RunContext run(study_options(*options), "sweep", command_line);
-      Sweep      sweep(run, *checkpoint_options);
+      Sweep      sweep(run, *checkpoint_options, *check_step);
       sweep.run_all();
       sweep.finish(*uff);
     });

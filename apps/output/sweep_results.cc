@@ -257,6 +257,7 @@ namespace pdamp
       f.write_integers("sweep/peaks/direction", p.direction, "1");
       f.write_integers("sweep/peaks/start", p.start, "1");
       f.write_integers("sweep/peaks/points", p.points, "1");
+      step_checks_.write(f);
     }
     if (std::rename(part.c_str(), path.c_str()) != 0)
       throw std::runtime_error("cannot rename " + part + " to " + path);
@@ -333,6 +334,7 @@ namespace pdamp
                     p.interior[q] ? "" : " (at the end of the grid)");
       out << line;
     }
+    step_checks_.print(out);
   }
 
   JsonObject SweepResults::summary() const
@@ -352,6 +354,7 @@ namespace pdamp
       .add("peak_amplitude_m", p.amp)
       .add("peak_amplitude_stderr_m", p.stderr_amp)
       .add("peak_interior", as_doubles(p.interior));
+    step_checks_.add_to(j);
     return j;
   }
 } // namespace pdamp

@@ -3,11 +3,12 @@
  * @file sweep_results.h
  * @brief The points of a sweep as they finish: packed into numbers for a message from the rank
  * that computed one to rank 0, written to the results file as they arrive (so an interrupted
- * sweep keeps what it finished), and summarised as JSON. The plan grows by rounds
+ * sweep keeps what it finished), and summarised as JSON, with the sweep's step check beside them. The plan grows by rounds
  * (coupling/sweep_rounds.h); its points travel as numbers too, from rank 0 to the others.
  */
 #include "apps/output/json.h"
 #include "apps/output/results_file.h"
+#include "apps/output/step_check_results.h"
 #include "coupling/frequency_point.h"
 #include "coupling/sweep_plan.h"
 #include "coupling/sweep_rounds.h"
@@ -70,8 +71,13 @@ namespace pdamp
     /** @brief Summary: the finished points' arrays and each curve's peak. */
     JsonObject summary() const;
 
+    /** @brief The step check (`--check-step`), written, printed and summarised with the points. */
+    StepCheckResults&       step_checks() { return step_checks_; }
+    const StepCheckResults& step_checks() const { return step_checks_; }
+
   private:
     std::vector<coupling::SweepPoint>                  plan_;
     std::vector<std::optional<coupling::PointResult>> done_;
+    StepCheckResults                                   step_checks_;
   };
 } // namespace pdamp

@@ -7,7 +7,7 @@ pdamp_add_test(test_apps
   SOURCES cli_test.cc dem_cli_test.cc export_cli_test.cc progress_test.cc results_file_test.cc solid_cli_test.cc
           step_cli_test.cc structure_cli_test.cc sweep_cli_test.cc bad_input_test.cc
           restart_test.cc sweep_table_test.cc characterize_cli_test.cc predict_cli_test.cc
-          fill_model_cli_test.cc
+          fill_model_cli_test.cc step_check_cli_test.cc
   LIBS pdamp_app pdamp_dealii)
 target_compile_definitions(test_apps PRIVATE
   PDAMP_BINARY="$<TARGET_FILE:pdamp>"
