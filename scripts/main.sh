@@ -23,9 +23,12 @@ scripts/validate_olson2003.py --profile quick --models lumped --levels 200mV \
   --cases undamped,added_mass,one_sphere,spheres64 --pdamp "$pdamp" --out results/olson2003
 
 # The damper alone: one 1.59 mm sphere dropped on the cavity floor at 0.2 m/s (Olson's law),
-# and the default fill (64 x 1.59 mm) shaken at 5 g, 40 Hz for 0.1 s.
-$pdamp impact -o results/impact.h5
-$pdamp shake -o results/shake.h5
+# and the default fill (64 x 1.59 mm) shaken at 5 g, 40 Hz for 0.1 s. Both at the step that
+# resolves their fastest contact to time/accuracy (time/dt = auto): an impact's answer is the
+# per-impact loss that rule bounds, and the 5 g gas's power moves by up to 6 % at the paper's
+# 0.5 us (docs/speed-accuracy/README.md, part b), where both would warn.
+$pdamp impact --set time/dt=auto -o results/impact.h5
+$pdamp shake --set time/dt=auto -o results/shake.h5
 apps/plot_results.py results/shake.h5 --x series/time --y series/work_walls --y series/dissipated_normal \
   --y series/dissipated_friction_pp --y series/dissipated_friction_pw -o results/shake_energy.png
 

@@ -75,7 +75,7 @@ PROFILES = {"full": {},
                       "spheres64": {"sweep/frequencies": "36.5, 37.25, 37.5, 37.75, 38.5", "sweep/starts": "steady",
                                     "sweep/refine_rounds": "1", "time/max": "4"},
                       "spheres512": {"sweep/frequencies": "37.5", "sweep/starts": "steady", "sweep/refine_rounds": "0",
-                                     "time/max": "2"}}}
+                                     "time/max": "2", "time/dt": "4.5e-7"}}}
 
 
 # The bouncing fill is chaotic: one frequency point can move tens of per cent, so the curves are
