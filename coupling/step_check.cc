@@ -98,7 +98,8 @@ namespace pdamp::coupling
       spread += (x - mean_d) * (x - mean_d) / (n - 1.0);
     StepDifference r;
     r.difference = mean_d;
-    r.standard_error = std::max(std::sqrt(spread / n), std::sqrt(window_variance) / n);
+    r.spread_error   = std::sqrt(spread / n);
+    r.standard_error = std::max(r.spread_error, std::sqrt(window_variance) / n);
     r.relative   = mean_full > 0.0 ? mean_d / mean_full : 0.0;
     return r;
   }

@@ -94,6 +94,9 @@ namespace pdamp::coupling
   {
     double difference     = 0.0; ///< mean over the fills of A(dt/2) - A(dt) [m]
     double standard_error = 0.0; ///< its standard error (the file comment) [m]
+    /// the differences' spread alone, sample standard deviation / sqrt n: the sharper estimate
+    /// where the windows carry a ring-in the fills share (two degrees of freedom for 3 fills) [m]
+    double spread_error = 0.0;
     double relative       = 0.0; ///< difference / mean A(dt) [-]
   };
 

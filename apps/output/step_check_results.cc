@@ -143,7 +143,7 @@ namespace pdamp
   {
     const std::size_t m = coupling::step_check_fills;
     std::size_t       n = 0;
-    std::vector<double> frequency, full, full_se, half, half_se, difference, difference_se, relative, wall;
+    std::vector<double> frequency, full, full_se, half, half_se, difference, difference_se, spread_se, relative, wall;
     std::vector<int>    curve, point, peak, start, fill_model, bouncing;
     for (std::size_t t = 0; t < targets_.size(); ++t)
     {
@@ -159,6 +159,7 @@ namespace pdamp
       start.push_back(static_cast<int>(c.target.start));
       difference.push_back(c.difference.difference);
       difference_se.push_back(c.difference.standard_error);
+      spread_se.push_back(c.difference.spread_error);
       relative.push_back(c.difference.relative);
       // The check's own cost, once per set of runs: not the curve's point standing for a
       // full-step run, nothing for a target that shares another's runs.
@@ -198,6 +199,7 @@ namespace pdamp
     f.write(g + "tip_amplitude_half_stderr", half_se, n, m, "m");
     f.write(g + "difference", difference, "m");
     f.write(g + "difference_stderr", difference_se, "m");
+    f.write(g + "difference_spread_stderr", spread_se, "m");
     f.write(g + "relative_difference", relative, "1");
     f.write(g + "wall_time", wall, "s");
   }

@@ -49,6 +49,7 @@ TEST(StepCheck, ASweepChecksItsPeakAndFlankAtHalfTheStep)
   auto               c = g.open_group("step_check");
   EXPECT_EQ(c.get_attribute<std::string>("fills"), "3");
   EXPECT_EQ(c.open_dataset("tip_amplitude_half").get_attribute<std::string>("units"), "m");
+  EXPECT_EQ(c.open_dataset("difference_spread_stderr").get_attribute<std::string>("units"), "m");
   // Points x fills, row by row.
   EXPECT_EQ(c.open_dataset("tip_amplitude_full").get_dimensions(), (std::vector<hsize_t>{2, 3}));
   const auto full   = c.open_dataset("tip_amplitude_full").read<std::vector<double>>();

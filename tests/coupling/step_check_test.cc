@@ -98,6 +98,7 @@ TEST(StepCheck, PairedDifferenceAndItsStandardError)
   const StepDifference d = paired_step_difference(full, half);
   EXPECT_NEAR(d.difference, 0.02, 1e-14);
   EXPECT_NEAR(d.standard_error, 0.01 / std::sqrt(3.0), 1e-14);
+  EXPECT_EQ(d.spread_error, d.standard_error);
   EXPECT_NEAR(d.relative, 0.02, 1e-14);
   // Equal differences: the windows' errors, sqrt(6 x 0.01^2) / 3.
   const std::vector<PointResult> f2 = {point(1.0, 0.01), point(1.1, 0.01), point(0.9, 0.01)};
@@ -105,6 +106,7 @@ TEST(StepCheck, PairedDifferenceAndItsStandardError)
   const StepDifference e = paired_step_difference(f2, h2);
   EXPECT_NEAR(e.difference, 0.01, 1e-14);
   EXPECT_NEAR(e.standard_error, std::sqrt(6e-4) / 3.0, 1e-14);
+  EXPECT_LT(e.spread_error, 1e-14); // equal differences: no spread
   EXPECT_THROW(paired_step_difference(full, {half[0], half[1]}), std::invalid_argument);
   EXPECT_THROW(paired_step_difference({full[0]}, {half[0]}), std::invalid_argument);
 }
