@@ -1,5 +1,6 @@
 # coupling: the cavity on the structure, coupled stepping, drive, steady state, sweeps.
 add_library(pdamp_coupling
+  answer_error.cc
   case_fill.cc
   case_parameters.cc
   case_structure.cc

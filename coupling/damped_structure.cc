@@ -123,7 +123,8 @@ namespace pdamp::coupling
     // where its highest mode would neither grow nor decay.
     // The chosen step is a value of its own (step_), recorded in the results; the user's
     // parameters stay as they were given.
-    step_ = choose_step(p, particles, setup, impacts, cavity_speed_, 0.9 * stable / n_sub);
+    step_ = choose_step(p, particles, setup, impacts, cavity_speed_, 0.9 * stable / n_sub,
+                        ReportedAnswer::tip_amplitude);
     try
     {
       require_stable_structure_step(step_.dt, n_sub, stable);

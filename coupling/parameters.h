@@ -29,14 +29,16 @@ namespace pdamp::coupling
   struct TimeParameters
   {
     double dt     = scene_defaults::time_step; ///< time step [s] (paper: 0.5 us); unused when dt_auto
-    /// `time/dt = auto`: the step that resolves the scene's fastest contact to `accuracy`
-    /// (dem/step_accuracy.h), chosen by the command from its scene
+    /// `time/dt = auto`: the largest step whose predicted error of the run's answer is within
+    /// `accuracy` (coupling/answer_error.h) and that resolves the fastest contact with a margin,
+    /// chosen by the command from its scene (coupling/step_choice.h)
     bool   dt_auto = false;
-    /// the requested relative error of the energy lost per impact, for `time/dt = auto` and the
-    /// coarse-step warning [-]. 3 %: below the chaotic fills' run-to-run scatter (2.9 % standard
-    /// deviation of the 64 fill's power), reached at ~13 steps per contact by every law
-    /// (docs/speed-accuracy/impacts.md)
-    double accuracy = 0.03;
+    /// the requested relative error from the step of what the run reports (a point's tip
+    /// amplitude, a shaken cavity's power, an impact's energy lost), for `time/dt = auto` and the
+    /// coarse-step warning [-]. 1 %: well inside the 2 % standard error the damped points of the
+    /// validation set are run to, so that the step is a minor line of a curve's error budget
+    /// (docs/olson2003/README.md)
+    double accuracy = 0.01;
     double settle = 0.05;   ///< least settling of the fill with the structure at rest [s]
     /// most settling time [s]; a fill not at rest by then is reported with a warning
     double settle_max = 2.0;

@@ -22,7 +22,8 @@ namespace pdamp::coupling
     const dem::CavityShaking motion{omega * p.shake.amplitude, p.shake.amplitude, omega};
     c.step = c.fill.size() == 0 ? step_without_contacts(p)
                                 : choose_step(p, c.fill, c.setup.stepper, fastest_impacts(p, c.fill, {motion}),
-                                              motion.speed, std::numeric_limits<double>::infinity());
+                                              motion.speed, std::numeric_limits<double>::infinity(),
+                                              ReportedAnswer::dissipated_power);
     c.setup.stepper.dt = c.step.dt;
     return c;
   }

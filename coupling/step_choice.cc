@@ -36,10 +36,12 @@ namespace pdamp::coupling
   }
 
   StepChoice choose_step(const CaseParameters& p, const dem::Particles& fill, const dem::StepperSetup& setup,
-                         const dem::ImpactSpeeds& impacts, const double cavity_speed, const double largest_step)
+                         const dem::ImpactSpeeds& impacts, const double cavity_speed, const double largest_step,
+                         const ReportedAnswer answer)
   {
     StepChoice c;
     c.has_contacts = true;
+    c.answer       = answer;
     c.automatic    = p.time.dt_auto;
     c.cavity_speed = cavity_speed;
     c.impacts      = impacts;
@@ -56,10 +58,28 @@ namespace pdamp::coupling
     // One time for both kinds at the faster speed, the shorter of pair and wall: the error
     // envelope counts a pair impact's steps so (dem/impact.cc, collision_time at the relative speed).
     c.collision_time = dem::smallest_sphere_collision_time(fill, setup, c.impact_speed);
-    c.auto_dt        = c.collision_time / dem::steps_for_accuracy(p.material, p.time.accuracy);
-    c.dt             = c.automatic ? std::min(c.auto_dt, largest_step) : p.time.dt;
-    c.steps_per_contact = c.collision_time / c.dt;
-    c.predicted_error   = dem::predicted_impact_error(p.material, c.steps_per_contact);
+    // The typical impact is far slower than the fastest (the answer's error model, answer_error.h);
+    // a fill on walls at rest has none, and its step is the stability margin's alone.
+    const double none       = std::numeric_limits<double>::infinity();
+    const std::size_t n     = fill.size();
+    c.typical_impact_speed  = typical_impact_speed(cavity_speed);
+    const double typical_tc = c.typical_impact_speed > 0.0
+                                ? dem::smallest_sphere_collision_time(fill, setup, c.typical_impact_speed)
+                                : none;
+    const double answer_dt  = std::isfinite(typical_tc)
+                                ? answer_step(p.material, answer, n, typical_tc, p.time.accuracy)
+                                : none;
+    const double stable_dt  = c.collision_time / (auto_stability_margin * dem::min_steps_per_contact);
+    c.auto_dt               = std::min(answer_dt, stable_dt);
+    c.auto_limit            = answer_dt < stable_dt ? "answer" : "stability";
+    c.dt                    = c.automatic ? std::min(c.auto_dt, largest_step) : p.time.dt;
+    if (c.automatic && largest_step < c.auto_dt)
+      c.auto_limit = "structure";
+    c.steps_per_contact              = c.collision_time / c.dt;
+    c.predicted_error                = dem::predicted_impact_error(p.material, c.steps_per_contact);
+    c.typical_steps_per_contact      = typical_tc / c.dt;
+    c.predicted_typical_impact_error = dem::predicted_impact_error(p.material, c.typical_steps_per_contact);
+    c.predicted_answer_error         = predicted_answer_error(p.material, answer, n, c.typical_steps_per_contact);
     if (c.steps_per_contact < dem::min_steps_per_contact)
     {
       std::ostringstream msg;
@@ -90,13 +110,12 @@ namespace pdamp::coupling
 
   void warn_if_coarse(const StepChoice& c, const CaseParameters& p)
   {
-    if (!c.has_contacts || c.predicted_error <= p.time.accuracy)
+    if (!c.has_contacts || c.predicted_answer_error <= p.time.accuracy)
       return;
-    std::cerr << "pdamp: warning: time/dt = " << c.dt << " s resolves the fastest contact this scene can produce ("
-              << c.impact_speed << " m/s) in " << c.steps_per_contact
-              << " steps: predicted error of the energy lost per impact up to " << 100.0 * c.predicted_error
-              << " %, above time/accuracy = " << 100.0 * p.time.accuracy << " % (time/dt = auto picks "
-              << c.auto_dt << " s)\n";
+    std::cerr << "pdamp: warning: time/dt = " << c.dt << " s resolves the typical impact of this scene ("
+              << c.typical_impact_speed << " m/s) in " << c.typical_steps_per_contact << " steps: predicted error of the "
+              << answer_name(c.answer) << " " << 100.0 * c.predicted_answer_error << " %, above time/accuracy = "
+              << 100.0 * p.time.accuracy << " % (time/dt = auto picks " << c.auto_dt << " s)\n";
   }
 
   void warn_if_under_resolved(const std::uint64_t n_fast_closings, const double dt, const bool quiet)

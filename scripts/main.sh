@@ -19,14 +19,16 @@ $pdamp modes apps/cases/beam/empty_cavity.prm -o results/modes.h5
 # resonance (the paper's Figs. 4 and 5, fewer points and shorter runs than the full set of
 # scripts/validate_olson2003.py). Sweeps in results/olson2003/lumped/*.h5, figures
 # results/olson2003/fig4_lumped.png and fig5_lumped.png, table results/olson2003/table.md.
+# The step is the one that bounds each curve's tip amplitude to time/accuracy (time/dt = auto,
+# docs/speed-accuracy/README.md part g); the fill is rigid where it cannot move
+# (particles/model = auto, the cases' default).
 scripts/validate_olson2003.py --profile quick --models lumped --levels 200mV \
-  --cases undamped,added_mass,one_sphere,spheres64 --pdamp "$pdamp" --out results/olson2003
+  --cases undamped,added_mass,one_sphere,spheres64 --set time/dt=auto --pdamp "$pdamp" --out results/olson2003
 
 # The damper alone: one 1.59 mm sphere dropped on the cavity floor at 0.2 m/s (Olson's law),
 # and the default fill (64 x 1.59 mm) shaken at 5 g, 40 Hz for 0.1 s. Both at the step that
-# resolves their fastest contact to time/accuracy (time/dt = auto): an impact's answer is the
-# per-impact loss that rule bounds, and the 5 g gas's power moves by up to 6 % at the paper's
-# 0.5 us (docs/speed-accuracy/README.md, part b), where both would warn.
+# bounds their answer to time/accuracy (time/dt = auto): the impact's energy lost, and the gas's
+# power, which moves by up to 6 % at the paper's 0.5 us (docs/speed-accuracy/README.md, part b).
 $pdamp impact --set time/dt=auto -o results/impact.h5
 $pdamp shake --set time/dt=auto -o results/shake.h5
 apps/plot_results.py results/shake.h5 --x series/time --y series/work_walls --y series/dissipated_normal \

@@ -9,7 +9,8 @@ against dt, by ensembles (scripts/sa/shaken.py); (c) the coupled beam against th
 model and dt (scripts/sa/beam.py); (d) the neighbour skin against cost
 (scripts/sa/skin.py); (e) where the methods fail: DEM step limits and failure modes, the
 structures' measured step limits, multi-rate coupling (scripts/sa/stability.py); (f) what auto
-chooses for the validation cases and what it costs (scripts/sa/auto_cost.py). Each part writes its PNGs, its
+chooses for the validation cases and what it costs (scripts/sa/auto_cost.py); (g) the coupled
+point's tip amplitude against dt, the calibration of time/dt = auto (scripts/sa/answer_step.py). Each part writes its PNGs, its
 data (JSON) and a markdown table into --out; README.md there lists what was run, with the
 commands and the wall time. --quick runs a subset of each part (fewer steps and speeds), the
 full set states its time in the README.
@@ -23,9 +24,9 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from sa import auto_cost, beam, common, impacts, shaken, skin, stability  # noqa: E402
+from sa import answer_step, auto_cost, beam, common, impacts, shaken, skin, stability  # noqa: E402
 
-PARTS = {"a": impacts, "b": shaken, "c": beam, "d": skin, "e": stability, "f": auto_cost}
+PARTS = {"a": impacts, "b": shaken, "c": beam, "d": skin, "e": stability, "f": auto_cost, "g": answer_step}
 
 
 def main():

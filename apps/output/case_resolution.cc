@@ -17,7 +17,12 @@ namespace pdamp
       .add("largest_impact_speed_m_s", c.has_contacts ? c.impact_speed : none)
       .add("largest_wall_impact_speed_m_s", c.has_contacts ? c.impacts.wall : none)
       .add("largest_pair_impact_speed_m_s", c.has_contacts ? c.impacts.pair : none)
-      .add("cavity_speed_m_s", c.has_contacts ? c.cavity_speed : none);
+      .add("cavity_speed_m_s", c.has_contacts ? c.cavity_speed : none)
+      .add("typical_impact_speed_m_s", c.has_contacts ? c.typical_impact_speed : none)
+      .add("typical_steps_per_contact", c.has_contacts ? c.typical_steps_per_contact : none)
+      .add("predicted_typical_impact_error", c.has_contacts ? c.predicted_typical_impact_error : none)
+      .add("predicted_answer_error", c.has_contacts ? c.predicted_answer_error : none)
+      .add("dt_auto_limit", c.has_contacts ? c.auto_limit : std::string("none"));
   }
 
   void add_resolution(JsonObject& summary, const coupling::DampedStructure& structure)

@@ -12,7 +12,9 @@ namespace pdamp
 {
   /** @brief The JSON keys dt_s, dt_auto, predicted_dt_error, steps_per_contact,
    * largest_impact_speed_m_s, largest_wall_impact_speed_m_s, largest_pair_impact_speed_m_s,
-   * cavity_speed_m_s (null without a simulated fill). */
+   * cavity_speed_m_s, typical_impact_speed_m_s, typical_steps_per_contact,
+   * predicted_typical_impact_error, predicted_answer_error (null without a simulated fill) and
+   * dt_auto_limit ("answer", "stability", "structure"; "none" without one). */
   void add_step_choice(JsonObject& summary, const coupling::StepChoice& c);
 
   /** @brief The step's keys (add_step_choice), `modes` and `predicted_truncation_error` (as

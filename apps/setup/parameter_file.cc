@@ -215,8 +215,9 @@ namespace pdamp
       // `auto` or seconds: declared as text, turned into c.time.dt / dt_auto by its action.
       prm.declare_entry("dt", Patterns::Tools::to_string(c.time.dt),
                         Patterns::Anything(),
-                        "Time step [s] (paper: 0.5e-6), or auto: the step that resolves the scene's fastest contact "
-                        "to time/accuracy (docs/speed-accuracy/README.md)");
+                        "Time step [s] (paper: 0.5e-6), or auto: the largest step whose predicted error of the "
+                        "run's answer is within time/accuracy and that resolves the scene's fastest contact in at least "
+                        "3.75 steps (coupling/answer_error.h, docs/speed-accuracy/README.md)");
       prm.add_action("dt", [&c](const std::string& text) {
         if (text == "auto")
         {
@@ -231,8 +232,9 @@ namespace pdamp
         c.time.dt      = value;
       });
       prm.add_parameter("accuracy", c.time.accuracy,
-                        "Relative error of the energy lost per impact that time/dt = auto asks for, and above which "
-                        "a fixed time/dt is warned of [-]",
+                        "Relative error from the step of the run's answer (a point's tip amplitude, a shaken "
+                        "cavity's dissipated power, an impact's energy lost) that time/dt = auto asks for, and "
+                        "above which a fixed time/dt is warned of [-]",
                         Patterns::Double(1e-6, 0.5));
       prm.add_parameter("settle", c.time.settle, "Least settling of the fill, structure at rest [s]", nonnegative());
       prm.add_parameter("settle_max", c.time.settle_max,

@@ -2,9 +2,11 @@
 error they predict, and what auto costs against the fixed defaults.
 
 Per damped case (apps/cases/olson2003/{one_sphere,spheres64,spheres512}_{200,400}mV.prm, lumped):
-one point at 37.5 Hz at the fixed 0.5 us and at `time/dt = auto`, the same short settling
-(time/settle_max 0.1 s) and drive (0.1 s; --quick 0.03 s), giving the step, its predicted
-per-impact error and the wall time per DEM step of the drive. Every case (structure-only ones
+one point at 37.5 Hz at the fixed 0.5 us (0.45 us where 0.5 us is refused: the 512 fill at
+400mV) and at `time/dt = auto`, the same short settling (time/settle_max 0.1 s) and drive
+(0.1 s; --quick 0.03 s), giving the step, what set it, the predicted per-impact error of the
+fastest impact, the predicted error of the tip amplitude, and the wall time per DEM step of the
+drive. Every case (structure-only ones
 too) on eb-modal with `structure/modes = auto` over its own frequency grid gives K and its
 predicted truncation error. The validation set's wall time with auto is then each curve's
 measured point time in the committed lumped set (docs/olson2003/set/lumped/*.h5, the sum of
@@ -50,12 +52,15 @@ def run(pdamp, quick):
             row = {"case": case, "modes": k["modes"], "predicted_truncation_error": k["predicted_truncation_error"],
                    "fixed_point_time_s": point_time(case)}
             if curve in ("one_sphere", "spheres64", "spheres512"):
-                for name, dt in (("fixed", "5e-07"), ("auto", "auto")):
+                fixed = "4.5e-07" if case == "spheres512_400mV" else "5e-07"  # 0.5 us is refused there
+                for name, dt in (("fixed", fixed), ("auto", "auto")):
                     r = common.pdamp_json(pdamp, ["run", prm] + common.sets({
                         "structure/model": "lumped", "drive/frequency": 37.5, "time/dt": dt, "time/settle_max": 0.1,
                         "time/min": drive, "time/max": drive}))
                     row[name] = {"dt_s": r["dt_s"], "predicted_dt_error": r["predicted_dt_error"],
                                  "steps_per_contact": r["steps_per_contact"],
+                                 "predicted_answer_error": r.get("predicted_answer_error"),
+                                 "dt_auto_limit": r.get("dt_auto_limit"),
                                  "us_per_step": 1e6 * r["wall_time_s"] / r["steps"]}
                 f, a = row["fixed"], row["auto"]
                 row["cost_ratio"] = (a["us_per_step"] / a["dt_s"]) / (f["us_per_step"] / f["dt_s"])
@@ -121,9 +126,10 @@ def table(rows):
     for r in rows:
         if "fixed" in r:
             f, a = r["fixed"], r["auto"]
-            dt = "%.3g (%.1f steps, %.2g) / %.3g (%.1f steps, %.2g)" % (
-                f["dt_s"] * 1e6, f["steps_per_contact"], f["predicted_dt_error"], a["dt_s"] * 1e6,
-                a["steps_per_contact"], a["predicted_dt_error"])
+            answer = lambda x: "%.2g" % x["predicted_answer_error"] if x.get("predicted_answer_error") else "-"
+            dt = "%.3g (%.1f steps, %.2g, %s) / %.3g (%.1f steps, %.2g, %s; %s)" % (
+                f["dt_s"] * 1e6, f["steps_per_contact"], f["predicted_dt_error"], answer(f), a["dt_s"] * 1e6,
+                a["steps_per_contact"], a["predicted_dt_error"], answer(a), a.get("dt_auto_limit") or "-")
             cost = "%.2f / %.2f" % (f["us_per_step"], a["us_per_step"])
         else:
             dt, cost = "0.5 (no particles)", "-"
@@ -131,7 +137,8 @@ def table(rows):
                   "-" if r["fixed_point_time_s"] is None else "%.0f" % r["fixed_point_time_s"],
                   "-" if r["fixed_point_time_s"] is None else "%.0f" % (r["fixed_point_time_s"] * r["cost_ratio"])])
     f, a = totals(rows)
-    text = common.markdown_table(["case", "dt [us] fixed / auto (steps per contact, predicted per-impact error)",
+    text = common.markdown_table(["case", "dt [us] fixed / auto (steps per fastest contact, its predicted "
+                                  "per-impact error, the tip amplitude's; auto: set by)",
                                   "us per step fixed / auto", "cost ratio per simulated s",
                                   "eb-modal K = auto (truncation error)", "point time fixed [s]",
                                   "point time auto [s]"], t)

@@ -81,3 +81,20 @@ def mean_stderr(values):
         return mean, float("nan")
     var = sum((v - mean) ** 2 for v in values) / (n - 1)
     return mean, (var / n) ** 0.5
+
+
+
+# The answer-error model's sensitivities (coupling/answer_error.h) are bounded from the steps
+# whose per-impact envelope at the typical impact is at least this: finer, a difference is the
+# ensembles' chaos and its ratio to a vanishing envelope says nothing of the step.
+SENSITIVITY_FLOOR = 0.03
+
+
+def sensitivity_bound(points):
+    """The least sensitivity S for which S x envelope covers every step's measured change with
+    two standard errors: the largest (|difference| + 2 s.e.) / envelope over (difference, s.e.,
+    envelope) points whose envelope is at least SENSITIVITY_FLOOR. Shape-agnostic: it does not
+    assume the answer converges as the envelope does, only bounds it where the step dominates.
+    None without such a point."""
+    usable = [(abs(d) + 2.0 * se) / e for d, se, e in points if e >= SENSITIVITY_FLOOR]
+    return max(usable) if usable else None

@@ -36,7 +36,9 @@ def plan(quick):
     for s in SCENES:
         curves.append(("hertz-mindlin", 64, s, [1e-6, 5e-7, 2.5e-7, 1.25e-7, 6.25e-8], 16, 0.1))
         curves.append(("olson", 64, s, [1e-6, 5e-7, 2.5e-7, 1.25e-7, 6.25e-8], 8, 0.1))
-    curves.append(("hertz-mindlin", 512, "gas", [1e-6, 5e-7, 2.5e-7, 1.25e-7], 8, 0.05))
+    # Down to 4x finer than the per-impact rule's 0.16 us for this gas, so that the answer's own
+    # chart reaches as far as the rule it replaced (coupling/answer_error.h).
+    curves.append(("hertz-mindlin", 512, "gas", [1e-6, 5e-7, 2.5e-7, 1.25e-7, 6.25e-8, 4e-8], 8, 0.05))
     return curves
 
 
@@ -66,7 +68,8 @@ def run(pdamp, quick):
     curves = {}
     for (law, fill, scene, dt, k, _, duration), r in zip(jobs, results):
         c = curves.setdefault((law, fill, scene), {"law": law, "fill": fill, "scene": scene, "duration_s": duration,
-                                                  "dt_s": [], "power_w": [], "wall_s": [], "refused": {}})
+                                                  "dt_s": [], "power_w": [], "wall_s": [], "refused": {},
+                                                  "typical_steps_per_contact": [], "predicted_typical_impact_error": []})
         if "refused" in r:
             c["refused"][repr(dt)] = r["refused"]
             continue
@@ -74,10 +77,13 @@ def run(pdamp, quick):
             c["dt_s"].append(dt)
             c["power_w"].append([])
             c["wall_s"].append([])
+            # The resolution measure of the answer's error model (coupling/answer_error.h).
+            c["typical_steps_per_contact"].append(r["typical_steps_per_contact"])
+            c["predicted_typical_impact_error"].append(r["predicted_typical_impact_error"])
         i = c["dt_s"].index(dt)
         c["power_w"][i].append(r["power_w"])
         c["wall_s"][i].append(r["us_per_step"] * 1e-6 * r["steps"])
-    # The step time/dt = auto takes for each curve's scene (time/accuracy 3 %), for the chart.
+    # The step time/dt = auto takes for each curve's scene (time/accuracy's default), for the chart.
     for (law, fill, scene), c in curves.items():
         a = shake(pdamp, law, fill, scene, "auto", os.path.join(PEERS, "data.fill%d" % fill), 1e-3)
         c["auto_dt_s"] = a["dt_s"]
@@ -95,7 +101,10 @@ def summary(c):
         m, se = stats[i]
         out.append({"dt_s": dt, "mean_w": m, "stderr_w": se, "difference": (m - ref) / ref,
                     "combined_stderr": math.hypot(se, ref_se) / ref if i != fine else se / ref,
-                    "wall_s": float(np.mean(c["wall_s"][i]))})
+                    "wall_s": float(np.mean(c["wall_s"][i])), "finest": i == fine,
+                    "typical_steps_per_contact": c.get("typical_steps_per_contact", [None] * len(c["dt_s"]))[i],
+                    "predicted_typical_impact_error": c.get("predicted_typical_impact_error",
+                                                            [None] * len(c["dt_s"]))[i]})
     return out
 
 
@@ -135,17 +144,34 @@ def plot(rows, out_dir, plt):
     common.save_figure(fig, out_dir, "shaken_dt.png", plt)
 
 
+def sensitivity(c):
+    """The curve's bound of the answer-error model's sensitivity (common.sensitivity_bound), from
+    each step's difference from the finest with its combined standard error."""
+    return common.sensitivity_bound([(x["difference"], x["combined_stderr"], x["predicted_typical_impact_error"])
+                                     for x in summary(c) if not x["finest"] and x["predicted_typical_impact_error"]])
+
+
 def table(rows):
     out = []
     for c in rows:
         for x in summary(c):
+            n, e = x["typical_steps_per_contact"], x["predicted_typical_impact_error"]
             out.append([c["law"], c["fill"], c["scene"], "%.3g" % (x["dt_s"] * 1e6), len(c["power_w"][0]),
+                        "%.1f" % n if n else "-", "%.2g %%" % (100 * e) if e else "-",
                         "%.4g +- %.2g" % (x["mean_w"], x["stderr_w"]),
                         "%+.2f %% +- %.2f %%" % (100 * x["difference"], 100 * x["combined_stderr"]),
                         "%.2f" % x["wall_s"]])
         for dt, why in c["refused"].items():
-            out.append([c["law"], c["fill"], c["scene"], "%.3g" % (float(dt) * 1e6), "-", "refused", why.split(": ", 2)[-1][:60], "-"])
+            out.append([c["law"], c["fill"], c["scene"], "%.3g" % (float(dt) * 1e6), "-", "-", "-", "refused",
+                        why.split(": ", 2)[-1][:60], "-"])
         if "auto_dt_s" in c:
-            out.append([c["law"], c["fill"], c["scene"], "auto: %.3g" % (c["auto_dt_s"] * 1e6), "-", "-", "-", "-"])
-    return common.markdown_table(["law", "fill", "scene", "dt [us]", "starts", "mean power [W]",
-                                  "vs finest dt", "wall per run [s]"], out)
+            out.append([c["law"], c["fill"], c["scene"], "auto: %.3g" % (c["auto_dt_s"] * 1e6), "-", "-", "-", "-", "-",
+                        "-"])
+    text = common.markdown_table(["law", "fill", "scene", "dt [us]", "starts", "steps per typical contact",
+                                  "per-impact envelope there", "mean power [W]", "vs finest dt", "wall per run [s]"], out)
+    bounds = [[c["law"], c["fill"], c["scene"], "%.3g" % sensitivity(c)] for c in rows if sensitivity(c) is not None]
+    if bounds:
+        text += ("\nBound of the sensitivity per curve: the largest (|vs finest| + 2 s.e.) / envelope over its steps "
+                 "whose envelope is at least %.0f %% (coupling/answer_error.h):\n\n" % (100 * common.SENSITIVITY_FLOOR))
+        text += common.markdown_table(["law", "fill", "scene", "bound"], bounds)
+    return text
