@@ -142,9 +142,8 @@ def table(rows):
                                   "us per step fixed / auto", "cost ratio per simulated s",
                                   "eb-modal K = auto (truncation error)", "point time fixed [s]",
                                   "point time auto [s]"], t)
-    text += ("\nThe lumped validation set: %.0f s of point time at the fixed 0.5 us (2930 s of wall on 2 ranks), "
-             "%.0f s with time/dt = auto (%.1fx; about %.0f s = %.1f h of wall on 2 ranks at the same balance).\n"
-             % (f, a, a / f, a * 2930.0 / f, a * 2930.0 / f / 3600.0))
+    text += ("\nThe lumped validation set: %.0f s of point time at its fixed steps, %.0f s with time/dt = auto "
+             "(%.2fx; wall on 2 ranks is about half the point time).\n" % (f, a, a / f))
     t = []
     for r in ride:
         d, g = r["dem"], r["rigid"]

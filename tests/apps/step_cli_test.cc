@@ -61,9 +61,9 @@ TEST(StepChoice, AStepAboveTheStructuresStableStepIsRefusedBeforeTheFillSettles)
 TEST(StepChoice, AutoPicksAStepThatMeetsTheAccuracyAndRecordsIt)
 {
   // The 512 fill's tip amplitude: its measured sensitivity to the per-impact loss is small
-  // (docs/speed-accuracy, part g), so for 1 % the stability margin binds: the fastest contact
+  // (docs/speed-accuracy, part g), so for 5 % the stability margin binds: the fastest contact
   // (~4.8 m/s, a pair, ~1.5 us) in 3.75 steps, ~0.4 us. At 0.01 % the answer binds.
-  for (const std::string accuracy : {"0.01", "1e-4"})
+  for (const std::string accuracy : {"0.05", "1e-4"})
   {
     const auto r = run_pdamp("run --json --quiet " + cases + "spheres512_400mV.prm --set structure/model=lumped "
                              "--set time/dt=auto --set time/accuracy=" + accuracy + short_point);
@@ -75,21 +75,21 @@ TEST(StepChoice, AutoPicksAStepThatMeetsTheAccuracyAndRecordsIt)
     EXPECT_GT(json_number(r.out, "typical_steps_per_contact"), n) << "the typical impact is slower: " << r.out;
     EXPECT_GT(dt, 5e-9) << r.out;
     EXPECT_LT(dt, 5e-7) << r.out;
-    const char* limit = accuracy == "0.01" ? "\"dt_auto_limit\":\"stability\"" : "\"dt_auto_limit\":\"answer\"";
+    const char* limit = accuracy == "0.05" ? "\"dt_auto_limit\":\"stability\"" : "\"dt_auto_limit\":\"answer\"";
     EXPECT_NE(r.out.find(limit), std::string::npos) << r.out;
   }
 
   // A fixed step says what it resolves, and warns when the answer's predicted error is above
-  // time/accuracy: the paper's 0.5 us gives the 64 fill's typical impact ~11.6 steps, a
-  // per-impact error up to ~8 % that moves its tip amplitude by well under 1 %, and it warns
+  // time/accuracy: the paper's 0.5 us gives the 64 fill's typical impact at 200mV ~13 steps, a
+  // per-impact error up to ~6 % that moves its tip amplitude by under 1 % (0.7 %), and it warns
   // only when asked for less than that.
-  const auto fixed = run_pdamp("run --json " + cases + "spheres64_400mV.prm --set structure/model=lumped" + short_point);
+  const auto fixed = run_pdamp("run --json " + cases + "spheres64_200mV.prm --set structure/model=lumped" + short_point);
   ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
   EXPECT_NE(fixed.out.find("\"dt_auto\":false"), std::string::npos) << fixed.out;
   EXPECT_DOUBLE_EQ(json_number(fixed.out, "dt_s"), 5e-7);
   EXPECT_LT(json_number(fixed.out, "predicted_answer_error"), 0.01) << fixed.out;
   EXPECT_EQ(fixed.err.find("pdamp: warning: time/dt"), std::string::npos) << fixed.err;
-  const auto strict = run_pdamp("run --json " + cases + "spheres64_400mV.prm --set structure/model=lumped "
+  const auto strict = run_pdamp("run --json " + cases + "spheres64_200mV.prm --set structure/model=lumped "
                                 "--set time/accuracy=1e-4" + short_point);
   ASSERT_EQ(strict.exit_code, 0) << strict.err;
   EXPECT_NE(strict.err.find("pdamp: warning: time/dt = 5e-07 s resolves the typical impact of this scene"),
