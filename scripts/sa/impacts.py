@@ -40,8 +40,11 @@ def run(pdamp, quick):
         for target in TARGETS:
             for d in DIAMETERS:
                 for v in speeds:
+                    # time/accuracy 3 %: the per-impact rule's knee the chart marks (an impact's
+                    # own auto, `pdamp impact`, takes the case's time/accuracy, 1 % by default).
                     s = common.sets({"material/contact_law": law, "material/olson_increment": increment,
-                                     "impact/target": target, "impact/speed": v, "particles/diameter": d})
+                                     "impact/target": target, "impact/speed": v, "particles/diameter": d,
+                                     "time/accuracy": 0.03})
                     ref = common.pdamp_json(pdamp, ["impact", "--dt-list", repr(REFERENCE_DT)] + s)
                     # The charted steps, and steps of 2-32 per contact for every size: 1 us gives a
                     # 6.35 mm sphere ~30 steps, so the fixed grid alone never shows its coarse end.

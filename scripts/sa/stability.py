@@ -47,6 +47,8 @@ def label(law, increment):
 
 def impact_list(pdamp, settings, dts):
     """`pdamp impact --dt-list`: exit 1 when a step failed, with every step's results printed."""
+    # time/accuracy 3 %: the per-impact step the chart draws as auto's (see impacts.py).
+    settings = dict(settings, **{"time/accuracy": 0.03})
     cmd = [pdamp, "impact", "--dt-list", ", ".join(repr(x) for x in dts)] + common.sets(settings) + ["--json", "--quiet"]
     done = subprocess.run(cmd, capture_output=True, text=True)
     if done.returncode not in (0, 1) or not done.stdout.strip():

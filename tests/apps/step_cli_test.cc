@@ -158,10 +158,11 @@ TEST(ContactGuards, ASphereThroughTheWallStopsTheImpactWithExitOneAndTheListKeep
   EXPECT_NE(r.out.find("\"restitution\":[0.9"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(",null]"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"failure\":[\"\",\"sphere 0 left the cavity"), std::string::npos) << r.out;
-  // What a run would refuse (t_c / 3) and what auto would take (t_c / n(3 %)), for this impact.
+  // What a run would refuse (t_c / 3) and what auto would take (t_c / n(time/accuracy), 1 % by
+  // default: the impact's answer is its own loss), for this impact.
   const double t_c = json_number(r.out, "hertz_collision_time_s");
   EXPECT_NEAR(json_number(r.out, "refused_above_dt_s"), t_c / 3.0, 1e-9 * t_c);
-  EXPECT_LT(json_number(r.out, "auto_dt_s"), t_c / 13.0) << r.out; // 3 % needs 13 or more steps (chart (a))
+  EXPECT_LT(json_number(r.out, "auto_dt_s"), t_c / 25.0) << r.out; // 1 % needs ~30 or more steps (chart (a))
 }
 
 TEST(ContactGuards, AFailedStepOfAListWithOutputLeavesAReadableFileAndNoAbort)
