@@ -40,7 +40,7 @@ SCENES = [
      [4.5e-7, 4e-7, 2.25e-7, 1.125e-7]),
 ]
 QUICK_SCENES = [
-    ("64 x 1.59 mm, 400mV, 37.5 Hz (bouncing)", "spheres64_400mV", 37.5, "steady", 0.3, [1, 2],
+    ("64 x 1.59 mm, 400mV, 37.5 Hz, 0.3 s (lifting off)", "spheres64_400mV", 37.5, "steady", 0.3, [1, 2],
      [8e-7, 5e-7, 2.5e-7]),
 ]
 KEEP = ["tip_amplitude_m", "tip_amplitude_stderr_m", "regime", "wall_time_s", "steps_per_contact",
