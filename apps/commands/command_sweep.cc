@@ -164,7 +164,8 @@ namespace pdamp
       void        write_results_file() override
       {
         if (!run_.output_path().empty())
-          results_.write(run_.output_path(), run_.record(), option_keyword(p_.structure.model), structure_.tip_force());
+          results_.write(run_.output_path(), run_.record(), option_keyword(p_.structure.model), structure_.tip_force(),
+                         structure_.step_choice());
       }
       std::vector<double>              packed_plan() const override { return results_.packed_plan(); }
       std::vector<std::vector<double>> packed_finished() const override

@@ -25,6 +25,19 @@ namespace pdamp
       .add("dt_auto_limit", c.has_contacts ? c.auto_limit : std::string("none"));
   }
 
+  void write_step_choice(ResultsFile& file, const std::string& group, const coupling::StepChoice& c)
+  {
+    file.write_scalar(group + "/dt", c.dt, "s");
+    file.write_integers(group + "/dt_auto", {c.automatic ? 1 : 0}, "1");
+    if (!c.has_contacts)
+      return;
+    file.write_scalar(group + "/steps_per_contact", c.steps_per_contact, "1");
+    file.write_scalar(group + "/predicted_dt_error", c.predicted_error, "1");
+    file.write_scalar(group + "/typical_steps_per_contact", c.typical_steps_per_contact, "1");
+    file.write_scalar(group + "/predicted_answer_error", c.predicted_answer_error, "1");
+    file.set_attribute(group, "auto_limit", c.auto_limit);
+  }
+
   void add_resolution(JsonObject& summary, const coupling::DampedStructure& structure)
   {
     add_step_choice(summary, structure.step_choice());

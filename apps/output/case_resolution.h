@@ -5,6 +5,7 @@
  * the contacts, and the modes K each frequency keeps (docs/reference/commands.md).
  */
 #include "apps/output/json.h"
+#include "apps/output/results_file.h"
 #include "coupling/damped_structure.h"
 #include "coupling/step_choice.h"
 
@@ -16,6 +17,12 @@ namespace pdamp
    * predicted_typical_impact_error, predicted_answer_error (null without a simulated fill) and
    * dt_auto_limit ("answer", "stability", "structure"; "none" without one). */
   void add_step_choice(JsonObject& summary, const coupling::StepChoice& c);
+
+  /** @brief The same step in a results file, under `group`: `dt` [s], `dt_auto` (0/1) and, with a
+   * simulated fill, `steps_per_contact`, `predicted_dt_error`, `typical_steps_per_contact`,
+   * `predicted_answer_error` [1] and the attribute `auto_limit`, so that a file says what
+   * error its step leaves (the validation table's error budget reads it). */
+  void write_step_choice(ResultsFile& file, const std::string& group, const coupling::StepChoice& c);
 
   /** @brief The step's keys (add_step_choice), `modes` and `predicted_truncation_error` (as
    * DampedStructure::mode_choice(); both null for a model without modes to choose) and

@@ -1,5 +1,6 @@
 #include "apps/output/sweep_results.h"
 
+#include "apps/output/case_resolution.h"
 #include "apps/output/point_summary.h"
 #include "coupling/point_fields.h"
 
@@ -224,7 +225,7 @@ namespace pdamp
   }
 
   void SweepResults::write(const std::string& path, const RunRecord& record, const std::string& model,
-                           const double tip_force) const
+                           const double tip_force, const coupling::StepChoice& step) const
   {
     const std::string part = path + ".part";
     {
@@ -237,6 +238,7 @@ namespace pdamp
       f.set_attribute("sweep", "regime_codes", codes<coupling::PointRegime>());
       f.set_attribute("sweep", "fill_model_codes", codes<coupling::PointFill>());
       f.write_scalar("sweep/tip_force", tip_force, "N");
+      write_step_choice(f, "sweep/step", step);
       write_point_arrays(f, "sweep", c.points);
       f.write_integers("sweep/direction", c.direction, "1");
       f.write_integers("sweep/branch", c.branch, "1");

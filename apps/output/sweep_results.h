@@ -10,6 +10,7 @@
 #include "apps/output/results_file.h"
 #include "apps/output/step_check_results.h"
 #include "coupling/frequency_point.h"
+#include "coupling/step_choice.h"
 #include "coupling/sweep_plan.h"
 #include "coupling/sweep_rounds.h"
 
@@ -60,10 +61,12 @@ namespace pdamp
 
     /**
      * @brief Write the finished points, in plan order, as datasets `sweep/...` with units, and
-     * each curve's peak as `sweep/peaks/...`, to `path` (via `path.part` and a rename, so the
-     * file on disk is always complete).
+     * each curve's peak as `sweep/peaks/...`, and the step the points ran at as `sweep/step/...`
+     * (write_step_choice), to `path` (via `path.part` and a rename, so the file on disk is always
+     * complete).
      */
-    void write(const std::string& path, const RunRecord& record, const std::string& model, double tip_force) const;
+    void write(const std::string& path, const RunRecord& record, const std::string& model, double tip_force,
+               const coupling::StepChoice& step) const;
 
     /** @brief The finished points as a text table, then each curve's peak. */
     void print_table(std::ostream& out) const;

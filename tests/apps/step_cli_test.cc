@@ -274,4 +274,15 @@ TEST(ContactGuards, ASweepRecordsUnderResolvedContactsPerPointAndWarnsOfThem)
             std::string::npos) << r.err;
   dealii::HDF5::File file(dir + "/s.h5", dealii::HDF5::File::FileAccessMode::open);
   EXPECT_EQ(file.open_dataset("sweep/under_resolved_contacts").read<std::vector<double>>(), counts);
+  // The file says what its step leaves: the step, the fastest contact's steps and the tip
+  // amplitude's predicted error, as JSON has them (write_step_choice).
+  const auto step = file.open_group("sweep").open_group("step");
+  EXPECT_EQ(step.open_dataset("dt").read<std::vector<double>>(), std::vector<double>{4.5e-6});
+  EXPECT_EQ(step.open_dataset("dt").get_attribute<std::string>("units"), "s");
+  EXPECT_EQ(step.open_dataset("dt_auto").read<std::vector<int>>(), std::vector<int>{0});
+  EXPECT_NEAR(step.open_dataset("steps_per_contact").read<std::vector<double>>().at(0),
+              json_number(r.out, "steps_per_contact"), 1e-9 * json_number(r.out, "steps_per_contact"));
+  EXPECT_NEAR(step.open_dataset("predicted_answer_error").read<std::vector<double>>().at(0),
+              json_number(r.out, "predicted_answer_error"), 1e-9);
+  EXPECT_EQ(step.get_attribute<std::string>("auto_limit"), "answer");
 }
