@@ -29,9 +29,8 @@ CASES = os.path.join(common.ROOT, "apps", "cases", "olson2003")
 # 64 fill's 1 s runs scatter by ~0.6 % from fill to fill: 6 fills. The 512 fill runs 0.5 s of
 # drive (0.8 s with its settling): ~15 min of one core a run at 0.1125 us, its finest step,
 # the per-impact rule's own (0.116 us); 4x finer would be ~1 h a run on this machine.
-ONE = "1 x 6.35 mm, 400mV, 37.5 Hz, thrown"
 SCENES = [
-    (ONE, "one_sphere_400mV", 37.5, "thrown", 8.0, list(range(1, 17)), [3.5e-6, 1e-6, 2.5e-7]),
+    ("1 x 6.35 mm, 400mV, 37.5 Hz, thrown", "one_sphere_400mV", 37.5, "thrown", 8.0, list(range(1, 17)), [3.5e-6, 1e-6, 2.5e-7]),
     ("64 x 1.59 mm, 400mV, 37.5 Hz (bouncing)", "spheres64_400mV", 37.5, "steady", 1.0, [1, 2, 3, 4, 5, 6],
      [8e-7, 5e-7, 2.5e-7, 1.25e-7, 5.6e-8]),
     ("64 x 1.59 mm, 200mV, 37.5 Hz (riding)", "spheres64_200mV", 37.5, "steady", 1.0, [1, 2, 3],
@@ -101,12 +100,6 @@ def scenes(rows):
         bound = common.sensitivity_bound([(p["relative"], p["relative_stderr"], p["envelope"]) for p in steps[:-1]])
         out.append({"scene": label, "bound": bound, "steps": steps})
     return out
-
-
-def sensitivity(rows):
-    """The largest scene bound: what coupling/answer_error.h must hold for every scene."""
-    b = [sc["bound"] for sc in scenes(rows) if sc["bound"] is not None]
-    return max(b) if b else None
 
 
 def plot(rows, out_dir, plt):
