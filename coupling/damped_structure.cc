@@ -297,10 +297,19 @@ namespace pdamp::coupling
     if (p_.particles.model == dem::FillModel::dem)
       return coupling::PointFill::dem;
     // A thrown start asks for the bouncing branch; a fill that bounced keeps bouncing below 1 g.
-    const bool bouncing_on = start == coupling::PointStart::thrown ||
-                             (start == coupling::PointStart::continued && used_ && last_fill_ == coupling::PointFill::dem &&
-                              last_regime_ == coupling::PointRegime::bouncing);
-    return gamma < p_.particles.rigid_below && !bouncing_on ? coupling::PointFill::rigid : coupling::PointFill::dem;
+    const coupling::PointStart effective = start != coupling::PointStart::continued ? start
+                                           : (used_ ? coupling::PointStart::continued : p_.time.start);
+    const bool bouncing_on = effective == coupling::PointStart::thrown ||
+                             (effective == coupling::PointStart::continued &&
+                              last_fill_ == coupling::PointFill::dem && last_regime_ == coupling::PointRegime::bouncing);
+    // The largest acceleration the point's start can give the cavity: the steady start and a
+    // continuation of a rigid point (which hands over the steady state at this frequency) begin
+    // at the steady level; a start from rest, or a continuation of a simulated fill (the last
+    // frequency's state), beats up to twice it off resonance.
+    const bool   at_steady = effective == coupling::PointStart::steady ||
+                           (effective == coupling::PointStart::continued && last_fill_ == coupling::PointFill::rigid);
+    const double reach     = at_steady ? gamma : 2.0 * gamma;
+    return reach < p_.particles.rigid_below && !bouncing_on ? coupling::PointFill::rigid : coupling::PointFill::dem;
   }
 
   coupling::PointSetup DampedStructure::point_setup(const double frequency, const coupling::PointStart start,

@@ -6,10 +6,13 @@
  * DEM fill, a rigid body at the cavity centre (fem/carried_body.h), or per point the one of the
  * two that `auto` picks (none for an empty cavity). Used by `pdamp run` and `pdamp sweep`.
  *
- * `auto` takes the rigid fill where the cavity's peak acceleration predicted with the fill rigid
- * (the carried structure's linear response at the drive frequency, before any step) is below
- * particles/rigid_below g: there the fill cannot lift off and rides along, and the DEM answer
- * differs from the rigid one by what docs/rigid-fill measures. A continued point stays DEM after a
+ * `auto` takes the rigid fill where the largest cavity acceleration the point's start can reach,
+ * predicted with the fill rigid (the carried structure's linear response at the drive frequency,
+ * before any step), is below particles/rigid_below g: the steady level from the steady start and
+ * after a rigid point (which hands over that steady state), twice it from rest and after a
+ * simulated fill (a start transient beats up to twice the steady amplitude). There the fill
+ * cannot lift off and rides along, and the DEM answer differs from the rigid one by what
+ * docs/rigid-fill measures. A continued point stays DEM after a
  * DEM point that bounced, since a bouncing fill keeps bouncing below 1 g on the way down (the
  * single sphere to 0.53 g, docs/predict), and so does a thrown start (a start on the bouncing
  * branch). A rigid point starts in its linear steady state, its

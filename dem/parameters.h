@@ -84,9 +84,9 @@ namespace pdamp::dem
   {
     dem,   ///< every sphere simulated
     rigid, ///< the fill's mass as a rigid body at the cavity centre (the paper's added-mass case)
-    /// rigid where the cavity's acceleration predicted with the fill rigid is below
-    /// particles/rigid_below (and the fill is not bouncing on from the point before, nor thrown),
-    /// dem elsewhere
+    /// rigid where the largest cavity acceleration the point's start can reach, predicted with
+    /// the fill rigid, is below particles/rigid_below (and the fill is not bouncing on from the
+    /// point before, nor thrown), dem elsewhere
     automatic
   };
   /** @brief Keywords of FillModel. */
@@ -103,11 +103,13 @@ namespace pdamp::dem
     unsigned int seed     = 1;        ///< seed of the random initial placement [-]
     std::string  start_file;          ///< LAMMPS data file with start positions; empty: random fill
     FillModel    model = FillModel::automatic; ///< how a point carries the fill
-    /// cavity acceleration / g below which `auto` takes the rigid fill [-]. 0.5: a start from
-    /// rest beats up to twice its steady amplitude, so the fill stays below 1 g whatever the
-    /// start; the lowest level a bouncing fill was seen at is 0.53 g, and riding fills differ from
-    /// the rigid one by <= 0.1 % +- 0.3 % up to 0.95 g (docs/rigid-fill).
-    double       rigid_below = 0.5;
+    /// cavity acceleration / g that a point's start must stay below for `auto` to take the rigid
+    /// fill [-]: the predicted steady level for the steady start and after a rigid point, twice
+    /// it from rest or after a simulated fill (a start transient beats up to twice the steady
+    /// amplitude). 0.9: from the steady start every fill rides along up to 0.95 g and differs
+    /// from the rigid one by <= 0.1 % +- 0.3 % there; the floor's corners move 2 % more than the
+    /// cavity centre with its rotation (docs/rigid-fill).
+    double       rigid_below = 0.9;
     /// neighbour skin / largest diameter (StepperOptions::skin_fraction): speed only, the
     /// contacts found are the same (docs/speed-accuracy, chart (d)) [-]
     double       skin = 0.025;

@@ -43,7 +43,7 @@ JOBS = [
     ("spheres512_200mV", "lumped", PEAK, [0.3, 0.7, 0.95], [1], 2.0, 2),
 ]
 QUICK_JOBS = [("spheres64_200mV", "lumped", FLANK, [0.1, 0.5], [1], 0.5, 2)]
-RIGID_BELOW = 0.5  # the default threshold (dem/parameters.h), drawn on the chart
+RIGID_BELOW = 0.9  # the default threshold (dem/parameters.h) on the level a start reaches, drawn on the chart
 UNIT_FORCE = 1e-3  # [N]: the rigid fill's response is linear, so Gamma scales with the force
 
 
@@ -126,9 +126,10 @@ def write_outputs(rows, out):
         ax.set_xlabel("cavity peak acceleration with the fill rigid, Gamma [g]")
         ax.set_title("%.2f Hz" % f)
         ax.grid(alpha=0.3)
-        ax.axvline(RIGID_BELOW, color="grey", ls=":", lw=1)
-        ax.text(RIGID_BELOW, 0.98, " particles/rigid_below", va="top", fontsize=8, color="grey",
-                transform=ax.get_xaxis_transform())
+        for level, what in ((RIGID_BELOW, "steady start"), (RIGID_BELOW / 2, "from rest")):
+            ax.axvline(level, color="grey", ls=":", lw=1)
+            ax.text(level, 0.98, " rigid below, %s" % what, va="top", fontsize=8, color="grey",
+                    transform=ax.get_xaxis_transform())
     axes[0].set_ylabel("tip amplitude, (DEM - rigid) / rigid [%] (+-2 s.e.)")
     axes[1].legend(fontsize=8, loc="lower right")
     common.save_figure(fig, out, "rigid_fill.png", plt)
@@ -136,11 +137,14 @@ def write_outputs(rows, out):
 
 def set_savings(pdamp, set_dir):
     """What `auto` would have carried rigid in a committed validation set (DIR/<model>/<case>.h5,
-    every point simulated): per damped curve file, the points whose cavity acceleration with the
-    fill rigid is below RIGID_BELOW (`rigid_gamma` of a rigid sweep at the same frequencies),
-    leaving out thrown starts and points that bounced (auto simulates a continuation whose fill
-    bounces on), and the share of the set's point wall time they took. An estimate: a continued
-    point after a bouncing one is counted when it rode along itself."""
+    every point simulated): per damped curve file, the points whose start keeps the cavity's
+    acceleration with the fill rigid (`rigid_gamma` of a rigid sweep at the same frequencies)
+    below RIGID_BELOW, as coupling/damped_structure.h judges it (the steady level from the steady
+    start and after a point carried rigid, twice it from rest and after a simulated one), leaving
+    out thrown starts, points that bounced and continuations of them (auto simulates a
+    continuation whose fill bounces on), and the share of the set's point wall time they took. An
+    estimate: a continued point is taken to continue the nearest earlier point of its direction
+    (the refinement rounds' points continue a neighbour)."""
     import h5py
     rows = []
     for model in sorted(os.listdir(set_dir)):
@@ -154,7 +158,7 @@ def set_savings(pdamp, set_dir):
             with h5py.File(os.path.join(set_dir, model, name), "r") as f:
                 s = f["sweep"]
                 freq, wall = s["frequency"][()], s["wall_time"][()]
-                start, regime = s["start"][()], s["regime"][()]
+                start, regime, direction = s["start"][()], s["regime"][()], s["direction"][()]
             distinct = sorted(set(float(x) for x in freq))
             r = run(pdamp, base, {"structure/model": model, "particles/model": "rigid", "sweep/mode": "fresh",
                                   "sweep/starts": "steady", "sweep/refine_rounds": 0,
@@ -164,7 +168,19 @@ def set_savings(pdamp, set_dir):
             def gamma(x):  # the sweep's frequency nearest x (the list was printed to 12 digits)
                 return min(at, key=lambda fg: abs(fg[0] - x))[1]
 
-            rigid = [gamma(float(x)) < RIGID_BELOW and st != 2 and rg != 2 for x, st, rg in zip(freq, start, regime)]
+            rigid = []
+            for i, x in enumerate(freq):
+                g, reach = gamma(float(x)), 2.0  # PointStart codes: 0 steady, 1 rest, 2 thrown, 3 continued
+                if start[i] == 0:
+                    reach = 1.0
+                elif start[i] == 3:
+                    before = [j for j in range(i) if direction[j] == direction[i]]
+                    j = min(before, key=lambda j: abs(freq[j] - x)) if before else None
+                    if j is not None and regime[j] == 2:
+                        reach = float("inf")  # continues a bouncing fill
+                    elif j is None or rigid[j]:
+                        reach = 1.0
+                rigid.append(start[i] != 2 and regime[i] != 2 and reach * g < RIGID_BELOW)
             saved = sum(w for w, k in zip(wall, rigid) if k)
             rows.append([model, case, len(freq), sum(rigid), "%.0f" % wall.sum(), "%.0f" % saved,
                          "%.0f %%" % (100 * saved / wall.sum())])

@@ -38,6 +38,7 @@ sys.path.insert(0, os.path.join(ROOT, "apps"))
 sys.path.insert(0, HERE)
 import plot_sweep  # noqa: E402
 from sweep_runner import run_sweep  # noqa: E402
+import error_budget  # noqa: E402
 
 CASES = ["undamped", "added_mass", "one_sphere", "spheres64", "spheres512", "one_sphere_fresh"]
 LABELS = {"undamped": "undamped", "added_mass": "added mass", "one_sphere": "1 x 6.35 mm",
@@ -208,7 +209,7 @@ def main(argv):
             return 2
     os.makedirs(args.out, exist_ok=True)
 
-    rows, commands, total = [], [], time.time()
+    rows, budgets, commands, total = [], [], [], time.time()
     for model in models:
         os.makedirs(os.path.join(args.out, model), exist_ok=True)
         for level in levels:
@@ -244,7 +245,10 @@ def main(argv):
                                      a_se=ape, bracket=bracket, accel=float(np.max(accel[c][2])), band=band,
                                      band_se=band_se, n=len(f), conv=int(conv.sum()), bouncing=bouncing, rigid=rigid,
                                      sim=float(data["simulated_time"][sel].mean()), thrown=st == 2,
-                                     wall=float(data["wall_time"][sel].sum()), checks=step_checks(output, sel)))
+                                     wall=float(data["wall_time"][sel].sum()), checks=step_checks(output, sel),
+                                     path=output))
+                    if case not in ("undamped", "added_mass") and st != 2:
+                        budgets.append((rows[-1], error_budget.curve_budget(rows[-1], data, sel)))
         for fig, (level, members) in FIGURES.items():
             entries = [(os.path.join(args.out, model, f"{c}_{level}.h5"), LABELS[c]) for c in members
                        if c in cases and os.path.isfile(os.path.join(args.out, model, f"{c}_{level}.h5"))]
@@ -292,6 +296,9 @@ def main(argv):
         for c in commands:
             t.write(f"    {c}\n")
     print(open(os.path.join(args.out, "table.md")).read())
+    if budgets:
+        error_budget.write([r for r, _ in budgets], [b for _, b in budgets], os.path.join(args.out, "budget.md"))
+        print(open(os.path.join(args.out, "budget.md")).read())
     if args.before:
         write_before_after(args, rows)
     return 0

@@ -182,8 +182,8 @@ namespace pdamp
       step.precision(17);
       step << "time/dt=" << dt;
       file->parse_file(b.case_dir + "/spheres" + std::to_string(n) + "_400mV.prm");
-      // The fill simulated at every point: the bench times DEM work (auto would carry it rigid
-      // below 0.5 g, docs/rigid-fill).
+      // The fill simulated at every point: the bench times DEM work (auto would carry a riding
+      // fill rigid, docs/rigid-fill).
       for (const std::string& s : {std::string("structure/model=lumped"), std::string("drive/frequency=37.5"),
                                    std::string("particles/model=dem"),
                                    "time/min=" + std::to_string(duration), "time/max=" + std::to_string(duration),

@@ -28,6 +28,7 @@
 #include "apps/setup/structure_builder.h"
 #include "coupling/damped_structure.h"
 #include "coupling/step_check.h"
+#include "fem/structure_model.h"
 
 #include <CLI/CLI.hpp>
 
@@ -165,7 +166,8 @@ namespace pdamp
       {
         if (!run_.output_path().empty())
           results_.write(run_.output_path(), run_.record(), option_keyword(p_.structure.model), structure_.tip_force(),
-                         structure_.step_choice());
+                         structure_.step_choice(),
+                         fem::traits(structure_.model()).modal ? std::optional(structure_.mode_choice()) : std::nullopt);
       }
       std::vector<double>              packed_plan() const override { return results_.packed_plan(); }
       std::vector<std::vector<double>> packed_finished() const override

@@ -5,6 +5,7 @@
 #include "coupling/point_fields.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <functional>
@@ -225,7 +226,8 @@ namespace pdamp
   }
 
   void SweepResults::write(const std::string& path, const RunRecord& record, const std::string& model,
-                           const double tip_force, const coupling::StepChoice& step) const
+                           const double tip_force, const coupling::StepChoice& step,
+                           const std::optional<fem::ModeChoice>& modes) const
   {
     const std::string part = path + ".part";
     {
@@ -239,6 +241,12 @@ namespace pdamp
       f.set_attribute("sweep", "fill_model_codes", codes<coupling::PointFill>());
       f.write_scalar("sweep/tip_force", tip_force, "N");
       write_step_choice(f, "sweep/step", step);
+      if (modes)
+      {
+        f.write_integers("sweep/modes/modes", {static_cast<int>(modes->modes)}, "1");
+        if (std::isfinite(modes->truncation_error)) // none for a K the case fixed
+          f.write_scalar("sweep/modes/predicted_truncation_error", modes->truncation_error, "1");
+      }
       write_point_arrays(f, "sweep", c.points);
       f.write_integers("sweep/direction", c.direction, "1");
       f.write_integers("sweep/branch", c.branch, "1");

@@ -13,6 +13,7 @@
 #include "coupling/step_choice.h"
 #include "coupling/sweep_plan.h"
 #include "coupling/sweep_rounds.h"
+#include "fem/modal_truncation.h"
 
 #include <optional>
 #include <ostream>
@@ -61,12 +62,13 @@ namespace pdamp
 
     /**
      * @brief Write the finished points, in plan order, as datasets `sweep/...` with units, and
-     * each curve's peak as `sweep/peaks/...`, and the step the points ran at as `sweep/step/...`
-     * (write_step_choice), to `path` (via `path.part` and a rename, so the file on disk is always
-     * complete).
+     * each curve's peak as `sweep/peaks/...`, the step the points ran at as `sweep/step/...`
+     * (write_step_choice) and, for a modal structure, the modes it kept as `sweep/modes/`
+     * (`modes`, the most any frequency kept, and its `predicted_truncation_error`), to `path`
+     * (via `path.part` and a rename, so the file on disk is always complete).
      */
     void write(const std::string& path, const RunRecord& record, const std::string& model, double tip_force,
-               const coupling::StepChoice& step) const;
+               const coupling::StepChoice& step, const std::optional<fem::ModeChoice>& modes) const;
 
     /** @brief The finished points as a text table, then each curve's peak. */
     void print_table(std::ostream& out) const;

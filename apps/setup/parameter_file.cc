@@ -102,11 +102,12 @@ namespace pdamp
       prm.add_parameter("model", p.model,
                         "dem: the spheres are simulated; rigid: the fill's mass rides as a rigid body at the "
                         "cavity centre, carried as a fill at rest loads the structure (the paper's added-mass "
-                        "case); auto: rigid at a point whose cavity acceleration, predicted with the fill "
-                        "rigid, is below particles/rigid_below g, dem elsewhere (docs/rigid-fill)");
+                        "case); auto: rigid at a point whose start keeps the cavity's acceleration, predicted "
+                        "with the fill rigid, below particles/rigid_below g, dem elsewhere (docs/rigid-fill)");
       prm.add_parameter("rigid_below", p.rigid_below,
-                        "Cavity acceleration / g below which particles/model = auto takes the rigid fill [-] "
-                        "(docs/rigid-fill: the measured difference to the simulated fill)",
+                        "Cavity acceleration / g below which particles/model = auto takes the rigid fill [-]: "
+                        "the predicted steady level from the steady start or after a rigid point, twice it "
+                        "from rest or after a simulated fill (docs/rigid-fill)",
                         Patterns::Double(0.0, 1.0));
       prm.add_parameter("skin", p.skin,
                         "Neighbour skin as a fraction of the largest diameter [-]: changes the speed, not the "

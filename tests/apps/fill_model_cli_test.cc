@@ -18,7 +18,7 @@ namespace
   // PointFill codes (coupling/point_regime.h), as the arrays of the JSON and the file carry them.
   constexpr double dem_code = 1.0, rigid_code = 2.0;
   // PointStart codes (coupling/point_start.h).
-  constexpr double steady_code = 0.0, continued_code = 3.0;
+  constexpr double steady_code = 0.0, rest_code = 1.0, continued_code = 3.0;
   // PointRegime code of a bouncing fill.
   constexpr double bouncing_code = 2.0;
 } // namespace
@@ -84,6 +84,25 @@ TEST(FillModel, AutoTakesTheRigidFillBelowItsThresholdAndRecordsIt)
   EXPECT_EQ(json_array(down.out, "frequency_hz"), (std::vector<double>{37.54, 34.0})) << down.out; // as run
   EXPECT_EQ(json_array(down.out, "regime")[0], bouncing_code) << down.out;
   EXPECT_EQ(json_array(down.out, "start")[1], continued_code) << down.out;
+}
+
+// The threshold is on the acceleration a start can reach: at 37.45 Hz the rigid fill's cavity
+// is predicted at 0.72 g, below particles/rigid_below (0.9) from the steady start, which begins
+// at that level, but not from rest, whose transient beats up to twice it; so `auto` carries the
+// fill rigid from the one start and simulates it from the other, at the same frequency.
+TEST(FillModel, AutoJudgesTheAccelerationEachStartCanReach)
+{
+  const auto r = run_pdamp("sweep " + sphere +
+                           " --set structure/model=lumped --set particles/model=auto --set sweep/mode=fresh"
+                           " --set sweep/starts=steady,rest --set sweep/refine_rounds=0 --set sweep/frequencies=37.45"
+                           " --set time/min=0.5 --set time/max=0.5 --json --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<double> gamma = json_array(r.out, "rigid_gamma");
+  ASSERT_EQ(gamma.size(), 2u);
+  EXPECT_GT(gamma[0], 0.5); // between half the threshold and the threshold: where the starts differ
+  EXPECT_LT(gamma[0], 0.9);
+  EXPECT_EQ(json_array(r.out, "start"), (std::vector<double>{steady_code, rest_code})) << r.out;
+  EXPECT_EQ(json_array(r.out, "fill_model"), (std::vector<double>{rigid_code, dem_code})) << r.out;
 }
 
 // Bad entries are refused before any work, naming the entry.

@@ -195,12 +195,21 @@ TEST(ModesChoice, AutoRecordsKAndItsTruncationError)
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_DOUBLE_EQ(json_number(r.out, "modes"), 1.0) << r.out;
   EXPECT_LE(json_number(r.out, "predicted_truncation_error"), 1e-3) << r.out;
-  const auto sweep = run_pdamp("sweep --json --quiet " + modal +
-                               "--set 'sweep/frequencies=34, 38, 42' --set time/min=0.05 --set time/max=0.05");
+  const std::string file  = scratch_dir("modes_choice") + "/sweep.h5";
+  const auto        sweep = run_pdamp("sweep --json --quiet " + modal +
+                                      "--set 'sweep/frequencies=34, 38, 42' --set time/min=0.05 --set time/max=0.05 -o " +
+                                      file);
   ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
   EXPECT_EQ(json_array(sweep.out, "modes_by_frequency"), (std::vector<double>{5.0, 1.0, 5.0})) << sweep.out;
   EXPECT_DOUBLE_EQ(json_number(sweep.out, "modes"), 5.0) << sweep.out;
   EXPECT_LE(json_number(sweep.out, "predicted_truncation_error"), 1e-3) << sweep.out;
+  // The sweep file says the same (the validation table's error budget reads it there).
+  dealii::HDF5::File h5(file, dealii::HDF5::File::FileAccessMode::open);
+  auto               g = h5.open_group("sweep").open_group("modes");
+  EXPECT_EQ(g.open_dataset("modes").read<std::vector<int>>(), (std::vector<int>{5}));
+  auto truncation = g.open_dataset("predicted_truncation_error");
+  EXPECT_EQ(truncation.get_attribute<std::string>("units"), "1");
+  EXPECT_NEAR(truncation.read<std::vector<double>>().at(0), json_number(sweep.out, "predicted_truncation_error"), 1e-9);
   // A continued sweep carries one state from point to point: one structure, its points' largest K.
   const auto up = run_pdamp("sweep --json --quiet " + modal + "--set sweep/mode=up "
                             "--set 'sweep/frequencies=34, 38, 42' --set time/min=0.05 --set time/max=0.05");

@@ -22,7 +22,7 @@ namespace
   // One 6.35 mm sphere, 0.3 s per point after 20 ms of settling: short and cheap (~0.2 s a point),
   // and at 200mV near resonance the sphere (not yet at rest after 20 ms) bounces, so the points are
   // not trivially linear. Simulated at every point: `auto` would carry it rigid where the riding
-  // fill's cavity stays below 0.5 g (docs/rigid-fill).
+  // fill's cavity stays below particles/rigid_below (docs/rigid-fill).
   const std::string one_sphere = "--set particles/count=1 --set particles/diameter=6.35e-3 --set time/settle=0.02 "
                                  "--set particles/model=dem --set time/min=0.3 --set time/max=0.3 --quiet";
 } // namespace
