@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Run the Olson (2003) validation set and write the paper's Figs. 4-7 and a table.
 
-    scripts/validate_olson2003.py [--models lumped,eb-modal] [--profile full|reduced|quick]
+    scripts/validate_olson2003.py [--models lumped,eb-modal,solid-modal] [--profile full|converged|reduced|quick]
                                   [--levels 200mV,400mV] [--cases ...] [--ranks N] [--out DIR]
 
 Each of the ten shipped cases of apps/cases/olson2003/ (undamped, added mass, 1 x 6.35 mm,
@@ -16,9 +16,12 @@ carried rigid by particles/model = auto or rigid),
 simulated time per point and wall time, and with --check-step the step check of each damped curve
 (`pdamp sweep --check-step`: its peak and flank point at half the step, 3 fills, the change of the
 tip amplitude in per cent +- its standard error, coupling/step_check.h). The figures draw each curve's accelerometer amplitude
-beside it, dotted.
+beside it, dotted. DIR/budget.md is each damped curve's error budget (scripts/error_budget.py:
+chaos, step, stopping rule, modal truncation, fill model, combined). The modal models choose
+their modes (structure/modes = auto).
 
---profile reduced keeps the case files' physics but samples fewer frequencies and shorter runs
+--profile converged is the reduced grids at the answer-aimed step (time/dt = auto), the 512
+fill's points run to the cases' 15 s. --profile reduced keeps the case files' physics but samples fewer frequencies and shorter runs
 for the particle cases (PROFILES below) so that the whole set fits in about an hour on 2 cores;
 --profile quick is the README's main job (a few minutes: lumped, 200mV, no 512 fill). --profile
 full runs the case files as they are. --ranks N runs each sweep under mpirun -np N.
@@ -71,12 +74,28 @@ PROFILES = {"full": {},
                         "spheres512": {"sweep/frequencies": "37:38:0.25", "sweep/starts": "steady",
                                        "sweep/refine_rounds": "0", "time/max": "6", "time/dt": "4.5e-7"},
                         "one_sphere_fresh": {"sweep/frequencies": "36, 36.5, 37:38:0.2, 38.5, 39"}},
+            # The converged set: the reduced grids, every damped curve at the answer-aimed step
+            # (time/dt = auto, coupling/answer_error.h) with the fill rigid where auto takes it;
+            # the 512 fill's points run to the cases' 15 s like the others.
+            "converged": {"one_sphere": {"sweep/frequencies": "34, 35, 36, 36.5, 37:38:0.2, 38.5, 39, 40, 42",
+                                         "sweep/mode": "both", "time/dt": "auto"},
+                          "spheres64": {"sweep/frequencies": "36, 36.5, 37:38:0.2, 38.5, 39", "sweep/mode": "both",
+                                        "time/dt": "auto"},
+                          "spheres512": {"sweep/frequencies": "37:38:0.25", "sweep/starts": "steady",
+                                         "sweep/refine_rounds": "0", "time/dt": "auto"},
+                          "one_sphere_fresh": {"sweep/frequencies": "36, 36.5, 37:38:0.2, 38.5, 39",
+                                               "time/dt": "auto"}},
             "quick": {"one_sphere": {"sweep/frequencies": "35, 36.5, 37:38:0.25, 39, 40", "sweep/starts": "steady",
                                      "sweep/refine_rounds": "1", "time/max": "6"},
                       "spheres64": {"sweep/frequencies": "36.5, 37.25, 37.5, 37.75, 38.5", "sweep/starts": "steady",
                                     "sweep/refine_rounds": "1", "time/max": "4"},
                       "spheres512": {"sweep/frequencies": "37.5", "sweep/starts": "steady", "sweep/refine_rounds": "0",
                                      "time/max": "2", "time/dt": "4.5e-7"}}}
+
+
+# The modal models keep the fewest modes whose receptance is within structure/modes_tolerance
+# (fem/modal_truncation.h); the sweep file records K and its predicted error (sweep/modes/).
+MODEL_SETTINGS = {"eb-modal": ["structure/modes=auto"], "solid-modal": ["structure/modes=auto"]}
 
 
 # The bouncing fill is chaotic: one frequency point can move tens of per cent, so the curves are
@@ -216,7 +235,7 @@ def main(argv):
             for case in cases:
                 name = f"{case}_{level}"
                 base, variant = VARIANTS.get(case, (case, {}))
-                settings = [f"structure/model={model}"]
+                settings = [f"structure/model={model}"] + MODEL_SETTINGS.get(model, [])
                 settings += [f"{k}={v}" for k, v in variant.items()]
                 settings += [f"{k}={v}" for k, v in PROFILES[args.profile].get(case, {}).items()]
                 settings += args.set

@@ -45,3 +45,8 @@ endif()
 add_test(NAME ValidationBandMean
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/band_mean_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(ValidationBandMean PROPERTIES LABELS unit TIMEOUT 60)
+
+# The validation set's error budget on a sweep file whose lines are known (python3-h5py).
+add_test(NAME ValidationErrorBudget
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/error_budget_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(ValidationErrorBudget PROPERTIES LABELS unit TIMEOUT 60)
