@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -33,13 +32,10 @@ namespace pdamp::coupling
       const PointStart start = first.direction == 0 ? first.start : PointStart::steady;
       targets.push_back({static_cast<unsigned int>(c), peak, true, plan[peak].frequency, start, results[peak].fill_model});
 
-      // The flank: nearest the half-power level, DEM points before rigid ones.
+      // The flank: nearest the half-power level, however it carried the fill.
       const double level = results[peak].tip_amplitude_m / std::sqrt(2.0);
       std::size_t  flank = plan.size();
-      const auto   score = [&](const std::size_t k) {
-        const double distance = std::abs(results[k].tip_amplitude_m - level);
-        return results[k].fill_model == PointFill::rigid ? distance + std::numeric_limits<double>::max() / 4 : distance;
-      };
+      const auto   score = [&](const std::size_t k) { return std::abs(results[k].tip_amplitude_m - level); };
       for (const std::size_t k : curve)
         if (k != peak && (flank == plan.size() || score(k) < score(flank)))
           flank = k;

@@ -18,8 +18,11 @@
  *
  * The checked points: a curve's peak is its largest point; its flank point is, of the others,
  * the one whose amplitude is nearest the half-power level A_peak / sqrt 2, where the response
- * is most sensitive to damping (the steepest part of the resonance), a point that ran the fill
- * as DEM preferred over a rigid one (a rigid point's answer does not depend on the DEM step).
+ * is most sensitive to damping (the steepest part of the resonance), however it carried the
+ * fill: where `auto` carried it rigid, the fill rides along there, its answer does not depend on
+ * the DEM step and the check's rigid runs (milliseconds) say so exactly. Preferring a simulated
+ * point instead would check a neighbour of the peak wherever the flanks are rigid, which is
+ * neither the flank nor cheap.
  * A fresh curve's points run from the curve's start; a continuation's from the steady start:
  * a continued point's state is its branch's history, which a run at another step cannot share
  * (the DEM state is the step's: its velocities lag by half a step), so the check measures the

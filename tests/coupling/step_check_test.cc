@@ -21,8 +21,9 @@ namespace
 } // namespace
 
 // A fresh curve: the peak is the largest point, the flank the point nearest A_peak / sqrt 2
-// (0.707), here 0.72 at 37.2 Hz rather than 0.5 or 0.9; a DEM point is preferred to a rigid one
-// nearer the level. Each curve is checked from its own start; the thrown points are no curve.
+// (0.707), here 0.72 at 37.2 Hz rather than 0.5 or 0.9, a rigid point as well as a DEM one
+// (0.71 over 0.6 on the second curve). Each curve is checked from its own start; the thrown
+// points are no curve.
 TEST(StepCheck, PeakAndTheFlankPointNearestTheHalfPowerLevel)
 {
   const std::vector<PointStart> starts = {PointStart::steady, PointStart::rest};
@@ -46,7 +47,8 @@ TEST(StepCheck, PeakAndTheFlankPointNearestTheHalfPowerLevel)
   EXPECT_EQ(t[1].frequency, 37.2);
   EXPECT_EQ(t[2].point, 7u);
   EXPECT_EQ(t[2].start, PointStart::rest);
-  EXPECT_EQ(t[3].point, 5u); // 0.6, DEM, over the rigid 0.71
+  EXPECT_EQ(t[3].point, 3u); // the rigid 0.71, nearer the level than the DEM 0.6
+  EXPECT_EQ(t[3].fill_model, PointFill::rigid);
   EXPECT_EQ(t[2].curve, t[3].curve);
   EXPECT_NE(t[0].curve, t[2].curve);
 
@@ -62,8 +64,8 @@ TEST(StepCheck, PeakAndTheFlankPointNearestTheHalfPowerLevel)
 
 // A continuation: its points are checked from the steady start, each fill at both steps (a
 // continued point's state is its branch's, which no fresh run reproduces), with the fill model
-// the point ran. The two branches' common peak is run once; their flanks differ (37.4 Hz went
-// up rigid, came down as DEM).
+// the point ran. The two branches' common peak is run once; their flanks, both at 37.4 Hz, do
+// not share runs: the increasing branch rode there rigid, the decreasing one came down as DEM.
 TEST(StepCheck, ContinuedPointsAreCheckedFromTheSteadyStart)
 {
   const auto plan = plan_sweep({37.0, 37.2, 37.4}, SweepMode::both, {PointStart::rest});
@@ -74,7 +76,8 @@ TEST(StepCheck, ContinuedPointsAreCheckedFromTheSteadyStart)
   ASSERT_EQ(t.size(), 4u);
   EXPECT_EQ(t[0].point, 1u);
   EXPECT_EQ(t[0].start, PointStart::steady);
-  EXPECT_EQ(t[1].point, 0u); // 0.5 DEM over the rigid 0.8
+  EXPECT_EQ(t[1].point, 2u); // the rigid 0.8, nearer the half-power level than 0.5
+  EXPECT_EQ(t[1].fill_model, PointFill::rigid);
   EXPECT_EQ(t[2].point, 4u);
   EXPECT_EQ(t[3].point, 3u); // 37.4 Hz as DEM, where the increasing branch rode rigid
   EXPECT_EQ(t[3].fill_model, PointFill::dem);
