@@ -20,8 +20,10 @@ file itself records or from the study that measured it.
   0.95 g); it enters the peak only when the peak point is rigid.
 
 The combined figure is the root sum of squares of the peak's lines (independent sources): chaos,
-the larger of the step's prediction and its measured change plus one standard error, the
-stopping bias where measured, the truncation and, for a rigid peak, the fill model's bound.
+the step's prediction (or the measured change where the check resolves one larger than it:
+beyond two of its standard errors; on a bouncing point the check's error is the fills' chaos,
+often far above the step's effect, and says nothing of the step), the stopping bias where
+measured, the truncation and, for a rigid peak, the fill model's bound.
 """
 import math
 import re
@@ -66,8 +68,9 @@ def curve_budget(row, data, sel):
     peak_index = int(np.argmax(a))
     peak_rigid = fill[peak_index] == 2
     checks = [c for c in row["checks"] if c[0]]
-    measured = (abs(checks[0][1]) + checks[0][2]) if checks else float("nan")
-    step = max(v for v in (lines["predicted"], measured, 0.0) if v == v)
+    step = lines["predicted"] if lines["predicted"] == lines["predicted"] else 0.0
+    if checks and abs(checks[0][1]) > 2.0 * checks[0][2]:
+        step = max(step, abs(checks[0][1]))  # a change the check resolves
     bias = STOP_BIAS.get(row["case"])
     stop = (abs(bias[0]) + bias[1]) if bias else 0.0
     truncation = lines["truncation"] if lines["truncation"] == lines["truncation"] else 0.0

@@ -33,8 +33,8 @@ with tempfile.TemporaryDirectory() as tmp:
     row = dict(path=path, case="one_sphere", a=2.0e-4, a_se=2.0e-6, band=1.2e-4, band_se=1.2e-6,
                checks=[(True, 0.001, 0.002, 37.5)])
     got = b.curve_budget(row, data, sel)
-    # The step line is the larger of the prediction (0.3 %) and the measured change + its s.e.
-    # (0.1 + 0.2 %); no stopping bias is measured for this fill; the peak is simulated.
+    # The step line is the prediction (0.3 %): the check's +0.1 +- 0.2 % resolves no change; no
+    # stopping bias is measured for this fill; the peak is simulated.
     expected = math.sqrt(0.01 ** 2 + 0.003 ** 2 + 0.0004 ** 2)
     checks = {"chaos": 0.01, "simulated": 2, "above": 1, "worst": 0.05, "predicted": 0.003, "truncation": 4e-4,
               "rigid": 2, "rigid_below": 0.9, "combined": expected}
@@ -43,12 +43,15 @@ with tempfile.TemporaryDirectory() as tmp:
             failures.append(f"{key}: {got[key]} against {value}")
     if got["limit"] != "answer" or got["peak_rigid"]:
         failures.append(f"limit {got['limit']}, peak rigid {got['peak_rigid']}")
-    # A measured change larger than the prediction takes its place; a rigid peak adds the
-    # riding fill's bound.
+    # A chaotic check (+5 +- 80 %) resolves nothing either; a resolved change larger than the
+    # prediction (-0.4 +- 0.1 %) takes its place; a rigid peak adds the riding fill's bound.
+    row["checks"] = [(True, 0.05, 0.8, 37.5)]
+    if not math.isclose(b.curve_budget(row, data, sel)["combined"], expected, rel_tol=1e-12):
+        failures.append("a check within its own error changed the step line")
     row["checks"] = [(True, -0.004, 0.001, 37.5)]
     data["fill_model"] = np.array([2, 2, 1, 2])
     got = b.curve_budget(row, data, sel)
-    expected = math.sqrt(0.01 ** 2 + 0.005 ** 2 + 0.0004 ** 2 + b.RIGID_BOUND ** 2)
+    expected = math.sqrt(0.01 ** 2 + 0.004 ** 2 + 0.0004 ** 2 + b.RIGID_BOUND ** 2)
     if not (got["peak_rigid"] and math.isclose(got["combined"], expected, rel_tol=1e-12)):
         failures.append(f"rigid peak, measured step: combined {got['combined']} against {expected}")
     b.write([dict(row, model="lumped", level="200mV", curve="c")], [got], os.path.join(tmp, "budget.md"))
