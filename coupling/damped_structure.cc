@@ -288,6 +288,11 @@ namespace pdamp::coupling
     structure_->checkpoint(a);
   }
 
+  coupling::PointStart DampedStructure::effective_start(const coupling::PointStart start) const
+  {
+    return start != coupling::PointStart::continued ? start : (used_ ? coupling::PointStart::continued : p_.time.start);
+  }
+
   coupling::PointFill DampedStructure::fill_model_at(const double gamma, const coupling::PointStart start) const
   {
     if (p_.particles.count == 0)
@@ -297,8 +302,7 @@ namespace pdamp::coupling
     if (p_.particles.model == dem::FillModel::dem)
       return coupling::PointFill::dem;
     // A thrown start asks for the bouncing branch; a fill that bounced keeps bouncing below 1 g.
-    const coupling::PointStart effective = start != coupling::PointStart::continued ? start
-                                           : (used_ ? coupling::PointStart::continued : p_.time.start);
+    const coupling::PointStart effective = effective_start(start);
     const bool bouncing_on = effective == coupling::PointStart::thrown ||
                              (effective == coupling::PointStart::continued &&
                               last_fill_ == coupling::PointFill::dem && last_regime_ == coupling::PointRegime::bouncing);
@@ -325,8 +329,7 @@ namespace pdamp::coupling
     setup.dt                  = rigid ? rigid_step_.dt : step_.dt;
     setup.substeps            = p_.time.substeps;
     setup.follow_rotation     = p_.cavity.rotation == fem::CavityRotation::follow;
-    setup.start               = start != coupling::PointStart::continued ? start
-                                : (used_ ? coupling::PointStart::continued : p_.time.start);
+    setup.start               = effective_start(start);
     // The rigid fill's steady state is its answer, and the state it hands a DEM point is that
     // steady state with the bed carried along (file comment).
     const bool handed_over = model == coupling::PointFill::dem && setup.start == coupling::PointStart::continued &&

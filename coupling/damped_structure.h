@@ -133,6 +133,9 @@ namespace pdamp::coupling
     }
 
   private:
+    /// The start a point asked for as `start` takes: a continuation before any point has run
+    /// starts as time/start says.
+    coupling::PointStart effective_start(coupling::PointStart start) const;
     /// How a point at `frequency` started as `start` carries the fill (the file comment's rule).
     coupling::PointFill fill_model_at(double gamma, coupling::PointStart start) const;
     /// The point's setup for the model it carries the fill by.

@@ -34,7 +34,6 @@ import numpy as np
 STEADY_TOLERANCE = 0.02  # the damped cases' steady/tolerance (apps/cases/olson2003)
 STOP_BIAS = {"spheres64": (-0.00005, 0.0004)}  # docs/point_convergence: mean, its s.e. (relative)
 RIGID_BOUND = 0.001 + 0.003  # docs/rigid-fill: riding fill against rigid, difference + its error
-FILL_CODES = {1: "dem", 2: "rigid"}  # sweep/fill_model_codes
 
 
 def file_lines(path):
@@ -61,7 +60,7 @@ def curve_budget(row, data, sel):
     """One damped curve's lines (relative, fractions of its peak amplitude)."""
     a, se = data["tip_amplitude"][sel], data["tip_amplitude_stderr"][sel]
     fill = data["fill_model"][sel] if "fill_model" in data else np.ones(len(a), int)
-    simulated = fill == 1
+    simulated = fill == 1  # sweep/fill_model_codes: 1 dem, 2 rigid
     rel = np.where(a > 0, se / np.where(a > 0, a, 1.0), np.inf)
     above = simulated & (rel > STEADY_TOLERANCE)
     lines = file_lines(row["path"])
