@@ -15,6 +15,7 @@ add_library(pdamp_coupling
   parameters.cc
   point_fields.cc
   shaken_cavity.cc
+  start_reach.cc
   step_check.cc
   step_choice.cc
   sweep_plan.cc

@@ -3,6 +3,7 @@
 #include "core/constants.h"
 #include "core/errors.h"
 #include "coupling/case_fill.h"
+#include "coupling/start_reach.h"
 #include "dem/contact_law_registry.h"
 #include "fem/cavity_envelope.h"
 #include "fem/drive_calibration.h"
@@ -177,17 +178,42 @@ namespace pdamp::coupling
     return *structure_;
   }
 
-  double DampedStructure::rigid_gamma(const double frequency)
+  std::complex<double> DampedStructure::rigid_acceleration(const double frequency)
   {
     try
     {
       const std::complex<double> z = built(frequency, true).attachment_receptance(frequency).drive(2);
-      return std::abs(z) * std::abs(force_) * std::pow(two_pi * frequency, 2) / gravity;
+      return -z * force_ * std::pow(two_pi * frequency, 2) / gravity;
     }
     catch (const std::invalid_argument& e)
     {
       throw UsageError(e.what());
     }
+  }
+
+  double DampedStructure::rigid_gamma(const double frequency) { return std::abs(rigid_acceleration(frequency)); }
+
+  double DampedStructure::start_reach(const double frequency, const std::complex<double> a,
+                                      const coupling::PointStart start)
+  {
+    // The free response rings at the loaded structure's first natural frequency (the lumped
+    // estimate) or, where the drive is near another mode, near the drive frequency itself: the
+    // larger of the two reaches (coupling/start_reach.h).
+    const double f_n   = rigid_transient_.f_low;
+    const auto   reach = [&](const std::complex<double> a_from, const double f_from) {
+      return std::max(coupling::drive_step_reach(a_from, f_from, a, frequency, f_n),
+                      coupling::drive_step_reach(a_from, f_from, a, frequency, frequency));
+    };
+    const coupling::PointStart effective = effective_start(start);
+    if (effective == coupling::PointStart::rest)
+      return reach(0.0, frequency);
+    // A simulated fill hands over its last frequency's state: the steady state there when it
+    // rode along and its point stopped converged (a bouncing one keeps the point simulated,
+    // fill_model_at); what an unconverged point leaves is judged as a start from rest. A rigid
+    // point hands over the steady state at this frequency (point_setup): the steady start.
+    if (effective == coupling::PointStart::continued && last_fill_ == coupling::PointFill::dem)
+      return last_converged_ ? reach(rigid_acceleration(last_frequency_), last_frequency_) : reach(0.0, frequency);
+    return std::abs(a);
   }
 
   std::vector<dem::CavityShaking> DampedStructure::cavity_motions(const std::vector<double>& frequencies)
@@ -237,8 +263,8 @@ namespace pdamp::coupling
     return k;
   }
 
-  coupling::PointResult DampedStructure::finish(coupling::PointRun& point, const coupling::PointFill model,
-                                                const double gamma)
+  coupling::PointResult DampedStructure::finish(coupling::PointRun& point, const double frequency,
+                                                const coupling::PointFill model, const double gamma)
   {
     point.run();
     coupling::PointResult r = point.result();
@@ -252,14 +278,16 @@ namespace pdamp::coupling
       r.settle_time_s           = settling_.time_s;
       r.settle_kinetic_energy_j = settling_.kinetic_energy_j;
     }
-    last_fill_   = model;
-    last_regime_ = r.regime;
+    last_fill_      = model;
+    last_regime_    = r.regime;
+    last_frequency_ = frequency;
+    last_converged_ = r.converged;
     return r;
   }
 
   void DampedStructure::checkpoint(StateArchive& a)
   {
-    a(settling_, used_, fast_before_, last_fill_, last_regime_, point_fill_, point_gamma_);
+    a(settling_, used_, fast_before_, last_fill_, last_regime_, last_frequency_, last_converged_, point_fill_, point_gamma_);
     bool settled = settled_ != nullptr;
     a.expect_equal(dem_ != nullptr, "fill (simulated or not)");
     a(settled);
@@ -293,7 +321,7 @@ namespace pdamp::coupling
     return start != coupling::PointStart::continued ? start : (used_ ? coupling::PointStart::continued : p_.time.start);
   }
 
-  coupling::PointFill DampedStructure::fill_model_at(const double gamma, const coupling::PointStart start) const
+  coupling::PointFill DampedStructure::fill_model_at(const double reach, const coupling::PointStart start) const
   {
     if (p_.particles.count == 0)
       return coupling::PointFill::none;
@@ -306,13 +334,6 @@ namespace pdamp::coupling
     const bool bouncing_on = effective == coupling::PointStart::thrown ||
                              (effective == coupling::PointStart::continued &&
                               last_fill_ == coupling::PointFill::dem && last_regime_ == coupling::PointRegime::bouncing);
-    // The largest acceleration the point's start can give the cavity: the steady start and a
-    // continuation of a rigid point (which hands over the steady state at this frequency) begin
-    // at the steady level; a start from rest, or a continuation of a simulated fill (the last
-    // frequency's state), beats up to twice it off resonance.
-    const bool   at_steady = effective == coupling::PointStart::steady ||
-                           (effective == coupling::PointStart::continued && last_fill_ == coupling::PointFill::rigid);
-    const double reach     = at_steady ? gamma : 2.0 * gamma;
     return reach < p_.particles.rigid_below && !bouncing_on ? coupling::PointFill::rigid : coupling::PointFill::dem;
   }
 
@@ -377,7 +398,7 @@ namespace pdamp::coupling
       dem_->checkpoint(back);
     point.checkpoint(restore);
     restore.expect_end();
-    return finish(point, model, point_gamma_);
+    return finish(point, frequency, model, point_gamma_);
   }
 
   coupling::PointResult DampedStructure::run(const double frequency, const coupling::PointStart start,
@@ -393,8 +414,10 @@ namespace pdamp::coupling
         return resume(frequency, point_setup(frequency, start, point_fill_, progress, on_step, checkpoint),
                       *checkpoint.restore);
       }
-      const double gamma = rigid_points_ ? rigid_gamma(frequency) : std::numeric_limits<double>::quiet_NaN();
-      const coupling::PointFill  model = fill_model_at(gamma, start);
+      const std::complex<double> a     = rigid_points_ ? rigid_acceleration(frequency) : std::complex<double>(0.0);
+      const double               gamma = rigid_points_ ? std::abs(a) : std::numeric_limits<double>::quiet_NaN();
+      const coupling::PointFill  model = fill_model_at(
+        rigid_points_ ? start_reach(frequency, a, start) : std::numeric_limits<double>::quiet_NaN(), start);
       const coupling::PointSetup setup = point_setup(frequency, start, model, progress, on_step, checkpoint);
       point_fill_                      = model;
       point_gamma_                     = gamma;
@@ -416,7 +439,7 @@ namespace pdamp::coupling
       used_        = true;
       fast_before_ = dem_ != nullptr ? dem_->n_fast_closings() : 0;
       coupling::PointRun point(*structure_, model == coupling::PointFill::dem ? dem_.get() : nullptr, setup);
-      return finish(point, model, gamma);
+      return finish(point, frequency, model, gamma);
     }
     catch (const std::invalid_argument& e)
     {

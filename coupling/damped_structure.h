@@ -7,10 +7,13 @@
  * two that `auto` picks (none for an empty cavity). Used by `pdamp run` and `pdamp sweep`.
  *
  * `auto` takes the rigid fill where the largest cavity acceleration the point's start can reach,
- * predicted with the fill rigid (the carried structure's linear response at the drive frequency,
- * before any step), is below particles/rigid_below g: the steady level from the steady start and
- * after a rigid point (which hands over that steady state), twice it from rest and after a
- * simulated fill (a start transient beats up to twice the steady amplitude). There the fill
+ * predicted with the fill rigid (the carried structure's linear response, before any step), is
+ * below particles/rigid_below g (coupling/start_reach.h): the steady level from the steady start
+ * and after a rigid point (which hands over that steady state); from rest the steady level plus
+ * the free response that cancels it (twice the level at resonance); after a simulated fill that
+ * rode along and stopped converged, the steady level plus the free response the drive's step
+ * from the last frequency starts (the difference of the two frequencies' steady states; after
+ * an unconverged one, as from rest). There the fill
  * cannot lift off and rides along, and the DEM answer differs from the rigid one by what
  * docs/rigid-fill measures. A continued point stays DEM after a
  * DEM point that bounced, since a bouncing fill keeps bouncing below 1 g on the way down (the
@@ -39,6 +42,7 @@
 #include "fem/structure.h"
 #include "fem/structure_factory.h"
 
+#include <complex>
 #include <functional>
 #include <memory>
 #include <utility>
@@ -136,8 +140,15 @@ namespace pdamp::coupling
     /// The start a point asked for as `start` takes: a continuation before any point has run
     /// starts as time/start says.
     coupling::PointStart effective_start(coupling::PointStart start) const;
-    /// How a point at `frequency` started as `start` carries the fill (the file comment's rule).
-    coupling::PointFill fill_model_at(double gamma, coupling::PointStart start) const;
+    /// How a point started as `start` carries the fill, `reach` the largest cavity acceleration
+    /// / g its start can reach with the fill riding along (the file comment's rule).
+    coupling::PointFill fill_model_at(double reach, coupling::PointStart start) const;
+    /// The cavity's acceleration phasor / g at a frequency with the fill carried rigid, from the
+    /// linear response [-].
+    std::complex<double> rigid_acceleration(double frequency);
+    /// The largest cavity acceleration / g a point at `frequency` started as `start` can reach
+    /// with the fill riding along, `a` its rigid_acceleration (coupling/start_reach.h).
+    double start_reach(double frequency, std::complex<double> a, coupling::PointStart start);
     /// The point's setup for the model it carries the fill by.
     coupling::PointSetup point_setup(double frequency, coupling::PointStart start, coupling::PointFill model,
                                      const std::function<void(double)>& progress,
@@ -146,7 +157,7 @@ namespace pdamp::coupling
     /// Continue a point from a checkpoint inside it.
     coupling::PointResult resume(double frequency, const coupling::PointSetup& setup, StateArchive& restore);
     /// Run a built point to its end and report, with the fill's and settling's figures.
-    coupling::PointResult finish(coupling::PointRun& point, coupling::PointFill model, double gamma);
+    coupling::PointResult finish(coupling::PointRun& point, double frequency, coupling::PointFill model, double gamma);
     /// The cavity's fastest motion at each frequency, for the impact bound (sets cavity_speed_).
     std::vector<dem::CavityShaking> cavity_motions(const std::vector<double>& frequencies);
     /// The structure of frequency f, empty or carrying the fill rigid, built on first use.
@@ -176,6 +187,8 @@ namespace pdamp::coupling
     coupling::TransientScales        rigid_transient_;      ///< and its free response
     coupling::PointFill              last_fill_   = coupling::PointFill::none; ///< of the last point run
     coupling::PointRegime            last_regime_ = coupling::PointRegime::no_fill;
+    double                           last_frequency_ = 0.0;   ///< [Hz]
+    bool                             last_converged_ = false; ///< it stopped on the steady-state rule
     coupling::PointFill              point_fill_  = coupling::PointFill::none; ///< of the point running
     double                           point_gamma_ = 0.0; ///< its rigid_gamma
     CavityMotion                     rest_;              ///< the cavity at rest, where the fill settles

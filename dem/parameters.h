@@ -104,9 +104,10 @@ namespace pdamp::dem
     std::string  start_file;          ///< LAMMPS data file with start positions; empty: random fill
     FillModel    model = FillModel::automatic; ///< how a point carries the fill
     /// cavity acceleration / g that a point's start must stay below for `auto` to take the rigid
-    /// fill [-]: the predicted steady level for the steady start and after a rigid point, twice
-    /// it from rest or after a simulated fill (a start transient beats up to twice the steady
-    /// amplitude). 0.9: from the steady start every fill rides along up to 0.95 g and differs
+    /// fill [-]: the predicted steady level for the steady start and after a rigid point, about
+    /// twice it from rest (a start transient beats up to twice the steady amplitude), after a
+    /// simulated fill that rode along the level plus the free response of the step from its
+    /// frequency (coupling/start_reach.h). 0.9: from the steady start every fill rides along up to 0.95 g and differs
     /// from the rigid one by <= 0.1 % +- 0.3 % there; the floor's corners move 2 % more than the
     /// cavity centre with its rotation (docs/rigid-fill).
     double       rigid_below = 0.9;

@@ -106,8 +106,9 @@ namespace pdamp
                         "with the fill rigid, below particles/rigid_below g, dem elsewhere (docs/rigid-fill)");
       prm.add_parameter("rigid_below", p.rigid_below,
                         "Cavity acceleration / g below which particles/model = auto takes the rigid fill [-]: "
-                        "the predicted steady level from the steady start or after a rigid point, twice it "
-                        "from rest or after a simulated fill (docs/rigid-fill)",
+                        "the predicted steady level from the steady start or after a rigid point, about twice "
+                        "it from rest, after a simulated fill that rode along the level plus the free "
+                        "response of the step from its frequency (docs/rigid-fill)",
                         Patterns::Double(0.0, 1.0));
       prm.add_parameter("skin", p.skin,
                         "Neighbour skin as a fraction of the largest diameter [-]: changes the speed, not the "

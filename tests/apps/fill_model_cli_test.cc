@@ -105,6 +105,35 @@ TEST(FillModel, AutoJudgesTheAccelerationEachStartCanReach)
   EXPECT_EQ(json_array(r.out, "fill_model"), (std::vector<double>{rigid_code, dem_code})) << r.out;
 }
 
+// A continuation after a simulated fill that rode along starts from that frequency's steady
+// state, so what it can reach is its own steady level plus the free response of the two
+// frequencies' difference (coupling/start_reach.h), not the start from rest's twice the level.
+// At 400mV the single sphere starts from rest at 37.9 Hz (0.47 g: it can reach 0.94 g, above
+// particles/rigid_below = 0.9, so it is simulated), rides along and stops converged; the next
+// point, 37.91 Hz (0.46 g), reaches 0.46 g + the small step between the two and is carried
+// rigid, where twice its level would have simulated it. Stopped unconverged (time/max = 0.5 s)
+// the first point hands over no steady state, and the second is judged as from rest.
+TEST(FillModel, AContinuationAfterARidingFillIsJudgedByTheStepBetweenTheFrequencies)
+{
+  const std::string sweep = "sweep " PDAMP_SOURCE_DIR "/apps/cases/olson2003/one_sphere_400mV.prm"
+                            " --set structure/model=lumped --set particles/model=auto --set sweep/mode=up"
+                            " --set time/start=rest --set sweep/refine_rounds=0 --set sweep/frequencies=37.9,37.91"
+                            " --json --quiet";
+  const auto converged = run_pdamp(sweep);
+  ASSERT_EQ(converged.exit_code, 0) << converged.err;
+  const std::vector<double> gamma = json_array(converged.out, "rigid_gamma");
+  ASSERT_EQ(gamma.size(), 2u);
+  EXPECT_GT(2.0 * gamma[1], 0.9); // twice the level would simulate the second point
+  EXPECT_EQ(json_array(converged.out, "converged"), (std::vector<double>{1.0, 1.0})) << converged.out;
+  EXPECT_EQ(json_array(converged.out, "regime")[0], 1.0) << converged.out; // ride_along
+  EXPECT_EQ(json_array(converged.out, "fill_model"), (std::vector<double>{dem_code, rigid_code})) << converged.out;
+
+  const auto cut = run_pdamp(sweep + " --set time/min=0.5 --set time/max=0.5");
+  ASSERT_EQ(cut.exit_code, 0) << cut.err;
+  EXPECT_EQ(json_array(cut.out, "converged")[0], 0.0) << cut.out;
+  EXPECT_EQ(json_array(cut.out, "fill_model"), (std::vector<double>{dem_code, dem_code})) << cut.out;
+}
+
 // Bad entries are refused before any work, naming the entry.
 TEST(FillModel, BadEntriesAreRefused)
 {
