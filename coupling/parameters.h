@@ -78,6 +78,12 @@ namespace pdamp::coupling
     /// fresh points: the starts each frequency is run from (`steady`, `rest`, `thrown`), comma-separated
     std::string  starts        = "steady, rest";
     unsigned int refine_rounds = 8; ///< most rounds of refinement and other starts (0: the grid only) [-]
+    /// each `--check-step` run's fixed length (time/min = time/max), at least what the amplitude's
+    /// estimate needs at the lowest checked frequency; 0: the points' own stopping rule [s].
+    /// 6: the paired difference reads its 15 s value within its error there at the 64 fill's
+    /// bouncing peak and riding flank (docs/step-check, run length), and the window spans two
+    /// of the beam's decay times
+    double check_time = 6.0;
 
     /** @brief The frequency list [Hz], ascending as written; throws std::invalid_argument. */
     std::vector<double> frequency_list() const;

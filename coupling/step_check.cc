@@ -56,7 +56,7 @@ namespace pdamp::coupling
   }
 
   std::vector<StepCheckRun> step_check_runs(const std::vector<StepCheckTarget>& targets,
-                                            const std::vector<SweepPoint>& plan)
+                                            const std::vector<SweepPoint>& plan, const bool runs_as_points)
   {
     std::vector<StepCheckRun> runs;
     for (std::size_t t = 0; t < targets.size(); ++t)
@@ -65,13 +65,27 @@ namespace pdamp::coupling
         continue;
       // The curve's own point is the first fill's full-step run when it started as the check does.
       const SweepPoint& s          = plan.at(targets[t].point);
-      const bool        from_curve = s.direction == 0 && s.fresh_start && s.start == targets[t].start;
+      const bool from_curve = runs_as_points && s.direction == 0 && s.fresh_start && s.start == targets[t].start;
       for (const bool half : {false, true})
         for (unsigned int fill = 0; fill < step_check_fills; ++fill)
           if (half || fill > 0 || !from_curve)
             runs.push_back({t, half, fill});
     }
     return runs;
+  }
+
+  double step_check_run_length(const std::vector<StepCheckTarget>& targets, const double check_time,
+                               const unsigned int batch_cycles, const unsigned int min_batches)
+  {
+    if (check_time <= 0.0 || targets.empty())
+      return 0.0;
+    double lowest = targets.front().frequency;
+    for (const StepCheckTarget& t : targets)
+      lowest = std::min(lowest, t.frequency);
+    // The estimate's batches lie in the last three quarters of the run, plus one cycle of slack
+    // for the run's end falling inside a cycle.
+    const double cycles = 4.0 / 3.0 * batch_cycles * min_batches + 1.0;
+    return std::max(check_time, cycles / lowest);
   }
 
   StepDifference paired_step_difference(const std::vector<PointResult>& full, const std::vector<PointResult>& half)

@@ -27,8 +27,13 @@
  * a continued point's state is its branch's history, which a run at another step cannot share
  * (the DEM state is the step's: its velocities lag by half a step), so the check measures the
  * step's effect at that frequency and level from the linear steady state. Each run at the full
- * step is therefore a run of its own too, beside the curve's point (the two agree for a fresh
- * curve's first fill, bit for bit: that run is taken from the curve and not repeated). The runs
+ * step is therefore a run of its own too, beside the curve's point.
+ * Every run lasts one fixed time, sweep/check_time (step_check_run_length), so that the two runs
+ * of a pair average the same window: the pairing cancels what they share (the steady start's
+ * ring-in, a riding bed's deterministic answer), so the difference settles within a few
+ * seconds where a point needs its decay times (docs/step-check, run length). With check_time 0
+ * the runs stop as the points do, and a fresh curve's first fill at the full step is its own
+ * point, bit for bit (taken from the curve, not repeated). The runs
  * carry the fill as the checked point did (`particles/model` fixed to its DEM or rigid fill: a
  * steady start below particles/rigid_below would otherwise take the rigid fill for a point that
  * continued a bouncing one), and two targets at one frequency from one start (the increasing and
@@ -87,10 +92,21 @@ namespace pdamp::coupling
   /**
    * @brief The runs the targets need, in order: for each that is its own source, its full-step
    * fills, then its half-step ones, without the full-step first fill of a fresh curve's point
-   * (the curve's point is that run).
+   * where the check's runs stop as the points do (the curve's point is then that run).
+   * @param[in] runs_as_points the check's runs stop on the points' rule (sweep/check_time = 0);
+   *                           else they run a fixed length, which no curve point shares
    */
   std::vector<StepCheckRun> step_check_runs(const std::vector<StepCheckTarget>& targets,
-                                            const std::vector<SweepPoint>& plan);
+                                            const std::vector<SweepPoint>& plan, bool runs_as_points = true);
+
+  /**
+   * @brief How long each run of a check runs [s] (time/min = time/max for all of them, so that
+   * a pair shares its window): sweep/check_time, or longer where the lowest checked frequency
+   * needs it for the amplitude's estimate (batch_cycles x min_batches cycles after the first
+   * quarter, fem/steady_state.h); 0 when check_time is 0 (the points' own rule).
+   */
+  double step_check_run_length(const std::vector<StepCheckTarget>& targets, double check_time,
+                               unsigned int batch_cycles, unsigned int min_batches);
 
   /** @brief What halving the step changed in a point's tip amplitude. */
   struct StepDifference

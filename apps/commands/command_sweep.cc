@@ -28,6 +28,7 @@
 #include "apps/setup/structure_builder.h"
 #include "coupling/damped_structure.h"
 #include "coupling/step_check.h"
+#include "fem/steady_state.h"
 #include "fem/structure_model.h"
 
 #include <CLI/CLI.hpp>
@@ -333,7 +334,10 @@ namespace pdamp
         for (std::size_t k = 0; k < results_.plan().size(); ++k)
           points.push_back(results_.result(k));
         const double dt = structure_.step_choice().dt;
-        results_.step_checks().plan(StepCheckResults::unpack_targets(targets), results_.plan(), points, dt, 0.5 * dt);
+        std::vector<coupling::StepCheckTarget> planned = StepCheckResults::unpack_targets(targets);
+        const double length = coupling::step_check_run_length(planned, p_.sweep.check_time, p_.steady.batch_cycles,
+                                                              fem::SteadyOptions{}.min_batches);
+        results_.step_checks().plan(std::move(planned), results_.plan(), points, dt, 0.5 * dt, length);
         StepCheckResults& checks = results_.step_checks();
         (void)runner_.run_round(checks.runs().size(), [&](const std::size_t u) {
           const coupling::StepCheckRun&    run    = checks.runs()[u];
@@ -353,7 +357,8 @@ namespace pdamp
       coupling::DampedStructure& check_structure(const bool half, const unsigned int fill, const coupling::PointFill model)
       {
         const dem::FillModel fixed = model == coupling::PointFill::rigid ? dem::FillModel::rigid : dem::FillModel::dem;
-        if (!half && fill == 0 && (model == coupling::PointFill::none || p_.particles.model == fixed))
+        const double         length = results_.step_checks().run_length();
+        if (!half && fill == 0 && length <= 0.0 && (model == coupling::PointFill::none || p_.particles.model == fixed))
           return structure_;
         auto& built = check_structures_[{half, fill, model}];
         if (!built)
@@ -365,6 +370,11 @@ namespace pdamp
             q.particles.model = fixed;
           q.time.dt_auto = false;
           q.time.dt      = (half ? 0.5 : 1.0) * structure_.step_choice().dt;
+          if (length > 0.0) // every run of a pair ends at the same time, on the same window
+          {
+            q.time.min = length;
+            q.time.max = length;
+          }
           built = std::make_unique<coupling::DampedStructure>(q, q.sweep.frequency_list(), case_structure_factory(q),
                                                               case_reference_modes(q));
         }

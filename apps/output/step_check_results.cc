@@ -21,10 +21,11 @@ namespace pdamp
 
   void StepCheckResults::plan(std::vector<coupling::StepCheckTarget> targets, const std::vector<coupling::SweepPoint>& plan,
                               const std::vector<std::optional<coupling::PointResult>>& points, const double dt,
-                              const double dt_half)
+                              const double dt_half, const double run_length)
   {
-    targets_ = std::move(targets);
-    runs_    = coupling::step_check_runs(targets_, plan);
+    targets_    = std::move(targets);
+    runs_       = coupling::step_check_runs(targets_, plan, run_length <= 0.0);
+    run_length_ = run_length;
     dt_      = dt;
     dt_half_ = dt_half;
     full_.assign(targets_.size(), std::vector<std::optional<coupling::PointResult>>(coupling::step_check_fills));
@@ -186,6 +187,7 @@ namespace pdamp
     f.set_attribute("sweep/step_check", "fills", std::to_string(m));
     f.write_scalar(g + "dt", dt_, "s");
     f.write_scalar(g + "dt_half", dt_half_, "s");
+    f.write_scalar(g + "run_length", run_length_, "s"); // 0: the points' rule
     f.write(g + "frequency", frequency, "Hz");
     f.write_integers(g + "curve", curve, "1");
     f.write_integers(g + "point", point, "1");
@@ -240,6 +242,7 @@ namespace pdamp
     }
     summary.add("step_check_dt_s", dt_)
       .add("step_check_dt_half_s", dt_half_)
+      .add("step_check_run_length_s", run_length_)
       .add("step_check_frequency_hz", frequency)
       .add("step_check_curve", curve)
       .add("step_check_peak", peak)

@@ -26,9 +26,14 @@ namespace pdamp
      * @param[in] points      the sweep's results by plan index as this rank holds them: a fresh
      *                        curve's point stands for its first full-step fill (rank 0 holds every one)
      * @param[in] dt, dt_half the two steps [s]
+     * @param[in] run_length  each run's fixed length (coupling::step_check_run_length) [s]; 0:
+     *                        the runs stop as the points do, and a curve's point can be one
      */
     void plan(std::vector<coupling::StepCheckTarget> targets, const std::vector<coupling::SweepPoint>& plan,
-              const std::vector<std::optional<coupling::PointResult>>& points, double dt, double dt_half);
+              const std::vector<std::optional<coupling::PointResult>>& points, double dt, double dt_half,
+              double run_length);
+    /** @brief Each run's fixed length [s]; 0: the points' rule. */
+    double run_length() const { return run_length_; }
 
     bool empty() const { return targets_.empty(); }
     const std::vector<coupling::StepCheckTarget>& targets() const { return targets_; }
@@ -66,6 +71,7 @@ namespace pdamp
     std::vector<coupling::StepCheckTarget> targets_;
     std::vector<coupling::StepCheckRun>    runs_;
     double                                 dt_ = 0.0, dt_half_ = 0.0;
+    double                                 run_length_ = 0.0; ///< [s]; 0: the points' rule
     /// per target, per fill: the runs at the full step and at half of it
     std::vector<std::vector<std::optional<coupling::PointResult>>> full_, half_;
     std::vector<bool> from_curve_; ///< per target: the first full-step fill is the curve's point

@@ -285,6 +285,12 @@ namespace pdamp
                         "Most rounds that add points where a curve bends (its peak to a tenth of its half-power "
                         "width, jumps) and other starts where outcomes differ; 0: the grid only [-]",
                         Patterns::Integer(0, 20));
+      prm.add_parameter("check_time", c.sweep.check_time,
+                        "--check-step: every run of the check runs this long (time/min = time/max, so a pair "
+                        "shares its window; longer where the lowest checked frequency needs it for 10 "
+                        "batches), since the paired difference settles sooner than a point; 0: the points' "
+                        "own stopping rule [s] (docs/step-check)",
+                        Patterns::Double(0.0, 1e4));
       prm.leave_subsection();
 
       prm.enter_subsection("characterize");

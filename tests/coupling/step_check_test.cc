@@ -60,6 +60,27 @@ TEST(StepCheck, PeakAndTheFlankPointNearestTheHalfPowerLevel)
   EXPECT_EQ(runs[0].fill, 1u);
   EXPECT_TRUE(runs[2].half);
   EXPECT_EQ(runs[2].fill, 0u);
+  // Runs of a fixed length (sweep/check_time) share no curve point's window: every fill runs.
+  const auto fixed = step_check_runs(t, plan, false);
+  ASSERT_EQ(fixed.size(), 4u * 2 * step_check_fills);
+  EXPECT_FALSE(fixed[0].half);
+  EXPECT_EQ(fixed[0].fill, 0u);
+}
+
+// A fixed run length is sweep/check_time, or longer where the lowest checked frequency needs
+// 10 batches of 10 cycles after the first quarter (4/3 x 100 + 1 cycles: 3.58 s at 37.5 Hz,
+// 0.56 s at 240 Hz); 0 keeps the points' rule.
+TEST(StepCheck, RunLengthCoversTheAmplitudesEstimate)
+{
+  std::vector<StepCheckTarget> t(2);
+  t[0].frequency = 37.6;
+  t[1].frequency = 37.5;
+  EXPECT_DOUBLE_EQ(step_check_run_length(t, 6.0, 10, 10), 6.0);
+  EXPECT_NEAR(step_check_run_length(t, 2.0, 10, 10), (400.0 / 3.0 + 1.0) / 37.5, 1e-12);
+  t[0].frequency = t[1].frequency = 240.0;
+  EXPECT_DOUBLE_EQ(step_check_run_length(t, 2.0, 10, 10), 2.0);
+  EXPECT_EQ(step_check_run_length(t, 0.0, 10, 10), 0.0);
+  EXPECT_EQ(step_check_run_length({}, 6.0, 10, 10), 0.0);
 }
 
 // A continuation: its points are checked from the steady start, each fill at both steps (a
