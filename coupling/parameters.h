@@ -80,10 +80,10 @@ namespace pdamp::coupling
     unsigned int refine_rounds = 8; ///< most rounds of refinement and other starts (0: the grid only) [-]
     /// each `--check-step` run's fixed length (time/min = time/max), at least what the amplitude's
     /// estimate needs at the lowest checked frequency; 0: the points' own stopping rule [s].
-    /// 6: the paired difference reads its 15 s value within its error there at the 64 fill's
-    /// bouncing peak and riding flank (docs/step-check, run length), and the window spans two
-    /// of the beam's decay times
-    double check_time = 6.0;
+    /// 0 by default: 6 s reads the 15 s difference within its error at the 64 fill's 400mV peak
+    /// and flank, but one of three 6 s runs at its 200mV peak on eb-modal was caught in an
+    /// excursion (8 % standard error) and the check's error grew to 2.7 % (docs/step-check)
+    double check_time = 0.0;
 
     /** @brief The frequency list [Hz], ascending as written; throws std::invalid_argument. */
     std::vector<double> frequency_list() const;

@@ -28,12 +28,13 @@
  * (the DEM state is the step's: its velocities lag by half a step), so the check measures the
  * step's effect at that frequency and level from the linear steady state. Each run at the full
  * step is therefore a run of its own too, beside the curve's point.
- * Every run lasts one fixed time, sweep/check_time (step_check_run_length), so that the two runs
- * of a pair average the same window: the pairing cancels what they share (the steady start's
- * ring-in, a riding bed's deterministic answer), so the difference settles within a few
- * seconds where a point needs its decay times (docs/step-check, run length). With check_time 0
- * the runs stop as the points do, and a fresh curve's first fill at the full step is its own
- * point, bit for bit (taken from the curve, not repeated). The runs
+ * The runs stop as the points do (sweep/check_time = 0, the default), and a fresh curve's first
+ * fill at the full step is then its own point, bit for bit (taken from the curve, not
+ * repeated). A positive check_time makes every run last that one time (step_check_run_length),
+ * so that the two runs of a pair average the same window: the pairing cancels what they share
+ * (the steady start's ring-in, a riding bed's deterministic answer), and the difference settles
+ * within a few seconds where a point needs its decay times, but a run caught in an excursion
+ * is not run on (docs/step-check, run length). The runs
  * carry the fill as the checked point did (`particles/model` fixed to its DEM or rigid fill: a
  * steady start below particles/rigid_below would otherwise take the rigid fill for a point that
  * continued a bouncing one), and two targets at one frequency from one start (the increasing and

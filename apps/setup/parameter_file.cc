@@ -288,8 +288,9 @@ namespace pdamp
       prm.add_parameter("check_time", c.sweep.check_time,
                         "--check-step: every run of the check runs this long (time/min = time/max, so a pair "
                         "shares its window; longer where the lowest checked frequency needs it for 10 "
-                        "batches), since the paired difference settles sooner than a point; 0: the points' "
-                        "own stopping rule [s] (docs/step-check)",
+                        "batches): cheaper, since the paired difference settles sooner than a point, but a "
+                        "run caught in an excursion is not run on; 0: the points' own stopping rule [s] "
+                        "(docs/step-check)",
                         Patterns::Double(0.0, 1e4));
       prm.leave_subsection();
 
