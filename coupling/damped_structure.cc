@@ -414,10 +414,15 @@ namespace pdamp::coupling
         return resume(frequency, point_setup(frequency, start, point_fill_, progress, on_step, checkpoint),
                       *checkpoint.restore);
       }
-      const std::complex<double> a     = rigid_points_ ? rigid_acceleration(frequency) : std::complex<double>(0.0);
-      const double               gamma = rigid_points_ ? std::abs(a) : std::numeric_limits<double>::quiet_NaN();
-      const coupling::PointFill  model = fill_model_at(
-        rigid_points_ ? start_reach(frequency, a, start) : std::numeric_limits<double>::quiet_NaN(), start);
+      // Without rigid points (no fill, or particles/model = dem) nothing is predicted: NaN.
+      double gamma = std::numeric_limits<double>::quiet_NaN(), reach = gamma;
+      if (rigid_points_)
+      {
+        const std::complex<double> a = rigid_acceleration(frequency);
+        gamma                        = std::abs(a);
+        reach                        = start_reach(frequency, a, start);
+      }
+      const coupling::PointFill  model = fill_model_at(reach, start);
       const coupling::PointSetup setup = point_setup(frequency, start, model, progress, on_step, checkpoint);
       point_fill_                      = model;
       point_gamma_                     = gamma;
